@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.20)
+project(rotcore CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+set(ROT_SOURCES
+  src/axis_angle.cpp
+  src/checks.cpp
+  src/dual_quaternion.cpp
+  src/euler.cpp
+  src/interpolation.cpp
+  src/matrix.cpp
+  src/normalization.cpp
+  src/quaternion.cpp)
+
+if(EMSCRIPTEN)
+  # Never -I/usr/include inside the wasm build (it drags glibc headers in): an include folder
+  # that holds only a link to GLM (TOOLCHAIN.md).
+  set(GLM_LINK_DIR ${CMAKE_BINARY_DIR}/glm-include)
+  file(MAKE_DIRECTORY ${GLM_LINK_DIR})
+  if(NOT EXISTS ${GLM_LINK_DIR}/glm)
+    file(CREATE_LINK /usr/include/glm ${GLM_LINK_DIR}/glm SYMBOLIC)
+  endif()
+
+  add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp)
+  target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
+  target_compile_options(rotcore_wasm PRIVATE -O3 -fexceptions -Wall -Wextra)
+  set(OUT_DIR ${CMAKE_SOURCE_DIR}/../web/core/gen)
+  set_target_properties(rotcore_wasm PROPERTIES
+    OUTPUT_NAME rotcore
+    SUFFIX ".mjs"
+    RUNTIME_OUTPUT_DIRECTORY ${OUT_DIR})
+  target_link_options(rotcore_wasm PRIVATE
+    -O3 -fexceptions --bind
+    -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
+    -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0)
+else()
+  find_package(glm REQUIRED)
+  find_package(GTest REQUIRED)
+  enable_testing()
+
+  add_library(rotcore STATIC ${ROT_SOURCES})
+  target_include_directories(rotcore PUBLIC include)
+  target_link_libraries(rotcore PUBLIC glm::glm)
+  target_compile_options(rotcore PRIVATE -Wall -Wextra -Wpedantic)
+
+  file(GLOB ROT_TESTS CONFIGURE_DEPENDS tests/*_test.cpp)
+  add_executable(rotcore_tests ${ROT_TESTS})
+  target_include_directories(rotcore_tests PRIVATE tests)
+  target_link_libraries(rotcore_tests PRIVATE rotcore GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(rotcore_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(rotcore_bench bench/bench_native.cpp)
+  target_link_libraries(rotcore_bench PRIVATE rotcore)
+  target_compile_options(rotcore_bench PRIVATE -O3)
+endif()

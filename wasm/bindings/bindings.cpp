@@ -1,0 +1,142 @@
+// The binding table, and nothing else: every entry is a glue or batch function wrapped by
+// Guarded, which turns a C++ exception into a JS Error carrying its message, so bad input never
+// aborts the module and callers get `err.message` instead of a bare pointer.
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <exception>
+#include <string>
+
+#include "batch.hpp"
+#include "glue.hpp"
+
+namespace {
+
+template <auto Fn>
+struct Guarded;
+
+template <typename R, typename... Args, R (*Fn)(Args...)>
+struct Guarded<Fn> {
+  static R call(Args... args) {
+    try {
+      return Fn(args...);
+    } catch (const std::exception& e) {
+      emscripten::val::global("Error").new_(std::string(e.what())).throw_();
+    }
+  }
+};
+
+}  // namespace
+
+#define BIND(name) emscripten::function(#name, &Guarded<&glue::name>::call)
+#define BIND_BATCH(name) emscripten::function("batch_" #name, &Guarded<&batch::name>::call)
+
+EMSCRIPTEN_BINDINGS(rotcore) {
+  using namespace emscripten;
+  using glue::Array3;
+  using glue::Array4;
+  using glue::Array9;
+
+  value_array<Array3>("Array3").element(emscripten::index<0>()).element(emscripten::index<1>()).element(emscripten::index<2>());
+  value_array<Array4>("Array4")
+      .element(emscripten::index<0>())
+      .element(emscripten::index<1>())
+      .element(emscripten::index<2>())
+      .element(emscripten::index<3>());
+  {
+    auto a9 = value_array<Array9>("Array9");
+    a9.element(emscripten::index<0>()).element(emscripten::index<1>()).element(emscripten::index<2>());
+    a9.element(emscripten::index<3>()).element(emscripten::index<4>()).element(emscripten::index<5>());
+    a9.element(emscripten::index<6>()).element(emscripten::index<7>()).element(emscripten::index<8>());
+  }
+  value_object<glue::RotationDefectJS>("RotationDefect")
+      .field("orthogonality", &glue::RotationDefectJS::orthogonality)
+      .field("determinant", &glue::RotationDefectJS::determinant)
+      .field("isRotation", &glue::RotationDefectJS::isRotation);
+  value_object<glue::AxisAngleJS>("AxisAngle")
+      .field("axis", &glue::AxisAngleJS::axis)
+      .field("angle", &glue::AxisAngleJS::angle);
+  value_object<glue::EulerJS>("EulerAngles")
+      .field("angles", &glue::EulerJS::angles)
+      .field("alternative", &glue::EulerJS::alternative)
+      .field("gimbalLock", &glue::EulerJS::gimbalLock);
+  value_object<glue::DualQuatJS>("DualQuat")
+      .field("real", &glue::DualQuatJS::real)
+      .field("dual", &glue::DualQuatJS::dual);
+  value_object<glue::DriftJS>("DriftReport")
+      .field("floatMatrixDefect", &glue::DriftJS::floatMatrixDefect)
+      .field("doubleMatrixDefect", &glue::DriftJS::doubleMatrixDefect)
+      .field("floatQuatNormError", &glue::DriftJS::floatQuatNormError)
+      .field("doubleQuatNormError", &glue::DriftJS::doubleQuatNormError)
+      .field("floatMatrixAngleError", &glue::DriftJS::floatMatrixAngleError)
+      .field("doubleMatrixAngleError", &glue::DriftJS::doubleMatrixAngleError)
+      .field("floatQuatAngleError", &glue::DriftJS::floatQuatAngleError)
+      .field("doubleQuatAngleError", &glue::DriftJS::doubleQuatAngleError);
+
+  BIND(version);
+  BIND(rotationX);
+  BIND(rotationY);
+  BIND(rotationZ);
+  BIND(matrixFromFrameAxes);
+  BIND(matMul);
+  BIND(matApply);
+  BIND(matTranspose);
+  BIND(matDeterminant);
+  BIND(rotationDefect);
+  BIND(nearestRotation);
+  BIND(slideNormalization);
+  BIND(crossMatrix);
+  BIND(matrixFromEuler);
+  BIND(eulerFromMatrix);
+  BIND(quatFromEuler);
+  BIND(eulerFromQuat);
+  BIND(wrapAngle);
+  BIND(matrixFromAxisAngle);
+  BIND(axisAngleFromMatrix);
+  BIND(matrixFromRotationVector);
+  BIND(rotationVectorFromMatrix);
+  BIND(quatFromRotationVector);
+  BIND(rotationVectorFromQuat);
+  BIND(gibbsVectorFromQuat);
+  BIND(quatFromGibbsVector);
+  BIND(mrpFromQuat);
+  BIND(quatFromMrp);
+  BIND(quatAdd);
+  BIND(quatMultiply);
+  BIND(quatConjugate);
+  BIND(quatNorm);
+  BIND(quatInverse);
+  BIND(quatNormalize);
+  BIND(quatExp);
+  BIND(quatLog);
+  BIND(quatPow);
+  BIND(quatFromAxisAngle);
+  BIND(axisAngleFromQuat);
+  BIND(matrixFromQuat);
+  BIND(quatFromMatrix);
+  BIND(quatRotate);
+  BIND(rotateAboutPoint);
+  BIND(quatCanonical);
+  BIND(geodesicAngle);
+  BIND(geodesicAngleMatrices);
+  BIND(isUnitQuat);
+  BIND(lerp);
+  BIND(nlerp);
+  BIND(slerp);
+  BIND(slerpByPower);
+  BIND(interpolate);
+  BIND(compositionDrift);
+  BIND(dualQuatFromRotationTranslation);
+  BIND(dualQuatTranslation);
+  BIND(dualQuatMultiply);
+  BIND(dualQuatTransformPoint);
+
+  BIND_BATCH(quatMultiply);
+  BIND_BATCH(matrixFromQuat);
+  BIND_BATCH(quatFromMatrix);
+  BIND_BATCH(matrixFromEuler);
+  BIND_BATCH(slerp);
+  BIND_BATCH(quatRotate);
+  BIND_BATCH(angularSpeedAlong);
+  BIND_BATCH(dualQuatBlend);
+}

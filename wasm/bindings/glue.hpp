@@ -1,0 +1,111 @@
+// Conversion glue between the JS boundary's plain values (arrays of 3, 4, 9 numbers; strings) and
+// the core's GLM types. Every function here is one core call with its arguments converted; the
+// binding table (bindings.cpp) exposes them as they are.
+#pragma once
+
+#include <string>
+
+#include "rot/rot.hpp"
+
+namespace glue {
+
+using rot::Array3;
+using rot::Array4;
+using rot::Array9;
+
+struct RotationDefectJS {
+  double orthogonality;
+  double determinant;
+  bool isRotation;
+};
+struct AxisAngleJS {
+  Array3 axis;
+  double angle;
+};
+struct EulerJS {
+  Array3 angles;
+  Array3 alternative;
+  bool gimbalLock;
+};
+struct DualQuatJS {
+  Array4 real;
+  Array4 dual;
+};
+struct DriftJS {
+  double floatMatrixDefect, doubleMatrixDefect;
+  double floatQuatNormError, doubleQuatNormError;
+  double floatMatrixAngleError, doubleMatrixAngleError;
+  double floatQuatAngleError, doubleQuatAngleError;
+};
+
+std::string version();
+
+// Matrices
+Array9 rotationX(double angle);
+Array9 rotationY(double angle);
+Array9 rotationZ(double angle);
+Array9 matrixFromFrameAxes(const Array3& i1, const Array3& j1, const Array3& k1);
+Array9 matMul(const Array9& a, const Array9& b);
+Array3 matApply(const Array9& m, const Array3& v);
+Array9 matTranspose(const Array9& m);
+double matDeterminant(const Array9& m);
+RotationDefectJS rotationDefect(const Array9& m, double tolerance);
+Array9 nearestRotation(const Array9& m);
+Array9 slideNormalization(const Array9& m);
+Array9 crossMatrix(const Array3& u);
+
+// Euler angles
+Array9 matrixFromEuler(const std::string& seq, const std::string& kind, const Array3& angles);
+EulerJS eulerFromMatrix(const std::string& seq, const std::string& kind, const Array9& m);
+Array4 quatFromEuler(const std::string& seq, const std::string& kind, const Array3& angles);
+EulerJS eulerFromQuat(const std::string& seq, const std::string& kind, const Array4& q);
+double wrapAngle(double a);
+
+// Axis–angle and vectors
+Array9 matrixFromAxisAngle(const Array3& axis, double angle);
+AxisAngleJS axisAngleFromMatrix(const Array9& m);
+Array9 matrixFromRotationVector(const Array3& v);
+Array3 rotationVectorFromMatrix(const Array9& m);
+Array4 quatFromRotationVector(const Array3& v);
+Array3 rotationVectorFromQuat(const Array4& q);
+Array3 gibbsVectorFromQuat(const Array4& q);
+Array4 quatFromGibbsVector(const Array3& g);
+Array3 mrpFromQuat(const Array4& q);
+Array4 quatFromMrp(const Array3& p);
+
+// Quaternions
+Array4 quatAdd(const Array4& a, const Array4& b);
+Array4 quatMultiply(const Array4& a, const Array4& b);
+Array4 quatConjugate(const Array4& q);
+double quatNorm(const Array4& q);
+Array4 quatInverse(const Array4& q);
+Array4 quatNormalize(const Array4& q);
+Array4 quatExp(const Array4& q);
+Array4 quatLog(const Array4& q);
+Array4 quatPow(const Array4& q, double t);
+Array4 quatFromAxisAngle(const Array3& axis, double angle);
+AxisAngleJS axisAngleFromQuat(const Array4& q);
+Array9 matrixFromQuat(const Array4& q);
+Array4 quatFromMatrix(const Array9& m);
+Array3 quatRotate(const Array4& q, const Array3& p);
+Array3 rotateAboutPoint(const Array4& q, const Array3& c, const Array3& p);
+Array4 quatCanonical(const Array4& q);
+double geodesicAngle(const Array4& a, const Array4& b);
+double geodesicAngleMatrices(const Array9& a, const Array9& b);
+bool isUnitQuat(const Array4& q, double tolerance);
+
+// Interpolation
+Array4 lerp(const Array4& q0, const Array4& q1, double t);
+Array4 nlerp(const Array4& q0, const Array4& q1, double t);
+Array4 slerp(const Array4& q0, const Array4& q1, double t, bool longWay);
+Array4 slerpByPower(const Array4& q0, const Array4& q1, double t);
+Array4 interpolate(const std::string& method, const Array4& q0, const Array4& q1, double t);
+
+// Drift, dual quaternions
+DriftJS compositionDrift(const Array3& axis, double stepAngle, int steps);
+DualQuatJS dualQuatFromRotationTranslation(const Array4& q, const Array3& t);
+Array3 dualQuatTranslation(const DualQuatJS& dq);
+DualQuatJS dualQuatMultiply(const DualQuatJS& a, const DualQuatJS& b);
+Array3 dualQuatTransformPoint(const DualQuatJS& dq, const Array3& p);
+
+}  // namespace glue

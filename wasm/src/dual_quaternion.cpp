@@ -1,0 +1,67 @@
+#include "rot/dual_quaternion.hpp"
+
+#include <cmath>
+
+#include "rot/checks.hpp"
+#include "rot/quaternion.hpp"
+
+namespace rot {
+
+namespace {
+Quat scaled(const Quat& q, double s) { return quat(s * q.w, s * q.x, s * q.y, s * q.z); }
+double dot4(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+void requireUnitDual(const DualQuat& dq, const char* what) {
+  requireUnit(dq.real, std::string(what) + ".real");
+  requireFinite(dq.dual, std::string(what) + ".dual");
+}
+}  // namespace
+
+DualQuat dualQuatFromRotationTranslation(const Quat& q, const Vec3& t) {
+  requireUnit(q, "rotation");
+  requireFinite(t, "translation");
+  const Quat r = quatNormalize(q);
+  return {r, scaled(quatMultiply(quat(0, t.x, t.y, t.z), r), 0.5)};
+}
+
+Vec3 dualQuatTranslation(const DualQuat& dq) {
+  requireUnitDual(dq, "dq");
+  const Quat t = quatMultiply(dq.dual, quatConjugate(dq.real));
+  return 2.0 * Vec3(t.x, t.y, t.z);
+}
+
+DualQuat dualQuatMultiply(const DualQuat& a, const DualQuat& b) {
+  requireUnitDual(a, "a");
+  requireUnitDual(b, "b");
+  return {quatMultiply(a.real, b.real),
+          quatAdd(quatMultiply(a.real, b.dual), quatMultiply(a.dual, b.real))};
+}
+
+Vec3 dualQuatTransformPoint(const DualQuat& dq, const Vec3& p) {
+  requireFinite(p, "p");
+  return quatRotate(dq.real, p) + dualQuatTranslation(dq);
+}
+
+DualQuat dualQuatBlend(const std::vector<DualQuat>& dqs, const std::vector<double>& weights) {
+  if (dqs.empty()) throw InvalidInput("dualQuatBlend needs at least one dual quaternion");
+  if (dqs.size() != weights.size())
+    throw InvalidInput("dualQuatBlend needs one weight per dual quaternion (" + std::to_string(dqs.size()) +
+                       " dual quaternions, " + std::to_string(weights.size()) + " weights)");
+  Quat r = quat(0, 0, 0, 0), d = quat(0, 0, 0, 0);
+  for (size_t n = 0; n < dqs.size(); ++n) {
+    requireUnitDual(dqs[n], "dqs[n]");
+    requireFinite(weights[n], "weights[" + std::to_string(n) + "]");
+    // Align with the first: −σ is the same motion, and blending it unaligned would cancel.
+    const double w = dot4(dqs[n].real, dqs[0].real) < 0 ? -weights[n] : weights[n];
+    r = quatAdd(r, scaled(dqs[n].real, w));
+    d = quatAdd(d, scaled(dqs[n].dual, w));
+  }
+  const double n = quatNorm(r);
+  if (n < 1e-12) throw InvalidInput("dualQuatBlend: the weighted sum has no rotation part (weights cancel)");
+  r = scaled(r, 1 / n);
+  d = scaled(d, 1 / n);
+  // Remove the part of d along r so that r·d = 0, the second condition of a unit dual quaternion.
+  d = quatAdd(d, scaled(r, -dot4(r, d)));
+  return {r, d};
+}
+
+}  // namespace rot

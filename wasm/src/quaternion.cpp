@@ -1,0 +1,183 @@
+#include "rot/quaternion.hpp"
+
+#include <cmath>
+
+#include "rot/checks.hpp"
+#include "rot/conventions.hpp"
+#include "rot/matrix.hpp"
+
+namespace rot {
+
+namespace {
+Vec3 vecPart(const Quat& q) { return Vec3(q.x, q.y, q.z); }
+Quat fromParts(double w, const Vec3& v) { return quat(w, v.x, v.y, v.z); }
+
+// sin(x)/x, with its Taylor series where the quotient loses digits.
+double sinc(double x) {
+  if (std::abs(x) < 1e-4) return 1.0 - x * x / 6.0 + x * x * x * x / 120.0;
+  return std::sin(x) / x;
+}
+}  // namespace
+
+Quat quatAdd(const Quat& a, const Quat& b) {
+  requireFinite(a, "a");
+  requireFinite(b, "b");
+  return quat(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z);
+}
+
+Quat quatMultiply(const Quat& a, const Quat& b) {
+  requireFinite(a, "a");
+  requireFinite(b, "b");
+  // Written out (slide "Opérations sur Quaternions") rather than GLM's operator*, so the
+  // order is visible: the result applies b first.
+  const Vec3 va = vecPart(a), vb = vecPart(b);
+  return fromParts(a.w * b.w - glm::dot(va, vb), a.w * vb + b.w * va + glm::cross(va, vb));
+}
+
+Quat quatConjugate(const Quat& q) {
+  requireFinite(q, "q");
+  return quat(q.w, -q.x, -q.y, -q.z);
+}
+
+double quatNorm(const Quat& q) {
+  requireFinite(q, "q");
+  return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+}
+
+Quat quatInverse(const Quat& q) {
+  requireNonZero(q, "q");
+  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  return quat(q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2);
+}
+
+Quat quatNormalize(const Quat& q) {
+  requireNonZero(q, "q");
+  const double n = quatNorm(q);
+  return quat(q.w / n, q.x / n, q.y / n, q.z / n);
+}
+
+Quat quatExp(const Quat& q) {
+  requireFinite(q, "q");
+  const Vec3 v = vecPart(q);
+  const double a = glm::length(v);
+  const double ew = std::exp(q.w);
+  return fromParts(ew * std::cos(a), ew * sinc(a) * v);
+}
+
+Quat quatLog(const Quat& q) {
+  requireNonZero(q, "q");
+  const Vec3 v = vecPart(q);
+  const double vn = glm::length(v);
+  const double n = quatNorm(q);
+  const double half = std::atan2(vn, q.w);  // the angle of q in its plane, in [0, π]
+  // half / vn → 1/w as vn → 0 (w > 0); for w < 0 and vn = 0 the log is not unique (q = −|q|):
+  // the x axis is chosen, as for the identity's axis.
+  if (vn < 1e-300) {
+    if (q.w > 0) return quat(std::log(n), 0, 0, 0);
+    return quat(std::log(n), kPi, 0, 0);
+  }
+  return fromParts(std::log(n), (half / vn) * v);
+}
+
+Quat quatPow(const Quat& q, double t) {
+  requireFinite(t, "t");
+  const Quat l = quatLog(q);
+  return quatExp(quat(t * l.w, t * l.x, t * l.y, t * l.z));
+}
+
+Quat quatFromAxisAngle(const Vec3& axis, double angle) {
+  requireFinite(angle, "angle");
+  const Vec3 u = requireDirection(axis, "axis");
+  return fromParts(std::cos(angle / 2), std::sin(angle / 2) * u);
+}
+
+AxisAngle axisAngleFromQuat(const Quat& qIn) {
+  requireUnit(qIn, "q");
+  const Quat q = quatCanonical(qIn);
+  const Vec3 v = vecPart(q);
+  const double vn = glm::length(v);
+  if (vn < 1e-300) return {Vec3(1, 0, 0), 0.0};
+  return {v / vn, 2.0 * std::atan2(vn, q.w)};
+}
+
+Mat3 matrixFromQuat(const Quat& qIn) {
+  requireUnit(qIn, "q");
+  // Normalising first makes the result orthogonal to rounding even for |q| = 1 ± 1e-6.
+  const Quat q = quatNormalize(qIn);
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  return fromRowMajor({1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
+                       2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),  //
+                       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
+}
+
+Quat quatFromMatrix(const Mat3& mm) {
+  requireRotation(mm, "matrix");
+  // m(r, c) in the slide's 1-based notation m_{r+1, c+1}.
+  auto m = [&](int r, int c) { return mm[c][r]; };
+  const double t = m(0, 0) + m(1, 1) + m(2, 2);
+  // 4w², 4x², 4y², 4z² are 1 + t, 1 + 2m11 − t, …: divide by the largest one (Shepperd).
+  const double d[4] = {1 + t, 1 + 2 * m(0, 0) - t, 1 + 2 * m(1, 1) - t, 1 + 2 * m(2, 2) - t};
+  int k = 0;
+  for (int i = 1; i < 4; ++i)
+    if (d[i] > d[k]) k = i;
+  if (!(d[k] > 0)) throw InvalidInput("matrix is not a rotation (no quaternion has this matrix)");
+  const double s = std::sqrt(d[k]);  // = 2|component k|
+  const double f = 0.5 / s;
+  Quat q;
+  switch (k) {
+    case 0:
+      q = quat(0.5 * s, (m(2, 1) - m(1, 2)) * f, (m(0, 2) - m(2, 0)) * f, (m(1, 0) - m(0, 1)) * f);
+      break;
+    case 1:
+      q = quat((m(2, 1) - m(1, 2)) * f, 0.5 * s, (m(0, 1) + m(1, 0)) * f, (m(0, 2) + m(2, 0)) * f);
+      break;
+    case 2:
+      q = quat((m(0, 2) - m(2, 0)) * f, (m(0, 1) + m(1, 0)) * f, 0.5 * s, (m(1, 2) + m(2, 1)) * f);
+      break;
+    default:
+      q = quat((m(1, 0) - m(0, 1)) * f, (m(0, 2) + m(2, 0)) * f, (m(1, 2) + m(2, 1)) * f, 0.5 * s);
+  }
+  return quatCanonical(quatNormalize(q));
+}
+
+Vec3 quatRotate(const Quat& q, const Vec3& p) {
+  requireUnit(q, "q");
+  requireFinite(p, "p");
+  const Vec3 v = vecPart(q);
+  const Vec3 t = 2.0 * glm::cross(v, p);
+  return p + q.w * t + glm::cross(v, t);
+}
+
+Vec3 rotateAboutPoint(const Quat& q, const Vec3& c, const Vec3& p) {
+  requireFinite(c, "c");
+  return c + quatRotate(q, p - c);
+}
+
+Quat quatCanonical(const Quat& q) {
+  requireFinite(q, "q");
+  // w = 0 is a 180° rotation: q and −q are both "w ≥ 0"; take the first non-zero part positive
+  // so the canonical form is unique.
+  const double parts[4] = {q.w, q.x, q.y, q.z};
+  for (double p : parts) {
+    if (p > 0) return q;
+    if (p < 0) return quat(-q.w, -q.x, -q.y, -q.z);
+  }
+  return q;
+}
+
+double geodesicAngle(const Quat& a, const Quat& b) {
+  requireUnit(a, "a");
+  requireUnit(b, "b");
+  const Quat d = quatMultiply(quatConjugate(a), b);
+  return 2.0 * std::atan2(glm::length(vecPart(d)), std::abs(d.w));
+}
+
+Quat quatAboutPrincipalAxis(int axis, double angle) {
+  requireFinite(angle, "angle");
+  if (axis < 0 || axis > 2) throw InvalidInput("axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(axis));
+  Vec3 u(0.0);
+  u[axis] = 1.0;
+  return quatFromAxisAngle(u, angle);
+}
+
+}  // namespace rot

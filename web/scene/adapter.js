@@ -1,0 +1,45 @@
+import { Matrix4, Quaternion } from 'three';
+
+/**
+ * The one place where the rotation core's numbers become three.js objects. The core speaks row-major 3×3 matrices
+ * (`m[3*r + c]`, column vectors, v' = R v) and Hamilton quaternions stored scalar first `[w, x, y, z]`; three.js
+ * keeps Matrix4 column-major internally and stores Quaternion as x, y, z, w. Nothing here computes a rotation: it
+ * only moves numbers into the right slots.
+ */
+
+/**
+ * The 4×4 rigid transform [R t; 0 1] of a core rotation matrix (and an optional translation).
+ * `Matrix4.set` takes its arguments row by row, so the row-major core matrix goes in as it reads.
+ * @param {number[]} m rotation, 9 numbers row-major
+ * @param {number[]} [t] translation [x, y, z], scene units
+ * @param {Matrix4} [target]
+ * @returns {Matrix4}
+ */
+export function matrix4FromCore(m, t = [0, 0, 0], target = new Matrix4()) {
+  if (m.length !== 9) throw new Error(`a rotation matrix has 9 entries, got ${m.length}`);
+  return target.set(m[0], m[1], m[2], t[0], m[3], m[4], m[5], t[1], m[6], m[7], m[8], t[2], 0, 0, 0, 1);
+}
+
+/**
+ * A three.js Quaternion from a core quaternion [w, x, y, z].
+ * @param {number[]} q
+ * @param {Quaternion} [target]
+ * @returns {Quaternion}
+ */
+export function quaternionFromCore(q, target = new Quaternion()) {
+  if (q.length !== 4) throw new Error(`a quaternion has 4 entries [w, x, y, z], got ${q.length}`);
+  return target.set(q[1], q[2], q[3], q[0]);
+}
+
+/**
+ * Poses `object` by a core rotation matrix: its local matrix is set directly (three.js does not decompose it into
+ * its own Euler angles or quaternion), so what is drawn is exactly the core's matrix.
+ * @param {import('three').Object3D} object
+ * @param {number[]} m rotation, 9 numbers row-major
+ * @param {number[]} [t] translation [x, y, z]
+ */
+export function setObjectRotation(object, m, t) {
+  object.matrixAutoUpdate = false;
+  matrix4FromCore(m, t, object.matrix);
+  object.matrixWorldNeedsUpdate = true;
+}
