@@ -9,7 +9,10 @@ import { splitSections } from '../content/sections.js';
 
 const lessonFiles = import.meta.glob('../../lessons/*/lesson.json', { import: 'default' });
 const proseFiles = import.meta.glob('../../lessons/*/{fr,en}.md', { query: '?raw', import: 'default' });
-const codeFiles = import.meta.glob('../../lessons/*/code/*.{cpp,hpp,h}', { query: '?raw', import: 'default' });
+const codeFiles = import.meta.glob('../../lessons/*/code/*.{cpp,hpp,h}', {
+  query: '?raw',
+  import: 'default',
+});
 
 export { manifest };
 
@@ -20,7 +23,10 @@ export function courseLessons() {
 
 /** @param {string} id @returns {boolean} whether the lesson is ready and its data is in the build */
 export function isReady(id) {
-  return manifest.lessons.some((l) => l.id === id && l.status === 'ready') && `../../lessons/${id}/lesson.json` in lessonFiles;
+  return (
+    manifest.lessons.some((l) => l.id === id && l.status === 'ready') &&
+    `../../lessons/${id}/lesson.json` in lessonFiles
+  );
 }
 
 /** @param {string} id @returns {Promise<object>} the lesson's lesson.json */

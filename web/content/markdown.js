@@ -36,7 +36,9 @@ function erratumBlocks(md, lang) {
       const token = tokens[idx];
       if (token.nesting !== 1) return '</div></aside>\n';
       const what = token.info.trim().replace(/^erratum\s*/, '');
-      const label = md.utils.escapeHtml(what ? `${t('lesson.erratum', lang)} — ${what}` : t('lesson.erratum', lang));
+      const label = md.utils.escapeHtml(
+        what ? `${t('lesson.erratum', lang)} — ${what}` : t('lesson.erratum', lang),
+      );
       return `<aside class="erratum" role="note"><p class="erratum-label">${label}</p><div class="erratum-body">\n`;
     },
   });

@@ -17,9 +17,15 @@ export const STRINGS = {
   'home.start': { fr: 'Commencer', en: 'Start' },
   'home.resume': { fr: 'Reprendre', en: 'Resume' },
   'home.resumeAt': { fr: 'Reprendre à « {step} »', en: 'Resume at “{step}”' },
-  'home.continue': { fr: 'Continuer là où vous en étiez', en: 'Continue where you left off' },
+  'home.continue': {
+    fr: 'Continuer là où vous en étiez : {title}',
+    en: 'Continue where you left off: {title}',
+  },
   'home.coming': { fr: 'Bientôt', en: 'Coming soon' },
-  'home.progress': { fr: '{done} étape(s) comprise(s) sur {total}', en: '{done} of {total} steps understood' },
+  'home.progress': {
+    fr: '{done} étape(s) comprise(s) sur {total}',
+    en: '{done} of {total} steps understood',
+  },
   'home.lessonNumber': { fr: 'Leçon {n}', en: 'Lesson {n}' },
 
   'state.title': { fr: 'Votre progression', en: 'Your progress' },
@@ -79,7 +85,10 @@ export const STRINGS = {
     en: 'Drag on the object: turn frame 1. Elsewhere: turn the view.',
   },
 
-  'frameRotation.title': { fr: 'Tourner le repère 1 par rapport au repère 0', en: 'Turn frame 1 against frame 0' },
+  'frameRotation.title': {
+    fr: 'Tourner le repère 1 par rapport au repère 0',
+    en: 'Turn frame 1 against frame 0',
+  },
   'frameRotation.angles': {
     fr: 'Angles d’Euler {seq} ({kind})',
     en: 'Euler angles {seq} ({kind})',

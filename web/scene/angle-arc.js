@@ -1,4 +1,12 @@
-import { BufferGeometry, CatmullRomCurve3, Group, Mesh, MeshBasicMaterial, TubeGeometry, Vector3 } from 'three';
+import {
+  BufferGeometry,
+  CatmullRomCurve3,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  TubeGeometry,
+  Vector3,
+} from 'three';
 import { makeTextSprite } from './text-sprite.js';
 import { ACCENT } from './colors.js';
 

@@ -12,7 +12,10 @@ export function makeAsymmetricBody() {
   const body = new Group();
   body.name = 'body';
   const fuselage = new Mesh(new BoxGeometry(0.9, 0.14, 0.14), hull);
-  const nose = new Mesh(new ConeGeometry(0.07, 0.22, 16), new MeshLambertMaterial({ color: BODY_COLORS.nose }));
+  const nose = new Mesh(
+    new ConeGeometry(0.07, 0.22, 16),
+    new MeshLambertMaterial({ color: BODY_COLORS.nose }),
+  );
   nose.rotation.z = -Math.PI / 2; // the cone is built along +y; lay it along +x
   nose.position.x = 0.56;
   const wing = new Mesh(new BoxGeometry(0.26, 0.9, 0.03), hull);
@@ -22,7 +25,10 @@ export function makeAsymmetricBody() {
     new MeshLambertMaterial({ color: BODY_COLORS.wingTip }),
   );
   wingTip.position.set(0.05, 0.45, 0);
-  const fin = new Mesh(new BoxGeometry(0.18, 0.03, 0.26), new MeshLambertMaterial({ color: BODY_COLORS.fin }));
+  const fin = new Mesh(
+    new BoxGeometry(0.18, 0.03, 0.26),
+    new MeshLambertMaterial({ color: BODY_COLORS.fin }),
+  );
   fin.position.set(-0.36, 0, 0.19);
   body.add(fuselage, nose, wing, wingTip, fin);
   return body;

@@ -80,7 +80,11 @@ export class SceneView {
       return;
     }
     if (!this.renderer) {
-      this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
+      this.renderer = new WebGLRenderer({
+        canvas: this.canvas,
+        antialias: true,
+        preserveDrawingBuffer: true,
+      });
       this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
       this.resize();
     }

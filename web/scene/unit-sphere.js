@@ -6,6 +6,12 @@ import { Mesh, MeshBasicMaterial, SphereGeometry } from 'three';
  * @returns {Mesh}
  */
 export function makeUnitSphere({ radius = 1, color = 0x9aa0a6, opacity = 0.18 } = {}) {
-  const material = new MeshBasicMaterial({ color, wireframe: true, transparent: true, opacity, depthWrite: false });
+  const material = new MeshBasicMaterial({
+    color,
+    wireframe: true,
+    transparent: true,
+    opacity,
+    depthWrite: false,
+  });
   return new Mesh(new SphereGeometry(radius, 24, 16), material);
 }

@@ -29,7 +29,13 @@ export const MIGRATIONS = {};
 
 /** @returns {object} the state of a student who has done nothing yet */
 export function emptyState() {
-  return { format: STATE_FORMAT, schema: STATE_SCHEMA_VERSION, settings: { lang: null }, lastLesson: null, lessons: {} };
+  return {
+    format: STATE_FORMAT,
+    schema: STATE_SCHEMA_VERSION,
+    settings: { lang: null },
+    lastLesson: null,
+    lessons: {},
+  };
 }
 
 /** @returns {object} the saved record of one lesson before any visit */
@@ -51,7 +57,8 @@ export function stateProblems(state) {
   if (state.format !== STATE_FORMAT) problems.push(`format is not "${STATE_FORMAT}"`);
   if (state.schema !== STATE_SCHEMA_VERSION) problems.push(`schema version is not ${STATE_SCHEMA_VERSION}`);
   if (!isPlainObject(state.settings)) problems.push('settings is missing');
-  else if (![null, 'fr', 'en'].includes(state.settings.lang)) problems.push('settings.lang is not fr, en or null');
+  else if (![null, 'fr', 'en'].includes(state.settings.lang))
+    problems.push('settings.lang is not fr, en or null');
   if (state.lastLesson !== null && !isId(state.lastLesson)) problems.push('lastLesson is not a lesson id');
   if (!isPlainObject(state.lessons)) return [...problems, 'lessons is missing'];
   for (const [id, lesson] of Object.entries(state.lessons)) {
@@ -61,7 +68,8 @@ export function stateProblems(state) {
       problems.push(`${where} is not an object`);
       continue;
     }
-    if (lesson.lastStep !== null && !isId(lesson.lastStep)) problems.push(`${where}.lastStep is not a step id`);
+    if (lesson.lastStep !== null && !isId(lesson.lastStep))
+      problems.push(`${where}.lastStep is not a step id`);
     if (!Array.isArray(lesson.understood) || !lesson.understood.every(isId))
       problems.push(`${where}.understood is not a list of step ids`);
     if (!isPlainObject(lesson.widgets) || !Object.values(lesson.widgets).every(isPlainObject))
@@ -82,14 +90,17 @@ export function stateProblems(state) {
  */
 export function migrateState(raw, migrations = MIGRATIONS, currentVersion = STATE_SCHEMA_VERSION) {
   if (!isPlainObject(raw)) return { state: emptyState(), problems: ['the content is not an object'] };
-  if (raw.format !== STATE_FORMAT) return { state: emptyState(), problems: [`format is not "${STATE_FORMAT}"`] };
+  if (raw.format !== STATE_FORMAT)
+    return { state: emptyState(), problems: [`format is not "${STATE_FORMAT}"`] };
   let state = structuredClone(raw);
   if (!Number.isInteger(state.schema) || state.schema < 1)
     return { state: emptyState(), problems: ['the schema version is missing'] };
   if (state.schema > currentVersion)
     return {
       state: emptyState(),
-      problems: [`it was saved by a newer version of the course (schema ${state.schema} > ${currentVersion})`],
+      problems: [
+        `it was saved by a newer version of the course (schema ${state.schema} > ${currentVersion})`,
+      ],
     };
   while (state.schema < currentVersion) {
     const upgrade = migrations[state.schema];

@@ -19,7 +19,7 @@ export class Store {
 
   /** @returns {object} the migrated saved state, or an empty one */
   read() {
-    let text = null;
+    let text;
     try {
       text = this.storage.getItem(STORAGE_KEY);
     } catch {

@@ -26,7 +26,9 @@ const CORE_FUNCTION = { x: 'rotationX', y: 'rotationY', z: 'rotationZ' };
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
   const axes = props.axes ?? ['x', 'y', 'z'];
-  const angles = Object.fromEntries(axes.map((a) => [a, pickAngle(saved?.angles?.[a], props.angles?.[a], 30)]));
+  const angles = Object.fromEntries(
+    axes.map((a) => [a, pickAngle(saved?.angles?.[a], props.angles?.[a], 30)]),
+  );
   let shown = axes.includes(saved?.show) ? saved.show : axes.includes(props.show) ? props.show : axes[0];
   let language = lang;
   const radioName = `elementary-${Math.random().toString(36).slice(2)}`;
@@ -44,7 +46,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const turned = new Group();
   turned.add(makeFrameAxes({ index: 1 }), makeAsymmetricBody());
   const decorations = new Group(); // the axis arrow and the arc of the rotation shown
-  view.scene.add(makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }), turned, decorations);
+  view.scene.add(
+    makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }),
+    turned,
+    decorations,
+  );
 
   const panels = axes.map((axis) => {
     const panel = document.createElement('section');
@@ -65,7 +71,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         update();
       },
     });
-    const matrix = new MatrixView({ nameTex: `R_${axis}(\\theta_${axis})`, name: `R${axis}(θ${axis})`, lang });
+    const matrix = new MatrixView({
+      nameTex: `R_${axis}(\\theta_${axis})`,
+      name: `R${axis}(θ${axis})`,
+      lang,
+    });
     panel.append(input.element, matrix.element);
     const radio = panel.querySelector('input[type=radio]');
     radio.addEventListener('change', () => {

@@ -79,7 +79,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     // Sideways drags turn about the first axis of the sequence, up/down drags about the second: the body moves
     // through the same three angles as the sliders, so the readout stays the core's matrix of those angles.
     view.enableObjectDrag([body], (dx, dy) => {
-      angles = [wrap(angles[0] + dx * DEGREES_PER_PIXEL), clamp(angles[1] + dy * DEGREES_PER_PIXEL), angles[2]];
+      angles = [
+        wrap(angles[0] + dx * DEGREES_PER_PIXEL),
+        clamp(angles[1] + dy * DEGREES_PER_PIXEL),
+        angles[2],
+      ];
       angles.forEach((value, i) => inputs[i].show(value));
       update();
     });
@@ -131,7 +135,9 @@ function angleLabel(sequence, kind, i, lang) {
 }
 
 function validAngles(value) {
-  return Array.isArray(value) && value.length === 3 && value.every((a) => Number.isFinite(a) && Math.abs(a) <= 180)
+  return Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((a) => Number.isFinite(a) && Math.abs(a) <= 180)
     ? [...value]
     : null;
 }

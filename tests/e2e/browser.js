@@ -1,0 +1,122 @@
+import { chromium } from 'playwright-core';
+import { mkdtemp, mkdir, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+/** Debian's Chromium with the flags that work on this machine (../shared/TOOLCHAIN.md). */
+const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--enable-unsafe-swiftshader',
+];
+
+export const DESKTOP = { width: 1280, height: 720 };
+export const PHONE = { width: 390, height: 844 };
+export const SCREENSHOTS = fileURLToPath(new URL('../../test-output/screenshots/', import.meta.url));
+
+/**
+ * A fresh browser profile (its own temporary folder, so its own empty localStorage).
+ * @param {{ locale?: string }} [options] locale: what navigator.languages says
+ * @returns {Promise<{ context: import('playwright-core').BrowserContext, close: () => Promise<void> }>}
+ */
+export async function launchBrowser({ locale = 'fr-FR' } = {}) {
+  const profile = await mkdtemp(join(tmpdir(), 'm3d-e2e-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: CHROMIUM_ARGS,
+    viewport: DESKTOP,
+    locale,
+    acceptDownloads: true,
+  });
+  return {
+    context,
+    async close() {
+      await context.close();
+      await rm(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * A new page that records console errors, uncaught exceptions and failed requests.
+ * @param {import('playwright-core').BrowserContext} context
+ * @returns {Promise<{ page: import('playwright-core').Page, errors: string[] }>}
+ */
+export async function openPage(context) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`console: ${message.text()}`);
+  });
+  page.on('pageerror', (error) => errors.push(`exception: ${error.message}`));
+  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()}`));
+  return { page, errors };
+}
+
+/**
+ * Opens a lesson page and waits until every widget is mounted.
+ * @param {import('playwright-core').Page} page
+ * @param {string} url
+ */
+export async function gotoLesson(page, url) {
+  await page.goto(url);
+  await page.waitForSelector('main[data-ready="true"]', { timeout: 10_000 });
+}
+
+/**
+ * What the WebGL canvas shows, read back with readPixels (the renderer keeps its drawing buffer): how many pixels
+ * differ from the background, and a digest of all of them to tell two pictures apart.
+ * @param {import('playwright-core').Locator} canvas
+ * @returns {Promise<{ frames: number, width: number, height: number, drawn: number, digest: string }>}
+ */
+export async function canvasPixels(canvas) {
+  return canvas.evaluate((element) => {
+    const gl = element.getContext('webgl2') ?? element.getContext('webgl');
+    const width = gl.drawingBufferWidth;
+    const height = gl.drawingBufferHeight;
+    const pixels = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    const background = [pixels[0], pixels[1], pixels[2]];
+    let drawn = 0;
+    let hash = 2166136261;
+    for (let i = 0; i < pixels.length; i += 4) {
+      const off =
+        Math.abs(pixels[i] - background[0]) + Math.abs(pixels[i + 1] - background[1]) + Math.abs(pixels[i + 2] - background[2]);
+      if (off > 24) drawn++;
+      hash = Math.imul(hash ^ (pixels[i] + 7 * pixels[i + 1] + 31 * pixels[i + 2]), 16777619);
+    }
+    return { frames: Number(element.dataset.frames), width, height, drawn, digest: (hash >>> 0).toString(16) };
+  });
+}
+
+/**
+ * Waits until the scene has drawn more than `frames` frames.
+ * @param {import('playwright-core').Locator} canvas
+ * @param {number} frames
+ */
+export async function waitForFrameAfter(canvas, frames) {
+  await canvas.page().waitForFunction(
+    ([element, n]) => Number(element.dataset.frames) > n,
+    [await canvas.elementHandle(), frames],
+    { timeout: 5_000 },
+  );
+}
+
+/** @param {import('playwright-core').Page} page @param {string} name file name without extension */
+export async function screenshot(page, name) {
+  await mkdir(SCREENSHOTS, { recursive: true });
+  await page.screenshot({ path: join(SCREENSHOTS, `${name}.png`), fullPage: false });
+}
+
+/** @param {import('playwright-core').Page} page @returns {Promise<number>} px the page is wider than the window */
+export function horizontalOverflow(page) {
+  return page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+}

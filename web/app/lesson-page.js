@@ -1,0 +1,202 @@
+import '../styles/site.css';
+import { getStore } from '../state/store.js';
+import { applyStrings, pick, t } from '../i18n/i18n.js';
+import { applyDocumentLanguage, currentLanguage } from './language.js';
+import { mountSiteHeader, renderSiteFooter } from './site-header.js';
+import { isReady, loadCode, loadLesson, loadProse, manifest } from './course-data.js';
+import { lessonIdFromLocation, lessonUrl } from './urls.js';
+import { neighbours } from './lesson-nav.js';
+import { introWithoutTitle } from '../content/sections.js';
+import { renderInline, renderMarkdown } from '../content/markdown.js';
+import { highlightCpp } from '../content/cpp-highlight.js';
+import { escapeHtml as esc } from '../lib/html.js';
+import { WidgetHost } from './widget-host.js';
+
+/**
+ * A lesson page, `lesson.html?id=<lesson>#<step>`: the lesson's steps in order, each with its prose (Markdown with
+ * KaTeX), its widgets beside it, its code view and an "understood" check; a table of contents; the previous and next
+ * lessons. Switching language re-renders the text in place and leaves the widgets (and their state) as they are.
+ */
+
+const store = getStore();
+const main = document.getElementById('main');
+const lessonId = lessonIdFromLocation(window.location);
+let lang = currentLanguage(store);
+const proseCache = new Map();
+
+const header = mountSiteHeader(document.getElementById('site-header'), {
+  lang,
+  onLanguage: (next) => setLanguage(next),
+});
+
+let page = null; // { lesson, widgets } once built
+
+async function prose(language) {
+  if (!proseCache.has(language)) proseCache.set(language, await loadProse(lessonId, language));
+  return proseCache.get(language);
+}
+
+function sourceText(source) {
+  if (typeof source === 'string') return source;
+  if (Array.isArray(source)) return source.join(' · ');
+  if (source && typeof source === 'object') {
+    if (source.from && source.to) return `« ${source.from} » → « ${source.to} »`;
+    return Object.values(source)
+      .filter((v) => typeof v === 'string')
+      .join(' · ');
+  }
+  return '';
+}
+
+function renderNotFound() {
+  applyDocumentLanguage(lang);
+  document.title = `${manifest.course.title[lang]}`;
+  main.innerHTML = `<section class="not-found"><h1 data-i18n="lesson.notFound"></h1>
+    <p><a href="./index.html" data-i18n="lesson.backHome"></a></p></section>`;
+  applyStrings(main, lang);
+}
+
+async function build() {
+  const lesson = await loadLesson(lessonId);
+  const { index, prev, next } = neighbours(lessonId);
+  main.innerHTML = `
+    <div class="lesson-layout">
+      <nav class="toc" aria-labelledby="toc-title">
+        <details class="toc-details"><summary id="toc-title" data-i18n="lesson.toc"></summary><ol></ol></details>
+      </nav>
+      <article class="lesson" data-lesson="${esc(lessonId)}">
+        <header class="lesson-head">
+          <p class="lesson-number" data-i18n="home.lessonNumber" data-i18n-params='{"n":${index + 1}}'></p>
+          <h1></h1>
+          <p class="summary"></p>
+          <p class="source"></p>
+        </header>
+        <div class="lesson-intro prose"></div>
+        <div class="steps"></div>
+        <nav class="lesson-nav" aria-label="prev-next"></nav>
+      </article>
+    </div>`;
+  const tocDetails = main.querySelector('.toc-details');
+  tocDetails.open = window.matchMedia('(min-width: 900px)').matches;
+
+  const widgets = new WidgetHost({ store, lessonId, lang });
+  const steps = lesson.steps.map((step, i) => buildStep(step, i));
+  main.querySelector('.steps').append(...steps.map((s) => s.section));
+  main.querySelector('.lesson-nav').innerHTML = [
+    prev
+      ? `<a class="prev" rel="prev" href="${lessonUrl(prev.id)}"><span data-i18n="lesson.prev"></span></a>`
+      : '',
+    next?.ready
+      ? `<a class="next" rel="next" href="${lessonUrl(next.id)}"><span data-i18n="lesson.next"></span></a>`
+      : next
+        ? `<p class="next coming" data-next-title='${esc(JSON.stringify(next.title ?? {}))}'></p>`
+        : '',
+  ].join('');
+  page = { lesson, steps, widgets, prev, next };
+  await renderText();
+  trackCurrentStep(steps);
+  scrollToHash();
+  await Promise.all(steps.map((s) => widgets.mountStep(s.aside, s.step)));
+  scrollToHash();
+  main.dataset.ready = 'true';
+}
+
+function buildStep(step, i) {
+  const section = document.createElement('section');
+  section.className = 'step';
+  section.id = step.id;
+  section.setAttribute('aria-labelledby', `${step.id}-title`);
+  const hasWidgets = (step.widgets ?? []).length > 0;
+  section.classList.toggle('with-widgets', hasWidgets);
+  section.innerHTML = `
+    <div class="step-text">
+      <h2 id="${esc(step.id)}-title"><span class="step-number">${i + 1}</span> <span class="step-title"></span></h2>
+      <div class="prose"></div>
+      <label class="understood"><input type="checkbox"> <span data-i18n="lesson.understood"></span></label>
+    </div>
+    ${hasWidgets ? '<div class="step-aside"></div>' : ''}`;
+  const checkbox = section.querySelector('.understood input');
+  checkbox.checked = store.lesson(lessonId).understood.includes(step.id);
+  checkbox.addEventListener('change', () => store.setUnderstood(lessonId, step.id, checkbox.checked));
+  loadCode(lessonId, step).then((code) => {
+    if (code === null) return;
+    const details = document.createElement('details');
+    details.className = 'code-view';
+    details.innerHTML = `<summary data-i18n="lesson.code"></summary>
+      <pre><code class="language-cpp">${highlightCpp(code)}</code></pre>`;
+    applyStrings(details, lang);
+    section.querySelector('.understood').before(details);
+  });
+  return { step, section, aside: section.querySelector('.step-aside') };
+}
+
+/** Writes every text of the page in the current language (prose, titles, interface strings). */
+async function renderText() {
+  const { lesson, steps, next } = page;
+  const text = await prose(lang);
+  applyDocumentLanguage(lang);
+  document.title = `${pick(lesson.title, lang)} — ${manifest.course.title[lang]}`;
+  main.querySelector('.lesson-head h1').textContent = pick(lesson.title, lang);
+  main.querySelector('.lesson-head .summary').innerHTML = renderInline(pick(lesson.summary, lang), lang);
+  main.querySelector('.lesson-head .source').textContent = t('lesson.source', lang, {
+    source: sourceText(lesson.source),
+  });
+  main.querySelector('.lesson-intro').innerHTML = renderMarkdown(introWithoutTitle(text.intro), lang);
+  const toc = main.querySelector('.toc ol');
+  toc.innerHTML = '';
+  for (const { step, section } of steps) {
+    const part = text.sections.find((s) => s.id === step.id) ?? { title: step.id, body: '' };
+    section.querySelector('.step-title').innerHTML = renderInline(part.title, lang);
+    section.querySelector('.prose').innerHTML = renderMarkdown(part.body, lang);
+    const item = document.createElement('li');
+    item.innerHTML = `<a href="#${esc(step.id)}">${renderInline(part.title, lang)}</a>`;
+    toc.append(item);
+  }
+  const coming = main.querySelector('.lesson-nav .coming');
+  if (coming && next) coming.textContent = t('lesson.nextComing', lang, { title: pick(next.title, lang) });
+  main
+    .querySelector('.lesson-nav')
+    .setAttribute('aria-label', `${t('lesson.prev', lang)} / ${t('lesson.next', lang)}`);
+  applyStrings(document.body, lang);
+  renderSiteFooter(document.getElementById('site-footer'), lang);
+  markCurrent(store.lesson(lessonId).lastStep);
+}
+
+async function setLanguage(next) {
+  store.setLanguage(next);
+  lang = next;
+  header.setLanguage(next);
+  if (!page) return renderNotFound();
+  await renderText();
+  page.widgets.setLanguage(next);
+}
+
+/** The step crossing a line 40 % down the window is the one being read: saved as the resume point. */
+function trackCurrentStep(steps) {
+  const observer = new IntersectionObserver(
+    (entries) => {
+      for (const entry of entries) {
+        if (!entry.isIntersecting) continue;
+        store.setLastStep(lessonId, entry.target.id);
+        markCurrent(entry.target.id);
+      }
+    },
+    { rootMargin: '-40% 0px -59% 0px' },
+  );
+  for (const { section } of steps) observer.observe(section);
+}
+
+function markCurrent(stepId) {
+  for (const link of main.querySelectorAll('.toc a')) {
+    if (link.getAttribute('href') === `#${stepId}`) link.setAttribute('aria-current', 'step');
+    else link.removeAttribute('aria-current');
+  }
+}
+
+function scrollToHash() {
+  const id = decodeURIComponent(window.location.hash.slice(1));
+  if (id) document.getElementById(id)?.scrollIntoView({ block: 'start' });
+}
+
+if (lessonId && isReady(lessonId)) build();
+else renderNotFound();

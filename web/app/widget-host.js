@@ -1,0 +1,74 @@
+import { WIDGETS, hasWidget } from '../widgets/registry.js';
+import { getCore } from './core.js';
+import { t } from '../i18n/i18n.js';
+
+/**
+ * Mounts the widgets a step names in lesson.json, each in its own host element, looked up by name in the registry.
+ * Every widget gets the core, its props, the language, and its saved state under `<step-id>/<index>`.
+ * A widget that is unknown or fails shows a message in its place; the rest of the page keeps working.
+ */
+export class WidgetHost {
+  /**
+   * @param {{ store: import('../state/store.js').Store, lessonId: string, lang: 'fr'|'en' }} options
+   */
+  constructor({ store, lessonId, lang }) {
+    this.store = store;
+    this.lessonId = lessonId;
+    this.lang = lang;
+    /** @type {{ setLanguage(lang: string): void, destroy(): void }[]} */
+    this.mounted = [];
+    this.failures = [];
+  }
+
+  /**
+   * @param {HTMLElement} container where the step's widgets go
+   * @param {{ id: string, widgets?: { widget: string, props?: object }[] }} step
+   * @returns {Promise<void>} when all of the step's widgets are mounted
+   */
+  async mountStep(container, step) {
+    await Promise.all(
+      (step.widgets ?? []).map(async ({ widget, props }, index) => {
+        const host = document.createElement('div');
+        host.className = 'widget';
+        host.dataset.widget = widget;
+        container.append(host);
+        if (!hasWidget(widget)) return this.fail(host, 'lesson.widgetMissing', { name: widget });
+        const key = `${step.id}/${index}`;
+        try {
+          const [module, core] = await Promise.all([WIDGETS[widget].load(), getCore()]);
+          const instance = module.mount(host, {
+            core,
+            props: props ?? {},
+            lang: this.lang,
+            saved: this.store.widgetState(this.lessonId, key),
+            save: (value) => this.store.setWidgetState(this.lessonId, key, value),
+            lessonId: this.lessonId,
+            stepId: step.id,
+          });
+          this.mounted.push(instance);
+          host.dataset.ready = 'true';
+        } catch (error) {
+          this.fail(host, 'lesson.coreFailed', { reason: error?.message ?? String(error) });
+          console.warn(`widget ${widget} in step ${step.id}:`, error);
+        }
+      }),
+    );
+  }
+
+  fail(host, key, params) {
+    const message = document.createElement('p');
+    message.className = 'widget-error';
+    message.setAttribute('role', 'alert');
+    message.dataset.i18n = key;
+    message.dataset.i18nParams = JSON.stringify(params);
+    message.textContent = t(key, this.lang, params);
+    host.append(message);
+    this.failures.push(host);
+  }
+
+  /** @param {'fr'|'en'} lang */
+  setLanguage(lang) {
+    this.lang = lang;
+    for (const widget of this.mounted) widget.setLanguage(lang);
+  }
+}
