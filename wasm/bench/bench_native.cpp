@@ -26,7 +26,9 @@ double bestNsPerOp(size_t n, int repeats, const std::function<void()>& work) {
   return best;
 }
 
-Quat at(const std::vector<double>& v, size_t i) { return quat(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]); }
+Quat at(const std::vector<double>& v, size_t i) {
+  return quat(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,8 +76,8 @@ int main(int argc, char** argv) {
   });
   report("matrixFromEuler", [&] {
     for (size_t i = 0; i < n; ++i) {
-      const Array9 r = toRowMajor(
-          matrixFromEuler(zyx, EulerKind::Intrinsic, Vec3(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2])));
+      const Array9 r = toRowMajor(matrixFromEuler(zyx, EulerKind::Intrinsic,
+                                                  Vec3(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2])));
       std::copy(r.begin(), r.end(), out.begin() + 9 * i);
     }
   });

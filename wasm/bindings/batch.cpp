@@ -14,25 +14,27 @@ namespace {
 std::vector<double> out;  // reused between calls: the facade copies the view before the next one
 
 std::vector<double> numbers(const val& array, const char* what, size_t stride) {
-  if (!array.instanceof(val::global("Float64Array")))
+  if (!array.instanceof (val::global("Float64Array")))
     throw InvalidInput(std::string(what) + " must be a Float64Array");
   std::vector<double> v = emscripten::convertJSArrayToNumberVector<double>(array);
   if (v.size() % stride != 0)
-    throw InvalidInput(std::string(what) + " must hold a multiple of " + std::to_string(stride) + " numbers, got " +
-                       std::to_string(v.size()));
+    throw InvalidInput(std::string(what) + " must hold a multiple of " + std::to_string(stride) +
+                       " numbers, got " + std::to_string(v.size()));
   return v;
 }
 
 size_t sameCount(size_t a, size_t b, const char* what) {
   if (a != b)
-    throw InvalidInput(std::string(what) + ": the arrays hold different numbers of items (" + std::to_string(a) +
-                       " and " + std::to_string(b) + ")");
+    throw InvalidInput(std::string(what) + ": the arrays hold different numbers of items (" +
+                       std::to_string(a) + " and " + std::to_string(b) + ")");
   return a;
 }
 
 val view(size_t n) { return val(emscripten::typed_memory_view(n, out.data())); }
 
-Quat quatAt(const std::vector<double>& v, size_t i) { return quat(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]); }
+Quat quatAt(const std::vector<double>& v, size_t i) {
+  return quat(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
+}
 
 void put(const Quat& q, size_t i) {
   out[4 * i] = q.w;

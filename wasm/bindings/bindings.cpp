@@ -37,7 +37,10 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   using glue::Array4;
   using glue::Array9;
 
-  value_array<Array3>("Array3").element(emscripten::index<0>()).element(emscripten::index<1>()).element(emscripten::index<2>());
+  value_array<Array3>("Array3")
+      .element(emscripten::index<0>())
+      .element(emscripten::index<1>())
+      .element(emscripten::index<2>());
   value_array<Array4>("Array4")
       .element(emscripten::index<0>())
       .element(emscripten::index<1>())

@@ -66,7 +66,9 @@ EulerJS eulerFromQuat(const std::string& seq, const std::string& kind, const Arr
 }
 double wrapAngle(double a) { return rot::wrapAngle(a); }
 
-Array9 matrixFromAxisAngle(const Array3& axis, double angle) { return A(rot::matrixFromAxisAngle(V(axis), angle)); }
+Array9 matrixFromAxisAngle(const Array3& axis, double angle) {
+  return A(rot::matrixFromAxisAngle(V(axis), angle));
+}
 AxisAngleJS axisAngleFromMatrix(const Array9& m) { return AA(rot::axisAngleFromMatrix(M(m))); }
 Array9 matrixFromRotationVector(const Array3& v) { return A(rot::matrixFromRotationVector(V(v))); }
 Array3 rotationVectorFromMatrix(const Array9& m) { return toArray(rot::rotationVectorFromMatrix(M(m))); }

@@ -39,8 +39,8 @@ void requireFinite(const Mat3& m, const std::string& what) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(m[c][r]))
-        throw InvalidInput(what + " entry (row " + std::to_string(r + 1) + ", column " + std::to_string(c + 1) +
-                           ") must be a finite number, got " + formatNumber(m[c][r]));
+        throw InvalidInput(what + " entry (row " + std::to_string(r + 1) + ", column " +
+                           std::to_string(c + 1) + ") must be a finite number, got " + formatNumber(m[c][r]));
 }
 
 Vec3 requireDirection(const Vec3& v, const std::string& what) {
@@ -61,7 +61,8 @@ void requireUnit(const Quat& q, const std::string& what) {
 
 void requireNonZero(const Quat& q, const std::string& what) {
   requireFinite(q, what);
-  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) throw InvalidInput(what + " must be a non-zero quaternion");
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
+    throw InvalidInput(what + " must be a non-zero quaternion");
 }
 
 }  // namespace rot

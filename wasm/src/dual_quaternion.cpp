@@ -32,8 +32,7 @@ Vec3 dualQuatTranslation(const DualQuat& dq) {
 DualQuat dualQuatMultiply(const DualQuat& a, const DualQuat& b) {
   requireUnitDual(a, "a");
   requireUnitDual(b, "b");
-  return {quatMultiply(a.real, b.real),
-          quatAdd(quatMultiply(a.real, b.dual), quatMultiply(a.dual, b.real))};
+  return {quatMultiply(a.real, b.real), quatAdd(quatMultiply(a.real, b.dual), quatMultiply(a.dual, b.real))};
 }
 
 Vec3 dualQuatTransformPoint(const DualQuat& dq, const Vec3& p) {

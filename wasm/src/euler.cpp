@@ -103,8 +103,9 @@ Quat quatFromEuler(const EulerSequence& seq, EulerKind kind, const Vec3& angles)
   requireFinite(angles, "angles");
   const EulerSequence s = kind == EulerKind::Intrinsic ? seq : reversed(seq);
   const Vec3 a = kind == EulerKind::Intrinsic ? angles : reversed(angles);
-  return quatMultiply(quatMultiply(quatAboutPrincipalAxis(s.first, a.x), quatAboutPrincipalAxis(s.second, a.y)),
-                      quatAboutPrincipalAxis(s.third, a.z));
+  return quatMultiply(
+      quatMultiply(quatAboutPrincipalAxis(s.first, a.x), quatAboutPrincipalAxis(s.second, a.y)),
+      quatAboutPrincipalAxis(s.third, a.z));
 }
 
 EulerAngles eulerFromMatrix(const EulerSequence& seq, EulerKind kind, const Mat3& m) {

@@ -76,7 +76,8 @@ Quat interpolate(InterpolationMethod method, const Quat& q0, const Quat& q1, dou
   }
 }
 
-std::vector<double> angularSpeedAlong(InterpolationMethod method, const Quat& q0, const Quat& q1, int samples) {
+std::vector<double> angularSpeedAlong(InterpolationMethod method, const Quat& q0, const Quat& q1,
+                                      int samples) {
   if (samples < 2 || samples > 100000)
     throw InvalidInput("samples must be between 2 and 100000, got " + std::to_string(samples));
   const double h = 1e-5;

@@ -102,8 +102,8 @@ DriftReport compositionDrift(const Vec3& axis, double stepAngle, int steps) {
   const Mat3 stepD = matrixFromAxisAngle(u, stepAngle);
   const Quat qStepD = quatFromAxisAngle(u, stepAngle);
   const glm::mat3 stepF(stepD);
-  const glm::quat qStepF(static_cast<float>(qStepD.w), static_cast<float>(qStepD.x), static_cast<float>(qStepD.y),
-                         static_cast<float>(qStepD.z));
+  const glm::quat qStepF(static_cast<float>(qStepD.w), static_cast<float>(qStepD.x),
+                         static_cast<float>(qStepD.y), static_cast<float>(qStepD.z));
   Mat3 accD(1.0);
   glm::mat3 accF(1.0f);
   Quat qD = quat(1, 0, 0, 0);

@@ -174,7 +174,8 @@ double geodesicAngle(const Quat& a, const Quat& b) {
 
 Quat quatAboutPrincipalAxis(int axis, double angle) {
   requireFinite(angle, "angle");
-  if (axis < 0 || axis > 2) throw InvalidInput("axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(axis));
+  if (axis < 0 || axis > 2)
+    throw InvalidInput("axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(axis));
   Vec3 u(0.0);
   u[axis] = 1.0;
   return quatFromAxisAngle(u, angle);

@@ -36,16 +36,17 @@ TEST(Conventions, Claim3_RadiansAndCounterClockwise) {
 TEST(Conventions, Claim4_HamiltonScalarFirst) {
   const Quat i = quat(0, 1, 0, 0), j = quat(0, 0, 1, 0), k = quat(0, 0, 0, 1);
   EXPECT_LT(ref::diffUpToSign(ref::fromCore(quatMultiply(i, j)), {0, 0, 0, 1}), 1e-15);
-  EXPECT_EQ(quatMultiply(i, j).z, 1.0);   // i j = k
-  EXPECT_EQ(quatMultiply(j, i).z, -1.0);  // j i = −k
-  EXPECT_EQ(quatMultiply(i, i).w, -1.0);  // i² = −1
+  EXPECT_EQ(quatMultiply(i, j).z, 1.0);                    // i j = k
+  EXPECT_EQ(quatMultiply(j, i).z, -1.0);                   // j i = −k
+  EXPECT_EQ(quatMultiply(i, i).w, -1.0);                   // i² = −1
   EXPECT_EQ(quatMultiply(quatMultiply(i, j), k).w, -1.0);  // i j k = −1
   // [cos θ/2, sin θ/2 u], with w stored first.
   const Quat q = quatFromAxisAngle(Vec3(0, 0, 1), kPi / 3);
   EXPECT_NEAR(q.w, std::cos(kPi / 6), 1e-15);
   EXPECT_NEAR(q.z, std::sin(kPi / 6), 1e-15);
   // p' = q p q* agrees with R p; −q gives the same matrix.
-  EXPECT_LT(ref::maxDiff(ref::fromCore(quatRotate(q, Vec3(1, 0, 0))), ref::qrotate(ref::fromCore(q), ex)), 1e-15);
+  EXPECT_LT(ref::maxDiff(ref::fromCore(quatRotate(q, Vec3(1, 0, 0))), ref::qrotate(ref::fromCore(q), ex)),
+            1e-15);
   const Quat minus = quat(-q.w, -q.x, -q.y, -q.z);
   EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromQuat(minus)), ref::fromCore(matrixFromQuat(q))), 1e-15);
 }
@@ -96,12 +97,13 @@ TEST(Conventions, Claim8_IntrinsicExtrinsicAndRollPitchYaw) {
   for (const std::string& name : ref::allSequences()) {
     const EulerSequence s = parseEulerSequence(name);
     const ref::V3 av{a.x, a.y, a.z};
-    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Intrinsic, a)), ref::eulerMatrix(name, true, av)),
+    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Intrinsic, a)),
+                           ref::eulerMatrix(name, true, av)),
               1e-15)
         << name;
-    EXPECT_LT(
-        ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Extrinsic, a)), ref::eulerMatrix(name, false, av)),
-        1e-15)
+    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Extrinsic, a)),
+                           ref::eulerMatrix(name, false, av)),
+              1e-15)
         << name;
     // Intrinsic: each rotation about the axis as moved by the previous ones.
     ref::M3 moving = ref::Raxis(name[0], a.x);
@@ -111,7 +113,8 @@ TEST(Conventions, Claim8_IntrinsicExtrinsicAndRollPitchYaw) {
       const ref::V3 movedAxis = ref::apply(moving, e);
       moving = ref::mul(ref::matrixAxisAngle(movedAxis, step == 1 ? a.y : a.z), moving);
     }
-    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Intrinsic, a)), moving), 1e-14) << name;
+    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Intrinsic, a)), moving), 1e-14)
+        << name;
     // Intrinsic ABC (a, b, c) = extrinsic CBA (c, b, a).
     const std::string rev{name[2], name[1], name[0]};
     EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromEuler(s, EulerKind::Intrinsic, a)),
@@ -155,7 +158,8 @@ TEST(Conventions, Claim9_RangesAndTheLockConvention) {
   }
   // At the lock the last intrinsic angle is 0 and the first carries the sum (ZYZ, θ = 0: φ + ψ).
   const EulerSequence zyz = parseEulerSequence("ZYZ");
-  const EulerAngles e = eulerFromMatrix(zyz, EulerKind::Intrinsic, ref::toCore(ref::mul(ref::Rz(0.5), ref::Rz(0.25))));
+  const EulerAngles e =
+      eulerFromMatrix(zyz, EulerKind::Intrinsic, ref::toCore(ref::mul(ref::Rz(0.5), ref::Rz(0.25))));
   EXPECT_TRUE(e.gimbalLock);
   EXPECT_NEAR(e.angles.x, 0.75, 1e-15);
   EXPECT_EQ(e.angles.y, 0.0);

@@ -28,8 +28,7 @@ TEST(EdgeCases, NearHalfTurnKeepsItsDigits) {
     const AxisAngle aa = axisAngleFromMatrix(ref::toCore(R));
     EXPECT_NEAR(aa.angle, t, 1e-12);
     // At π the axis is only defined up to sign.
-    EXPECT_LT(std::min(ref::maxDiff(ref::fromCore(aa.axis), u),
-                       ref::maxDiff(ref::fromCore(-aa.axis), u)),
+    EXPECT_LT(std::min(ref::maxDiff(ref::fromCore(aa.axis), u), ref::maxDiff(ref::fromCore(-aa.axis), u)),
               1e-7);
     EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromAxisAngle(aa.axis, aa.angle)), R), 1e-14);
   }
@@ -42,8 +41,8 @@ TEST(Errata, SlideQuaternionFromMatrixFormulaIsWrongTheCoreIsRight) {
   const double slideW = std::sqrt((1 + R[0][0] * R[0][0] + R[1][1] * R[1][1] + R[2][2] * R[2][2]) / 4);
   EXPECT_NEAR(slideW, 0.692, 1e-3);
   const double n = std::sqrt(0.8 * 0.8 + 0.2 * 0.2 + 0.5 * 0.5 + 0.265 * 0.265);
-  EXPECT_NEAR(quatFromMatrix(ref::toCore(ref::matrixOfQuat({0.8 / n, 0.2 / n, 0.5 / n, 0.265 / n}))).w, 0.8 / n,
-              1e-14);
+  EXPECT_NEAR(quatFromMatrix(ref::toCore(ref::matrixOfQuat({0.8 / n, 0.2 / n, 0.5 / n, 0.265 / n}))).w,
+              0.8 / n, 1e-14);
   // At 180° the slide divides by 4w = 0; the core is exact.
   const Quat half = quatFromMatrix(ref::toCore(ref::Rx(ref::kPi)));
   EXPECT_NEAR(std::abs(half.x), 1.0, 1e-15);
@@ -61,7 +60,8 @@ TEST(Errata, SlideAngleFromQuaternionFailsForNegativeW) {
   const AxisAngle aa = axisAngleFromQuat(ref::toCore(q));
   EXPECT_NEAR(aa.angle, ref::kPi / 2, 1e-15);
   EXPECT_NEAR(aa.axis.z, -1.0, 1e-15);
-  EXPECT_LT(ref::maxDiff(ref::matrixAxisAngle(ref::fromCore(aa.axis), aa.angle), ref::matrixOfQuat(q)), 1e-15);
+  EXPECT_LT(ref::maxDiff(ref::matrixAxisAngle(ref::fromCore(aa.axis), aa.angle), ref::matrixOfQuat(q)),
+            1e-15);
 }
 
 TEST(Errata, GlmAngleAxisWantsAUnitAxis) {
@@ -81,14 +81,16 @@ TEST(Errata, UniquenessHoldsForEveryIntegerK) {
               1e-14)
         << k;
   }
-  EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromAxisAngle(-u, -0.7)), ref::fromCore(matrixFromAxisAngle(u, 0.7))),
-            1e-15);
+  EXPECT_LT(
+      ref::maxDiff(ref::fromCore(matrixFromAxisAngle(-u, -0.7)), ref::fromCore(matrixFromAxisAngle(u, 0.7))),
+      1e-15);
 }
 
 TEST(GimbalLock, ExactLockIsDetectedAndReconstructs) {
   for (const std::string& name : ref::allSequences()) {
     const EulerSequence s = parseEulerSequence(name);
-    const double middles[2] = {s.isProperEuler() ? 0.0 : ref::kPi / 2, s.isProperEuler() ? ref::kPi : -ref::kPi / 2};
+    const double middles[2] = {s.isProperEuler() ? 0.0 : ref::kPi / 2,
+                               s.isProperEuler() ? ref::kPi : -ref::kPi / 2};
     for (double b : middles) {
       for (bool intrinsic : {true, false}) {
         const ref::V3 a = {0.4, b, -1.1};

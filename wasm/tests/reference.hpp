@@ -42,9 +42,15 @@ inline V3 apply(const M3& m, const V3& v) {
 }
 
 // The slide "Rotation autour des axes", typed in row by row.
-inline M3 Rx(double t) { return {{{1, 0, 0}, {0, std::cos(t), -std::sin(t)}, {0, std::sin(t), std::cos(t)}}}; }
-inline M3 Ry(double t) { return {{{std::cos(t), 0, std::sin(t)}, {0, 1, 0}, {-std::sin(t), 0, std::cos(t)}}}; }
-inline M3 Rz(double t) { return {{{std::cos(t), -std::sin(t), 0}, {std::sin(t), std::cos(t), 0}, {0, 0, 1}}}; }
+inline M3 Rx(double t) {
+  return {{{1, 0, 0}, {0, std::cos(t), -std::sin(t)}, {0, std::sin(t), std::cos(t)}}};
+}
+inline M3 Ry(double t) {
+  return {{{std::cos(t), 0, std::sin(t)}, {0, 1, 0}, {-std::sin(t), 0, std::cos(t)}}};
+}
+inline M3 Rz(double t) {
+  return {{{std::cos(t), -std::sin(t), 0}, {std::sin(t), std::cos(t), 0}, {0, 0, 1}}};
+}
 inline M3 Raxis(char axis, double t) { return axis == 'X' ? Rx(t) : axis == 'Y' ? Ry(t) : Rz(t); }
 
 // Rotation of v about unit u by t: v cos t + (u × v) sin t + u (u·v)(1 − cos t), the vector form
@@ -71,8 +77,10 @@ inline M3 matrixAxisAngle(const V3& u, double t) {
 // The Hamilton product from the multiplication table of 1, i, j, k (i j = k, j i = −k, …),
 // expanded term by term.
 inline Q4 qmul(const Q4& a, const Q4& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
 }
 inline Q4 qconj(const Q4& q) { return {q[0], -q[1], -q[2], -q[3]}; }
 // p' = q p q* with two full products (slide "Quaternions = Rotations").

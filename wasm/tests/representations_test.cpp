@@ -41,7 +41,8 @@ TEST(Representations, AxisAngleRoundTripsAndRodriguesMatchesTheVectorForm) {
     EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromAxisAngle(aa.axis, aa.angle)), expected), 1e-14) << f.name;
     EXPECT_LT(ref::maxDiff(expected, ref::matrixOfQuat(f.q)), 1e-14) << f.name;
     const AxisAngle fromM = axisAngleFromMatrix(ref::toCore(expected));
-    EXPECT_LT(ref::diffUpToSign(ref::fromCore(quatFromAxisAngle(fromM.axis, fromM.angle)), f.q), 1e-13) << f.name;
+    EXPECT_LT(ref::diffUpToSign(ref::fromCore(quatFromAxisAngle(fromM.axis, fromM.angle)), f.q), 1e-13)
+        << f.name;
   }
 }
 
@@ -49,11 +50,13 @@ TEST(Representations, RotationVectorRoundTrips) {
   for (const auto& f : rotations()) {
     const Vec3 v = rotationVectorFromQuat(ref::toCore(f.q));
     EXPECT_LE(glm::length(v), ref::kPi + 1e-15);
-    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromRotationVector(v)), ref::matrixOfQuat(f.q)), 1e-14) << f.name;
+    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromRotationVector(v)), ref::matrixOfQuat(f.q)), 1e-14)
+        << f.name;
     EXPECT_LT(ref::diffUpToSign(ref::fromCore(quatFromRotationVector(v)), f.q), 1e-14) << f.name;
     const Vec3 vm = rotationVectorFromMatrix(ref::toCore(ref::matrixOfQuat(f.q)));
     // Near π, v and −v are the same rotation: compare the rotations they build.
-    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromRotationVector(vm)), ref::matrixOfQuat(f.q)), 1e-13) << f.name;
+    EXPECT_LT(ref::maxDiff(ref::fromCore(matrixFromRotationVector(vm)), ref::matrixOfQuat(f.q)), 1e-13)
+        << f.name;
   }
 }
 
@@ -75,7 +78,8 @@ TEST(Representations, QuaternionRotationMatchesFullHamiltonProducts) {
   ref::Random rng(3);
   for (const auto& f : rotations()) {
     const ref::V3 p = {rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)};
-    EXPECT_LT(ref::maxDiff(ref::fromCore(quatRotate(ref::toCore(f.q), ref::toCore(p))), ref::qrotate(f.q, p)), 1e-14)
+    EXPECT_LT(ref::maxDiff(ref::fromCore(quatRotate(ref::toCore(f.q), ref::toCore(p))), ref::qrotate(f.q, p)),
+              1e-14)
         << f.name;
   }
 }
@@ -89,7 +93,8 @@ TEST(Representations, EulerRoundTripsForAll24SequenceKindPairs) {
         const EulerKind kind = intrinsic ? EulerKind::Intrinsic : EulerKind::Extrinsic;
         const EulerAngles e = eulerFromMatrix(seq, kind, ref::toCore(R));
         const ref::M3 back = ref::eulerMatrix(name, intrinsic, ref::fromCore(e.angles));
-        EXPECT_LT(ref::maxDiff(back, R), 1e-13) << f.name << " " << name << (intrinsic ? " intrinsic" : " extrinsic");
+        EXPECT_LT(ref::maxDiff(back, R), 1e-13)
+            << f.name << " " << name << (intrinsic ? " intrinsic" : " extrinsic");
         if (!e.gimbalLock) {
           const ref::M3 alt = ref::eulerMatrix(name, intrinsic, ref::fromCore(e.alternative));
           EXPECT_LT(ref::maxDiff(alt, R), 1e-13) << f.name << " " << name << " alternative";

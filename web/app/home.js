@@ -68,7 +68,7 @@ async function render(message) {
       const progressText = t('home.progress', lang, { done, total: stepIds.length });
       return `<li class="lesson-card ready" data-lesson="${entry.id}">
         <p class="lesson-number">${number}</p>
-        <h3><a href="${lessonUrl(entry.id)}">${esc(pick(data.title, lang))}</a></h3>
+        <h3><a href="${lessonUrl(entry.id)}">${esc(pick(data.title ?? entry.title, lang))}</a></h3>
         <p class="summary">${renderInline(pick(data.summary, lang), lang)}</p>
         <div class="progress"><progress max="${stepIds.length}" value="${done}" aria-label="${esc(progressText)}"></progress>
           <span class="progress-text">${esc(progressText)}</span></div>

@@ -16,7 +16,11 @@ import createRotationCore from './gen/rotcore.mjs';
 /** @typedef {'v3' | 'q' | 'm' | 'num' | 'int' | 'str' | 'bool' | 'dq'} ArgKind */
 
 const LENGTH = { v3: 3, q: 4, m: 9 };
-const WHAT = { v3: 'a vector [x, y, z]', q: 'a quaternion [w, x, y, z]', m: 'a 3×3 matrix (9 numbers, row-major)' };
+const WHAT = {
+  v3: 'a vector [x, y, z]',
+  q: 'a quaternion [w, x, y, z]',
+  m: 'a 3×3 matrix (9 numbers, row-major)',
+};
 
 /**
  * Each function of the core with the kinds of its arguments, by name: the facade checks shapes
@@ -208,16 +212,20 @@ function checkArg(fn, name, kind, value) {
     case 'm':
       return checkArray(fn, name, value, LENGTH[kind], WHAT[kind]);
     case 'num':
-      if (typeof value !== 'number') throw new Error(`${fn}: ${name} must be a number, got ${describe(value)}`);
+      if (typeof value !== 'number')
+        throw new Error(`${fn}: ${name} must be a number, got ${describe(value)}`);
       return value;
     case 'int':
-      if (!Number.isInteger(value)) throw new Error(`${fn}: ${name} must be an integer, got ${describe(value)}`);
+      if (!Number.isInteger(value))
+        throw new Error(`${fn}: ${name} must be an integer, got ${describe(value)}`);
       return value;
     case 'str':
-      if (typeof value !== 'string') throw new Error(`${fn}: ${name} must be a string, got ${describe(value)}`);
+      if (typeof value !== 'string')
+        throw new Error(`${fn}: ${name} must be a string, got ${describe(value)}`);
       return value;
     case 'bool':
-      if (typeof value !== 'boolean') throw new Error(`${fn}: ${name} must be true or false, got ${describe(value)}`);
+      if (typeof value !== 'boolean')
+        throw new Error(`${fn}: ${name} must be true or false, got ${describe(value)}`);
       return value;
     case 'dq':
       if (value === null || typeof value !== 'object')
@@ -272,7 +280,8 @@ function makeBatch(module) {
     }
   };
   return {
-    quatMultiply: (a, b) => call('quatMultiply', float64('quatMultiply', 'a', a), float64('quatMultiply', 'b', b)),
+    quatMultiply: (a, b) =>
+      call('quatMultiply', float64('quatMultiply', 'a', a), float64('quatMultiply', 'b', b)),
     matrixFromQuat: (q) => call('matrixFromQuat', float64('matrixFromQuat', 'q', q)),
     quatFromMatrix: (m) => call('quatFromMatrix', float64('quatFromMatrix', 'm', m)),
     matrixFromEuler: (seq, kind, angles) =>
@@ -296,7 +305,12 @@ function makeBatch(module) {
  */
 export async function loadRotationCore(options = {}) {
   let { wasmBinary } = options;
-  if (!wasmBinary && typeof process !== 'undefined' && process.versions?.node && typeof window === 'undefined') {
+  if (
+    !wasmBinary &&
+    typeof process !== 'undefined' &&
+    process.versions?.node &&
+    typeof window === 'undefined'
+  ) {
     // Hidden from the bundler: the browser build never reads files.
     const fsName = 'node:fs/promises';
     const { readFile } = await import(/* @vite-ignore */ fsName);

@@ -32,6 +32,7 @@ Quat interpolate(InterpolationMethod method, const Quat& q0, const Quat& q1, dou
 
 /// The angular speed (radians of rotation per unit of t) of the path at `samples` evenly spaced
 /// t in [0, 1], by central differences of the geodesic angle. Constant for SLERP; not for NLERP.
-std::vector<double> angularSpeedAlong(InterpolationMethod method, const Quat& q0, const Quat& q1, int samples);
+std::vector<double> angularSpeedAlong(InterpolationMethod method, const Quat& q0, const Quat& q1,
+                                      int samples);
 
 }  // namespace rot

@@ -22,8 +22,8 @@ Mat3 symmetricPower(const Mat3& s, double p);
 
 /// What composing `steps` copies of one small rotation accumulates, in float and in double.
 struct DriftReport {
-  double floatMatrixDefect, doubleMatrixDefect;  ///< ‖RᵀR − I‖ of the composed matrix
-  double floatQuatNormError, doubleQuatNormError;  ///< |‖q‖ − 1| of the composed quaternion
+  double floatMatrixDefect, doubleMatrixDefect;          ///< ‖RᵀR − I‖ of the composed matrix
+  double floatQuatNormError, doubleQuatNormError;        ///< |‖q‖ − 1| of the composed quaternion
   double floatMatrixAngleError, doubleMatrixAngleError;  ///< angle between composed and exact rotation (rad)
   double floatQuatAngleError, doubleQuatAngleError;
 };
