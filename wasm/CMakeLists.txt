@@ -26,16 +26,17 @@ if(EMSCRIPTEN)
 
   add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
-  target_compile_options(rotcore_wasm PRIVATE -O3 -fexceptions -Wall -Wextra)
+  target_compile_options(rotcore_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(OUT_DIR ${CMAKE_SOURCE_DIR}/../web/core/gen)
   set_target_properties(rotcore_wasm PROPERTIES
     OUTPUT_NAME rotcore
     SUFFIX ".mjs"
     RUNTIME_OUTPUT_DIRECTORY ${OUT_DIR})
   target_link_options(rotcore_wasm PRIVATE
-    -O3 -fexceptions --bind
+    -O3 -fwasm-exceptions --bind
     -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
-    -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0)
+    -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0
+    -sEXPORTED_FUNCTIONS=_malloc,_free)
 else()
   find_package(glm REQUIRED)
   find_package(GTest REQUIRED)

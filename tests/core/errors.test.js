@@ -86,7 +86,7 @@ const CASES = [
   [
     'batch: bad item',
     () => c.batch.matrixFromQuat(new Float64Array([1, 0, 0, 0, 0, 0, 0, 0])),
-    /item 1: q must be a non-zero|item 1: q must be a unit/,
+    /batch.matrixFromQuat: q, item 1: must be a unit quaternion \(its norm is 0\)/,
   ],
 ];
 

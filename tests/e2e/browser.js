@@ -89,11 +89,19 @@ export async function canvasPixels(canvas) {
     let hash = 2166136261;
     for (let i = 0; i < pixels.length; i += 4) {
       const off =
-        Math.abs(pixels[i] - background[0]) + Math.abs(pixels[i + 1] - background[1]) + Math.abs(pixels[i + 2] - background[2]);
+        Math.abs(pixels[i] - background[0]) +
+        Math.abs(pixels[i + 1] - background[1]) +
+        Math.abs(pixels[i + 2] - background[2]);
       if (off > 24) drawn++;
       hash = Math.imul(hash ^ (pixels[i] + 7 * pixels[i + 1] + 31 * pixels[i + 2]), 16777619);
     }
-    return { frames: Number(element.dataset.frames), width, height, drawn, digest: (hash >>> 0).toString(16) };
+    return {
+      frames: Number(element.dataset.frames),
+      width,
+      height,
+      drawn,
+      digest: (hash >>> 0).toString(16),
+    };
   });
 }
 
@@ -103,11 +111,13 @@ export async function canvasPixels(canvas) {
  * @param {number} frames
  */
 export async function waitForFrameAfter(canvas, frames) {
-  await canvas.page().waitForFunction(
-    ([element, n]) => Number(element.dataset.frames) > n,
-    [await canvas.elementHandle(), frames],
-    { timeout: 5_000 },
-  );
+  await canvas
+    .page()
+    .waitForFunction(
+      ([element, n]) => Number(element.dataset.frames) > n,
+      [await canvas.elementHandle(), frames],
+      { timeout: 5_000 },
+    );
 }
 
 /** @param {import('playwright-core').Page} page @param {string} name file name without extension */

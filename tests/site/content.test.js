@@ -5,7 +5,8 @@ import { highlightCpp } from '../../web/content/cpp-highlight.js';
 
 describe('splitting a lesson into step sections', () => {
   it('opens a section at each "## Title {#id}" and keeps the text before as the introduction', () => {
-    const md = '# Leçon\n\nIntro.\n\n## Deux repères {#two-frames}\n\nTexte $x$.\n\n## Forme $\\cos$ {#cosine-form}\nB\n';
+    const md =
+      '# Leçon\n\nIntro.\n\n## Deux repères {#two-frames}\n\nTexte $x$.\n\n## Forme $\\cos$ {#cosine-form}\nB\n';
     const { intro, sections } = splitSections(md);
     expect(introWithoutTitle(intro)).toBe('Intro.');
     expect(sections).toEqual([
@@ -52,7 +53,11 @@ describe('the C++ code view', () => {
     expect(html).toContain('<span class="tok-preprocessor">#include &lt;glm/glm.hpp&gt;</span>');
     expect(html).toContain('<span class="tok-comment">// turn</span>');
     expect(html).toContain('<span class="tok-keyword">return</span>');
-    const text = html.replace(/<[^>]+>/g, '').replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"');
+    const text = html
+      .replace(/<[^>]+>/g, '')
+      .replace(/&lt;/g, '<')
+      .replace(/&gt;/g, '>')
+      .replace(/&quot;/g, '"');
     expect(text.replace(/&amp;/g, '&').replace(/&#39;/g, "'")).toBe(source);
   });
 });

@@ -27,18 +27,23 @@ describe('interface strings', () => {
   });
 
   it('has every key the site uses, and the site uses every key', () => {
-    const used = new Set();
-    for (const file of siteSources()) {
-      const text = readFileSync(file, 'utf8');
-      for (const m of text.matchAll(/\bt\(\s*'([\w.]+)'/g)) used.add(m[1]);
-      for (const m of text.matchAll(/data-i18n(?:-[\w-]+)?="([\w.]+)"/g)) used.add(m[1]);
-      for (const m of text.matchAll(/'((?:angle|lesson|state|euler)\.[\w]+)'/g)) used.add(m[1]);
-      // keys built from a value: t(`euler.${kind}`) → both kinds
-      if (text.includes('t(`euler.${kind}`')) ['euler.intrinsic', 'euler.extrinsic'].forEach((k) => used.add(k));
+    const sources = siteSources().map((file) => readFileSync(file, 'utf8'));
+    const asked = new Set();
+    for (const text of sources) {
+      for (const m of text.matchAll(/\bt\(\s*'([\w.]+)'/g)) asked.add(m[1]);
+      for (const m of text.matchAll(/data-i18n(?:-[\w-]+)?="([\w.]+)"/g)) asked.add(m[1]);
     }
-    expect([...used].filter((key) => !(key in STRINGS)), 'used but missing').toEqual([]);
     expect(
-      Object.keys(STRINGS).filter((key) => !used.has(key)),
+      [...asked].filter((key) => !(key in STRINGS)),
+      'used but missing',
+    ).toEqual([]);
+    // A key counts as used when the code names it anywhere (some are picked by a condition, e.g. a ternary);
+    // the two Euler kinds are looked up as `euler.${kind}`.
+    const named = (key) =>
+      sources.some((text) => text.includes(`'${key}'`) || text.includes(`"${key}"`)) ||
+      (key.startsWith('euler.') && ['euler.intrinsic', 'euler.extrinsic'].includes(key));
+    expect(
+      Object.keys(STRINGS).filter((key) => !named(key)),
       'defined but never used',
     ).toEqual([]);
   });

@@ -49,7 +49,8 @@ export function validate(schema, value) {
 
 function check(schema, value, path, root, errors) {
   for (const key of Object.keys(schema)) {
-    if (!KEYWORDS.has(key) && !ANNOTATIONS.has(key)) throw new Error(`schema keyword not supported: ${key} at ${path}`);
+    if (!KEYWORDS.has(key) && !ANNOTATIONS.has(key))
+      throw new Error(`schema keyword not supported: ${key} at ${path}`);
   }
   if (schema.$ref) {
     const match = schema.$ref.match(/^#\/\$defs\/(.+)$/);
@@ -63,8 +64,10 @@ function check(schema, value, path, root, errors) {
       return;
     }
   }
-  if (schema.enum && !schema.enum.some((e) => e === value)) errors.push(`${path}: ${JSON.stringify(value)} is not one of ${JSON.stringify(schema.enum)}`);
-  if ('const' in schema && schema.const !== value) errors.push(`${path}: must be ${JSON.stringify(schema.const)}`);
+  if (schema.enum && !schema.enum.some((e) => e === value))
+    errors.push(`${path}: ${JSON.stringify(value)} is not one of ${JSON.stringify(schema.enum)}`);
+  if ('const' in schema && schema.const !== value)
+    errors.push(`${path}: must be ${JSON.stringify(schema.const)}`);
   if (schema.anyOf) {
     const passing = schema.anyOf.some((option) => {
       const sub = [];
@@ -80,8 +83,10 @@ function check(schema, value, path, root, errors) {
       errors.push(`${path}: ${JSON.stringify(value)} does not match ${schema.pattern}`);
   }
   if (typeof value === 'number') {
-    if (schema.minimum !== undefined && value < schema.minimum) errors.push(`${path}: below ${schema.minimum}`);
-    if (schema.maximum !== undefined && value > schema.maximum) errors.push(`${path}: above ${schema.maximum}`);
+    if (schema.minimum !== undefined && value < schema.minimum)
+      errors.push(`${path}: below ${schema.minimum}`);
+    if (schema.maximum !== undefined && value > schema.maximum)
+      errors.push(`${path}: above ${schema.maximum}`);
   }
   if (Array.isArray(value)) {
     if (schema.minItems !== undefined && value.length < schema.minItems)

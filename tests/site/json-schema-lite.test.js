@@ -17,11 +17,20 @@ const schema = {
 
 describe('the schema validator used by the site tests', () => {
   it('accepts a valid document', () => {
-    expect(validate(schema, { id: 'two-frames', steps: [{ id: 'a' }], kind: 'a', angle: 30, code: true })).toEqual([]);
+    expect(
+      validate(schema, { id: 'two-frames', steps: [{ id: 'a' }], kind: 'a', angle: 30, code: true }),
+    ).toEqual([]);
   });
 
   it('reports each kind of violation with its path', () => {
-    const errors = validate(schema, { id: 'Two Frames', steps: [{}], kind: 'c', angle: 200, code: 'x.py', extra: 1 });
+    const errors = validate(schema, {
+      id: 'Two Frames',
+      steps: [{}],
+      kind: 'c',
+      angle: 200,
+      code: 'x.py',
+      extra: 1,
+    });
     expect(errors).toEqual(
       expect.arrayContaining([
         expect.stringContaining('$.id'),

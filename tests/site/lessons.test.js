@@ -53,14 +53,17 @@ describe.each(readyIds())('lesson %s', (id) => {
     expect(lessonFileExists(id, `${lang}.md`), `lessons/${id}/${lang}.md is missing`).toBe(true);
     const { sections } = splitSections(readLessonFile(id, `${lang}.md`));
     expect(sections.map((s) => s.id)).toEqual(stepIds);
-    for (const section of sections) expect(section.title.length, `${lang}.md #${section.id} title`).toBeGreaterThan(0);
+    for (const section of sections)
+      expect(section.title.length, `${lang}.md #${section.id} title`).toBeGreaterThan(0);
   });
 
   it('names only widgets that exist, with props they accept', () => {
     for (const step of lesson.steps) {
       for (const [index, { widget, props }] of (step.widgets ?? []).entries()) {
         const where = `${id} step ${step.id} widget ${index}`;
-        expect(Object.keys(WIDGETS), `${where}: no widget "${widget}" in web/widgets/registry.js`).toContain(widget);
+        expect(Object.keys(WIDGETS), `${where}: no widget "${widget}" in web/widgets/registry.js`).toContain(
+          widget,
+        );
         expect(validate(WIDGETS[widget].props, props ?? {}), `${where} props`).toEqual([]);
       }
     }
@@ -75,7 +78,9 @@ describe.each(readyIds())('lesson %s', (id) => {
         expect(files, `${id} step ${step.id}: code/${file}`).toContain(file);
       }
     }
-    const named = new Set(lesson.steps.flatMap((s) => [`${s.id}.cpp`, typeof s.code === 'string' ? s.code : []]));
+    const named = new Set(
+      lesson.steps.flatMap((s) => [`${s.id}.cpp`, typeof s.code === 'string' ? s.code : []]),
+    );
     expect(files.filter((f) => !named.has(f))).toEqual([]);
   });
 });

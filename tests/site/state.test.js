@@ -87,7 +87,10 @@ describe('the store', () => {
     const after = new Store(storage);
     expect(after.state.settings.lang).toBe('en');
     expect(after.state.lastLesson).toBe('frames-cosine');
-    expect(after.lesson('frames-cosine')).toMatchObject({ lastStep: 'two-frames', understood: ['points-frames'] });
+    expect(after.lesson('frames-cosine')).toMatchObject({
+      lastStep: 'two-frames',
+      understood: ['points-frames'],
+    });
     expect(after.widgetState('frames-cosine', 'two-frames/0')).toEqual({ angles: [1, 2, 3] });
     after.setUnderstood('frames-cosine', 'points-frames', false);
     expect(new Store(storage).lesson('frames-cosine').understood).toEqual([]);

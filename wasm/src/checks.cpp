@@ -14,55 +14,55 @@ std::string formatNumber(double x) {
   return buf;
 }
 
-void requireFinite(double x, const std::string& what) {
-  if (!std::isfinite(x)) throw InvalidInput(what + " must be a finite number, got " + formatNumber(x));
+void requireFinite(double x, const char* what) {
+  if (!std::isfinite(x)) throw InvalidInput(std::string(what) + " must be a finite number, got " + formatNumber(x));
 }
 
-void requireFinite(const Vec3& v, const std::string& what) {
+void requireFinite(const Vec3& v, const char* what) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(v[i]))
-      throw InvalidInput(what + "[" + std::to_string(i) + "] must be a finite number, got " +
+      throw InvalidInput(std::string(what) + "[" + std::to_string(i) + "] must be a finite number, got " +
                          formatNumber(v[i]));
   }
 }
 
-void requireFinite(const Quat& q, const std::string& what) {
+void requireFinite(const Quat& q, const char* what) {
   const double parts[4] = {q.w, q.x, q.y, q.z};
   const char* names[4] = {"w", "x", "y", "z"};
   for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(parts[i]))
-      throw InvalidInput(what + "." + names[i] + " must be a finite number, got " + formatNumber(parts[i]));
+      throw InvalidInput(std::string(what) + "." + names[i] + " must be a finite number, got " + formatNumber(parts[i]));
   }
 }
 
-void requireFinite(const Mat3& m, const std::string& what) {
+void requireFinite(const Mat3& m, const char* what) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(m[c][r]))
-        throw InvalidInput(what + " entry (row " + std::to_string(r + 1) + ", column " +
+        throw InvalidInput(std::string(what) + " entry (row " + std::to_string(r + 1) + ", column " +
                            std::to_string(c + 1) + ") must be a finite number, got " + formatNumber(m[c][r]));
 }
 
-Vec3 requireDirection(const Vec3& v, const std::string& what) {
+Vec3 requireDirection(const Vec3& v, const char* what) {
   requireFinite(v, what);
   const double n = glm::length(v);
   // Below this the direction is noise: no axis can be read from it.
-  if (!(n > 1e-300) || !std::isfinite(n)) throw InvalidInput(what + " must be a non-zero vector");
+  if (!(n > 1e-300) || !std::isfinite(n)) throw InvalidInput(std::string(what) + " must be a non-zero vector");
   return v / n;
 }
 
-void requireUnit(const Quat& q, const std::string& what) {
+void requireUnit(const Quat& q, const char* what) {
   requireFinite(q, what);
   const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   if (std::abs(n - 1.0) > kUnitTolerance)
-    throw InvalidInput(what + " must be a unit quaternion (its norm is " + formatNumber(n) +
+    throw InvalidInput(std::string(what) + " must be a unit quaternion (its norm is " + formatNumber(n) +
                        "); normalize it first");
 }
 
-void requireNonZero(const Quat& q, const std::string& what) {
+void requireNonZero(const Quat& q, const char* what) {
   requireFinite(q, what);
   if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0)
-    throw InvalidInput(what + " must be a non-zero quaternion");
+    throw InvalidInput(std::string(what) + " must be a non-zero quaternion");
 }
 
 }  // namespace rot

@@ -10,9 +10,9 @@ namespace rot {
 namespace {
 Quat scaled(const Quat& q, double s) { return quat(s * q.w, s * q.x, s * q.y, s * q.z); }
 double dot4(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
-void requireUnitDual(const DualQuat& dq, const char* what) {
-  requireUnit(dq.real, std::string(what) + ".real");
-  requireFinite(dq.dual, std::string(what) + ".dual");
+void requireUnitDual(const DualQuat& dq) {
+  requireUnit(dq.real, "dual quaternion's real part");
+  requireFinite(dq.dual, "dual quaternion's dual part");
 }
 }  // namespace
 
@@ -24,14 +24,14 @@ DualQuat dualQuatFromRotationTranslation(const Quat& q, const Vec3& t) {
 }
 
 Vec3 dualQuatTranslation(const DualQuat& dq) {
-  requireUnitDual(dq, "dq");
+  requireUnitDual(dq);
   const Quat t = quatMultiply(dq.dual, quatConjugate(dq.real));
   return 2.0 * Vec3(t.x, t.y, t.z);
 }
 
 DualQuat dualQuatMultiply(const DualQuat& a, const DualQuat& b) {
-  requireUnitDual(a, "a");
-  requireUnitDual(b, "b");
+  requireUnitDual(a);
+  requireUnitDual(b);
   return {quatMultiply(a.real, b.real), quatAdd(quatMultiply(a.real, b.dual), quatMultiply(a.dual, b.real))};
 }
 
@@ -47,8 +47,8 @@ DualQuat dualQuatBlend(const std::vector<DualQuat>& dqs, const std::vector<doubl
                        " dual quaternions, " + std::to_string(weights.size()) + " weights)");
   Quat r = quat(0, 0, 0, 0), d = quat(0, 0, 0, 0);
   for (size_t n = 0; n < dqs.size(); ++n) {
-    requireUnitDual(dqs[n], "dqs[n]");
-    requireFinite(weights[n], "weights[" + std::to_string(n) + "]");
+    requireUnitDual(dqs[n]);
+    requireFinite(weights[n], "weight");
     // Align with the first: −σ is the same motion, and blending it unaligned would cancel.
     const double w = dot4(dqs[n].real, dqs[0].real) < 0 ? -weights[n] : weights[n];
     r = quatAdd(r, scaled(dqs[n].real, w));

@@ -5,6 +5,7 @@
 
 #include "rot/checks.hpp"
 #include "rot/conventions.hpp"
+#include "rot/kernels.hpp"
 #include "rot/matrix.hpp"
 #include "rot/quaternion.hpp"
 
@@ -95,8 +96,7 @@ Mat3 matrixFromEuler(const EulerSequence& seq, EulerKind kind, const Vec3& angle
   requireFinite(angles, "angles");
   const EulerSequence s = kind == EulerKind::Intrinsic ? seq : reversed(seq);
   const Vec3 a = kind == EulerKind::Intrinsic ? angles : reversed(angles);
-  return rotationAboutPrincipalAxis(s.first, a.x) * rotationAboutPrincipalAxis(s.second, a.y) *
-         rotationAboutPrincipalAxis(s.third, a.z);
+  return kernel::principalProduct(s.first, s.second, s.third, a);
 }
 
 Quat quatFromEuler(const EulerSequence& seq, EulerKind kind, const Vec3& angles) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rot/checks.hpp"
+#include "rot/kernels.hpp"
 #include "rot/quaternion.hpp"
 
 namespace rot {
@@ -33,18 +34,11 @@ Quat slerp(const Quat& q0, const Quat& q1In, double t, Path path) {
   requireUnit(q1In, "q1");
   requireFinite(t, "t");
   const Quat q1 = path == Path::Short ? nearerTo(q0, q1In) : (dot4(q0, q1In) > 0 ? scaled(q1In, -1) : q1In);
-  const double d = dot4(q0, q1);
-  // Ω is half the rotation angle between them; atan2 keeps it precise at both ends.
-  const Quat diff = sum(q1, scaled(q0, -d));
-  const double omega = std::atan2(std::sqrt(dot4(diff, diff)), d);
-  const double s = std::sin(omega);
-  if (s < 1e-9) {
-    // q1 = ±q0. Same point: any t gives q0 (lerp is exact to rounding). Antipodal (long way of a
-    // zero rotation): every great circle through q0 and −q0 is a geodesic; no unique path exists.
-    if (d > 0) return quatNormalize(lerp(q0, q1, t));
-    throw InvalidInput("slerp from q to −q (a full turn the long way) has no unique path");
-  }
-  return quatNormalize(sum(scaled(q0, std::sin((1 - t) * omega) / s), scaled(q1, std::sin(t * omega) / s)));
+  // q1 = −q0 (a full turn the long way from a rotation to itself): every great circle through
+  // q0 and −q0 is a geodesic, so no unique path exists.
+  const Quat e = sum(q1, q0);
+  if (dot4(e, e) < 1e-18) throw InvalidInput("slerp from q to −q (a full turn the long way) has no unique path");
+  return kernel::slerpArc(q0, q1, t);
 }
 
 Quat slerpByPower(const Quat& q0, const Quat& q1, double t) {

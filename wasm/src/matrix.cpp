@@ -71,10 +71,10 @@ Mat3 crossMatrix(const Vec3& u) { return fromRows(0, -u.z, u.y, u.z, 0, -u.x, -u
 }  // namespace rot
 
 namespace rot {
-void requireRotation(const Mat3& m, const std::string& what) {
+void requireRotation(const Mat3& m, const char* what) {
   const RotationDefect d = rotationDefect(m, kUnitTolerance);
   if (!d.isRotation)
-    throw InvalidInput(what + " is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
+    throw InvalidInput(std::string(what) + " is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
                        ", det = " + formatNumber(d.determinant) + " (nearestRotation gives the closest one)");
 }
 }  // namespace rot

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rot/checks.hpp"
+#include "rot/kernels.hpp"
 #include "rot/conventions.hpp"
 #include "rot/matrix.hpp"
 
@@ -28,10 +29,7 @@ Quat quatAdd(const Quat& a, const Quat& b) {
 Quat quatMultiply(const Quat& a, const Quat& b) {
   requireFinite(a, "a");
   requireFinite(b, "b");
-  // Written out (slide "Opérations sur Quaternions") rather than GLM's operator*, so the
-  // order is visible: the result applies b first.
-  const Vec3 va = vecPart(a), vb = vecPart(b);
-  return fromParts(a.w * b.w - glm::dot(va, vb), a.w * vb + b.w * va + glm::cross(va, vb));
+  return kernel::multiply(a, b);
 }
 
 Quat quatConjugate(const Quat& q) {
@@ -103,49 +101,20 @@ AxisAngle axisAngleFromQuat(const Quat& qIn) {
 Mat3 matrixFromQuat(const Quat& qIn) {
   requireUnit(qIn, "q");
   // Normalising first makes the result orthogonal to rounding even for |q| = 1 ± 1e-6.
-  const Quat q = quatNormalize(qIn);
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
-  return fromRowMajor({1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-                       2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),  //
-                       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
+  return kernel::matrixFromUnitQuat(quatNormalize(qIn));
 }
 
 Quat quatFromMatrix(const Mat3& mm) {
   requireRotation(mm, "matrix");
-  // m(r, c) in the slide's 1-based notation m_{r+1, c+1}.
-  auto m = [&](int r, int c) { return mm[c][r]; };
-  const double t = m(0, 0) + m(1, 1) + m(2, 2);
-  // 4w², 4x², 4y², 4z² are 1 + t, 1 + 2m11 − t, …: divide by the largest one (Shepperd).
-  const double d[4] = {1 + t, 1 + 2 * m(0, 0) - t, 1 + 2 * m(1, 1) - t, 1 + 2 * m(2, 2) - t};
-  int k = 0;
-  for (int i = 1; i < 4; ++i)
-    if (d[i] > d[k]) k = i;
-  if (!(d[k] > 0)) throw InvalidInput("matrix is not a rotation (no quaternion has this matrix)");
-  const double s = std::sqrt(d[k]);  // = 2|component k|
-  const double f = 0.5 / s;
   Quat q;
-  switch (k) {
-    case 0:
-      q = quat(0.5 * s, (m(2, 1) - m(1, 2)) * f, (m(0, 2) - m(2, 0)) * f, (m(1, 0) - m(0, 1)) * f);
-      break;
-    case 1:
-      q = quat((m(2, 1) - m(1, 2)) * f, 0.5 * s, (m(0, 1) + m(1, 0)) * f, (m(0, 2) + m(2, 0)) * f);
-      break;
-    case 2:
-      q = quat((m(0, 2) - m(2, 0)) * f, (m(0, 1) + m(1, 0)) * f, 0.5 * s, (m(1, 2) + m(2, 1)) * f);
-      break;
-    default:
-      q = quat((m(1, 0) - m(0, 1)) * f, (m(0, 2) + m(2, 0)) * f, (m(1, 2) + m(2, 1)) * f, 0.5 * s);
-  }
-  return quatCanonical(quatNormalize(q));
+  if (!kernel::quatFromRotationMatrix(mm, q)) throw InvalidInput("matrix is not a rotation (no quaternion has this matrix)");
+  return quatCanonical(q);
 }
 
 Vec3 quatRotate(const Quat& q, const Vec3& p) {
   requireUnit(q, "q");
   requireFinite(p, "p");
-  const Vec3 v = vecPart(q);
-  const Vec3 t = 2.0 * glm::cross(v, p);
-  return p + q.w * t + glm::cross(v, t);
+  return kernel::rotate(q, p);
 }
 
 Vec3 rotateAboutPoint(const Quat& q, const Vec3& c, const Vec3& p) {

@@ -265,35 +265,92 @@ function wrap(module, fn, signature) {
   };
 }
 
-function float64(fn, name, value) {
-  if (!(value instanceof Float64Array)) throw new Error(`${fn}: ${name} must be a Float64Array`);
-  return value;
-}
-
-/** Batch entry points: one call for n operations over flat Float64Arrays; results are copies. */
+/**
+ * Batch entry points: one call for n operations over flat Float64Arrays (4 numbers a quaternion,
+ * 9 a matrix, 3 a vector or an Euler triple, 1 a parameter t); results are fresh Float64Arrays.
+ * Inputs are copied into buffers inside the module's memory, kept between calls and grown as
+ * needed, and the core reads them in place.
+ */
 function makeBatch(module) {
-  const call = (fn, ...args) => {
-    try {
-      return new Float64Array(module[`batch_${fn}`](...args));
-    } catch (err) {
-      return rethrow(`batch.${fn}`, err);
+  const buffers = []; // buffers[k] = { address, bytes }
+
+  function buffer(k, bytes) {
+    const b = buffers[k];
+    if (b && b.bytes >= bytes) return b.address;
+    if (b) module._free(b.address);
+    const address = module._malloc(bytes);
+    if (!address) throw new Error('the core is out of memory for this batch');
+    buffers[k] = { address, bytes };
+    return address;
+  }
+
+  /**
+   * @param {string} fn the batch function
+   * @param {[string, Float64Array, number][]} inputs name, array and numbers per item of each input
+   * @param {number} outStride numbers per item of the result
+   * @param {unknown[]} leading arguments that come before the addresses (sequence, kind)
+   */
+  function run(fn, inputs, outStride, leading = []) {
+    let n;
+    for (const [name, array, stride] of inputs) {
+      if (!(array instanceof Float64Array)) throw new Error(`batch.${fn}: ${name} must be a Float64Array`);
+      if (array.length % stride !== 0)
+        throw new Error(
+          `batch.${fn}: ${name} must hold a multiple of ${stride} numbers, got ${array.length}`,
+        );
+      const items = array.length / stride;
+      if (n !== undefined && items !== n)
+        throw new Error(`batch.${fn}: the arrays hold different numbers of items (${n} and ${items})`);
+      n = items;
     }
-  };
+    const addresses = inputs.map(([, array], k) => buffer(k, Math.max(8, array.byteLength)));
+    const out = buffer(inputs.length, Math.max(8, 8 * n * outStride));
+    // Copy after every allocation: growing the memory replaces module.HEAPF64.
+    inputs.forEach(([, array], k) => module.HEAPF64.set(array, addresses[k] / 8));
+    try {
+      module[`batch_${fn}`](...leading, ...addresses, out, n);
+    } catch (err) {
+      rethrow(`batch.${fn}`, err);
+    }
+    return module.HEAPF64.slice(out / 8, out / 8 + n * outStride);
+  }
+
   return {
     quatMultiply: (a, b) =>
-      call('quatMultiply', float64('quatMultiply', 'a', a), float64('quatMultiply', 'b', b)),
-    matrixFromQuat: (q) => call('matrixFromQuat', float64('matrixFromQuat', 'q', q)),
-    quatFromMatrix: (m) => call('quatFromMatrix', float64('quatFromMatrix', 'm', m)),
-    matrixFromEuler: (seq, kind, angles) =>
-      call(
-        'matrixFromEuler',
-        checkArg('matrixFromEuler', 'seq', 'str', seq),
-        checkArg('matrixFromEuler', 'kind', 'str', kind),
-        float64('matrixFromEuler', 'angles', angles),
+      run(
+        'quatMultiply',
+        [
+          ['a', a, 4],
+          ['b', b, 4],
+        ],
+        4,
       ),
+    matrixFromQuat: (q) => run('matrixFromQuat', [['q', q, 4]], 9),
+    quatFromMatrix: (m) => run('quatFromMatrix', [['m', m, 9]], 4),
+    matrixFromEuler: (seq, kind, angles) =>
+      run('matrixFromEuler', [['angles', angles, 3]], 9, [
+        checkArg('batch.matrixFromEuler', 'seq', 'str', seq),
+        checkArg('batch.matrixFromEuler', 'kind', 'str', kind),
+      ]),
     slerp: (q0, q1, t) =>
-      call('slerp', float64('slerp', 'q0', q0), float64('slerp', 'q1', q1), float64('slerp', 't', t)),
-    quatRotate: (q, v) => call('quatRotate', float64('quatRotate', 'q', q), float64('quatRotate', 'v', v)),
+      run(
+        'slerp',
+        [
+          ['q0', q0, 4],
+          ['q1', q1, 4],
+          ['t', t, 1],
+        ],
+        4,
+      ),
+    quatRotate: (q, v) =>
+      run(
+        'quatRotate',
+        [
+          ['q', q, 4],
+          ['v', v, 3],
+        ],
+        3,
+      ),
   };
 }
 

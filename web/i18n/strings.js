@@ -15,7 +15,6 @@ export const STRINGS = {
 
   'home.map': { fr: 'Plan du cours', en: 'Course map' },
   'home.start': { fr: 'Commencer', en: 'Start' },
-  'home.resume': { fr: 'Reprendre', en: 'Resume' },
   'home.resumeAt': { fr: 'Reprendre à « {step} »', en: 'Resume at “{step}”' },
   'home.continue': {
     fr: 'Continuer là où vous en étiez : {title}',
@@ -94,8 +93,8 @@ export const STRINGS = {
     en: 'Euler angles {seq} ({kind})',
   },
   'frameRotation.matrix': {
-    fr: 'Les colonnes de ⁰R₁ sont les axes x₁, y₁, z₁ du repère 1 exprimés dans le repère 0.',
-    en: 'The columns of ⁰R₁ are frame 1’s axes x₁, y₁, z₁ expressed in frame 0.',
+    fr: 'Les colonnes de ⁰R₁ sont les axes {axes} du repère 1 exprimés dans le repère 0.',
+    en: 'The columns of ⁰R₁ are frame 1’s axes {axes} expressed in frame 0.',
   },
   'frameRotation.scene': { fr: 'le repère 0 et le repère 1 tourné', en: 'frame 0 and the rotated frame 1' },
   'euler.intrinsic': { fr: 'intrinsèques, axes mobiles', en: 'intrinsic, moving axes' },

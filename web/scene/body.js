@@ -4,7 +4,7 @@ import { BODY_COLORS } from './colors.js';
 /**
  * A small aeroplane-like body whose orientation reads at a glance, in its own frame: the nose points along +x, the
  * fin stands up along +z, and only the +y wing has a yellow tip (so a half-turn about x cannot be mistaken for the
- * identity). Its size fits inside the unit axes.
+ * identity). Its size (about 1.3 long) fits inside the unit axes.
  * @returns {Group} meshes named for picking
  */
 export function makeAsymmetricBody() {
@@ -31,5 +31,6 @@ export function makeAsymmetricBody() {
   );
   fin.position.set(-0.36, 0, 0.19);
   body.add(fuselage, nose, wing, wingTip, fin);
+  body.scale.setScalar(1.25);
   return body;
 }

@@ -26,7 +26,7 @@ export class SceneView {
    * @param {HTMLElement} container the element the canvas fills (its CSS decides the size)
    * @param {{ label: string, cameraPosition?: number[] }} options label: what the scene shows, for screen readers
    */
-  constructor(container, { label, cameraPosition = [3.1, 2.2, 1.9] }) {
+  constructor(container, { label, cameraPosition = [2.95, 2.05, 1.55] }) {
     this.container = container;
     this.scene = new Scene();
     this.scene.background = new Color(BACKGROUND);
@@ -35,7 +35,7 @@ export class SceneView {
     sun.position.set(2, 3, 5);
     this.scene.add(sun);
 
-    this.camera = new PerspectiveCamera(40, 4 / 3, 0.05, 50);
+    this.camera = new PerspectiveCamera(44, 16 / 10, 0.05, 50);
     this.camera.up.set(0, 0, 1); // the course draws z up
     this.camera.position.set(...cameraPosition);
 

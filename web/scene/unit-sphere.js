@@ -5,7 +5,7 @@ import { Mesh, MeshBasicMaterial, SphereGeometry } from 'three';
  * @param {{ radius?: number, color?: number, opacity?: number }} [options]
  * @returns {Mesh}
  */
-export function makeUnitSphere({ radius = 1, color = 0x9aa0a6, opacity = 0.18 } = {}) {
+export function makeUnitSphere({ radius = 1, color = 0x9aa0a6, opacity = 0.1 } = {}) {
   const material = new MeshBasicMaterial({
     color,
     wireframe: true,
@@ -13,5 +13,5 @@ export function makeUnitSphere({ radius = 1, color = 0x9aa0a6, opacity = 0.18 } 
     opacity,
     depthWrite: false,
   });
-  return new Mesh(new SphereGeometry(radius, 24, 16), material);
+  return new Mesh(new SphereGeometry(radius, 24, 12), material);
 }

@@ -57,8 +57,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     panel.className = 'elementary-panel';
     panel.dataset.axis = axis;
     panel.innerHTML = `
-      <h4 class="axis-${axis}"></h4>
-      <label class="show-choice"><input type="radio" name="${radioName}" value="${axis}"> <span></span></label>`;
+      <div class="panel-head">
+        <h4 class="axis-${axis}"></h4>
+        <label class="show-choice"><input type="radio" name="${radioName}" value="${axis}"> <span></span></label>
+      </div>
+      <div class="panel-body"></div>`;
     const input = new AngleInput({
       labelHtml: renderTex(`\\theta_${axis}`),
       labelText: `θ${axis}`,
@@ -76,7 +79,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       name: `R${axis}(θ${axis})`,
       lang,
     });
-    panel.append(input.element, matrix.element);
+    panel.querySelector('.panel-body').append(input.element, matrix.element);
     const radio = panel.querySelector('input[type=radio]');
     radio.addEventListener('change', () => {
       shown = axis;

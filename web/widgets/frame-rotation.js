@@ -21,12 +21,15 @@ const GREEK_TEXT = ['α', 'β', 'γ'];
  * body) and reads ^0R_1 live from the core. Convention (NOTES.md, "Forme en Cosinus"): the COLUMNS of ^0R_1 are
  * frame 1's axes x₁, y₁, z₁ expressed in frame 0, so ^0R_1 maps frame-1 coordinates to frame-0 coordinates.
  *
- * Props: sequence ('ZYX'), kind ('intrinsic'), angles (initial, degrees), draggable (true).
+ * Props: sequence ('ZYX'), kind ('intrinsic'), angles (initial, degrees), draggable (true), axisLetters ('xyz', or
+ * 'ijk' as in the lecture's i₁, j₁, k₁).
  * Saved: { angles: [deg, deg, deg] }.
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
   const sequence = props.sequence ?? 'ZYX';
   const kind = props.kind ?? 'intrinsic';
+  const letters = props.axisLetters ?? 'xyz';
+  const axisNames = [...letters].map((letter) => `${letter}₁`);
   let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 20, 10];
   let language = lang;
 
@@ -35,10 +38,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     <h3 class="widget-title"></h3>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
-    <fieldset class="angles"><legend></legend></fieldset>
-    <div class="readout"></div>
-    <p class="readout-note"></p>
-    <p class="readout-check" data-readout="defect"></p>`;
+    <div class="controls-readout">
+      <fieldset class="angles"><legend></legend></fieldset>
+      <div class="readout-column">
+        <div class="readout"></div>
+        <p class="readout-note"></p>
+        <p class="readout-check" data-readout="defect"></p>
+      </div>
+    </div>`;
   const title = host.querySelector('.widget-title');
   const legend = host.querySelector('legend');
   const hint = host.querySelector('.scene-hint');
@@ -46,17 +53,17 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const check = host.querySelector('.readout-check');
 
   const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
-  const frame0 = makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 });
+  const frame0 = makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55, letters });
   const frame1 = new Group();
   const body = makeAsymmetricBody();
-  frame1.add(makeFrameAxes({ index: 1 }), body);
+  frame1.add(makeFrameAxes({ index: 1, letters }), body);
   view.scene.add(makeUnitSphere(), frame0, frame1);
 
   const matrix = new MatrixView({
     nameTex: `{}^{0}R_{1} = R_{${sequence}}(${GREEK.join(',')})`,
     name: '⁰R₁',
     lang,
-    columns: ['x', 'y', 'z'].map((axis) => ({ text: `${axis}₁`, axis })),
+    columns: ['x', 'y', 'z'].map((axis, i) => ({ text: axisNames[i], axis })),
   });
   host.querySelector('.readout').append(matrix.element);
 
@@ -107,7 +114,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     title.textContent = t('frameRotation.title', next);
     legend.textContent = t('frameRotation.angles', next, { seq: sequence, kind: t(`euler.${kind}`, next) });
     hint.textContent = t(props.draggable === false ? 'scene.hint' : 'scene.hintDragBody', next);
-    note.textContent = t('frameRotation.matrix', next);
+    note.textContent = t('frameRotation.matrix', next, { axes: axisNames.join(', ') });
     view.setLabel(t('scene.label', next, { what: t('frameRotation.scene', next) }));
     inputs.forEach((input, i) => {
       input.setLabel(...angleLabel(sequence, kind, i, next));

@@ -23,6 +23,7 @@ export const WIDGETS = {
         kind: { enum: ['intrinsic', 'extrinsic'] },
         angles: { type: 'array', minItems: 3, maxItems: 3, items: degrees },
         draggable: { type: 'boolean' },
+        axisLetters: { enum: ['xyz', 'ijk'] },
       },
     },
   },

@@ -10,19 +10,19 @@
 namespace rot {
 
 /// Throws unless x is finite. `what` names the argument in the message.
-void requireFinite(double x, const std::string& what);
-void requireFinite(const Vec3& v, const std::string& what);
-void requireFinite(const Quat& q, const std::string& what);
-void requireFinite(const Mat3& m, const std::string& what);
+void requireFinite(double x, const char* what);
+void requireFinite(const Vec3& v, const char* what);
+void requireFinite(const Quat& q, const char* what);
+void requireFinite(const Mat3& m, const char* what);
 
 /// Throws unless v is finite and not (numerically) zero; returns v / |v|.
-Vec3 requireDirection(const Vec3& v, const std::string& what);
+Vec3 requireDirection(const Vec3& v, const char* what);
 
 /// Throws unless q is finite and |q| is within kUnitTolerance of 1.
-void requireUnit(const Quat& q, const std::string& what);
+void requireUnit(const Quat& q, const char* what);
 
 /// Throws unless q is finite and non-zero.
-void requireNonZero(const Quat& q, const std::string& what);
+void requireNonZero(const Quat& q, const char* what);
 
 /// Formats a number for messages (six significant digits, "NaN", "Infinity").
 std::string formatNumber(double x);

@@ -38,5 +38,5 @@ Mat3 crossMatrix(const Vec3& u);
 namespace rot {
 /// Throws unless m is a rotation within kUnitTolerance; the message gives the defect and points to
 /// nearestRotation.
-void requireRotation(const Mat3& m, const std::string& what);
+void requireRotation(const Mat3& m, const char* what);
 }  // namespace rot

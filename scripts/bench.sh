@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# npm run bench: builds what it needs, then measures the same batches natively, in WebAssembly
+# under node and with three.js's own maths, side by side in one run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build-native.sh >/dev/null
+bash scripts/build-wasm.sh >/dev/null
+node bench/core-bench.mjs "$@"

@@ -1,0 +1,105 @@
+// The arithmetic of the hot conversions, with no checks: each kernel assumes its preconditions
+// (finite input, unit quaternion, rotation matrix) and the checked API in quaternion.cpp,
+// euler.cpp and interpolation.cpp calls it after checking them. The batch entry points check a
+// whole array once and then run the kernels, so the maths exists once and per-item cost stays
+// the arithmetic's.
+#pragma once
+
+#include <cmath>
+
+#include "rot/types.hpp"
+
+namespace rot::kernel {
+
+/// Hamilton product a b (slide "Opérations sur Quaternions"), written out so the order is visible.
+inline Quat multiply(const Quat& a, const Quat& b) {
+  return quat(a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+              a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
+}
+
+/// The rotation matrix of a unit quaternion.
+inline Mat3 matrixFromUnitQuat(const Quat& q) {
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  Mat3 m;  // m[col][row]
+  m[0][0] = 1 - 2 * (y * y + z * z), m[1][0] = 2 * (x * y - w * z), m[2][0] = 2 * (x * z + w * y);
+  m[0][1] = 2 * (x * y + w * z), m[1][1] = 1 - 2 * (x * x + z * z), m[2][1] = 2 * (y * z - w * x);
+  m[0][2] = 2 * (x * z - w * y), m[1][2] = 2 * (y * z + w * x), m[2][2] = 1 - 2 * (x * x + y * y);
+  return m;
+}
+
+/// The unit quaternion (w ≥ 0, up to the 180° tie) of a rotation matrix, by Shepperd's method:
+/// divide by the largest of 4w², 4x², 4y², 4z², so no trace is a problem (unlike the slide's 4w).
+/// Returns false if the matrix has no positive diagonal term (not a rotation).
+inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
+  auto m = [&](int r, int c) { return mm[c][r]; };
+  const double t = m(0, 0) + m(1, 1) + m(2, 2);
+  const double d[4] = {1 + t, 1 + 2 * m(0, 0) - t, 1 + 2 * m(1, 1) - t, 1 + 2 * m(2, 2) - t};
+  int k = 0;
+  for (int i = 1; i < 4; ++i)
+    if (d[i] > d[k]) k = i;
+  if (!(d[k] > 0)) return false;
+  const double s = std::sqrt(d[k]);  // = 2 |component k|
+  const double f = 0.5 / s;
+  switch (k) {
+    case 0:
+      q = quat(0.5 * s, (m(2, 1) - m(1, 2)) * f, (m(0, 2) - m(2, 0)) * f, (m(1, 0) - m(0, 1)) * f);
+      break;
+    case 1:
+      q = quat((m(2, 1) - m(1, 2)) * f, 0.5 * s, (m(0, 1) + m(1, 0)) * f, (m(0, 2) + m(2, 0)) * f);
+      break;
+    case 2:
+      q = quat((m(0, 2) - m(2, 0)) * f, (m(0, 1) + m(1, 0)) * f, 0.5 * s, (m(1, 2) + m(2, 1)) * f);
+      break;
+    default:
+      q = quat((m(1, 0) - m(0, 1)) * f, (m(0, 2) + m(2, 0)) * f, (m(1, 2) + m(2, 1)) * f, 0.5 * s);
+  }
+  // Exact rotations give |q| = 1 to rounding; renormalising keeps near-rotations on S³.
+  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  const double sign = q.w < 0 ? -1.0 : 1.0;
+  q = quat(sign * q.w / n, sign * q.x / n, sign * q.y / n, sign * q.z / n);
+  return true;
+}
+
+/// p' = q p q* for a unit q, as t = 2 v × p, p' = p + w t + v × t (15M 15A: NOTES.md).
+inline Vec3 rotate(const Quat& q, const Vec3& p) {
+  const Vec3 v(q.x, q.y, q.z);
+  const Vec3 t = 2.0 * glm::cross(v, p);
+  return p + q.w * t + glm::cross(v, t);
+}
+
+/// The elementary rotation about principal axis 0, 1 or 2 (x, y, z) by an angle with the given
+/// cosine and sine, as on the slide "Rotation autour des axes".
+inline Mat3 principal(int axis, double c, double s) {
+  Mat3 m(1.0);  // m[col][row]
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  m[i][i] = c, m[j][j] = c, m[i][j] = s, m[j][i] = -s;
+  return m;
+}
+
+/// R_a(x) R_b(y) R_c(z) for principal axes a, b, c (the intrinsic Euler product).
+inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
+  return principal(a, std::cos(angles.x), std::sin(angles.x)) * principal(b, std::cos(angles.y), std::sin(angles.y)) *
+         principal(c, std::cos(angles.z), std::sin(angles.z));
+}
+
+/// SLERP along the great arc from unit q0 to unit q1 as given (the caller picks the sign of q1).
+/// Where the arc is too short for sin Ω to divide by, normalized LERP is exact to rounding.
+inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
+  const double d = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
+  const Quat e = quat(q1.w - d * q0.w, q1.x - d * q0.x, q1.y - d * q0.y, q1.z - d * q0.z);
+  const double omega = std::atan2(std::sqrt(e.w * e.w + e.x * e.x + e.y * e.y + e.z * e.z), d);
+  const double s = std::sin(omega);
+  double a, b;
+  if (s < 1e-9) {
+    a = 1 - t;
+    b = t;
+  } else {
+    a = std::sin((1 - t) * omega) / s;
+    b = std::sin(t * omega) / s;
+  }
+  const Quat r = quat(a * q0.w + b * q1.w, a * q0.x + b * q1.x, a * q0.y + b * q1.y, a * q0.z + b * q1.z);
+  const double n = std::sqrt(r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z);
+  return quat(r.w / n, r.x / n, r.y / n, r.z / n);
+}
+
+}  // namespace rot::kernel
