@@ -50,13 +50,17 @@ const core = await loadRotationCore();
 const mats = core.batch.matrixFromQuat(qa);
 let sink = 0;
 
+// Results go into preallocated arrays, as three.js's loop writes into its own.
+const o4 = new Float64Array(4 * N),
+  o9 = new Float64Array(9 * N),
+  o3 = new Float64Array(3 * N);
 const wasm = {
-  quatMultiply: () => (sink += core.batch.quatMultiply(qa, qb)[0]),
-  matrixFromQuat: () => (sink += core.batch.matrixFromQuat(qa)[0]),
-  quatFromMatrix: () => (sink += core.batch.quatFromMatrix(mats)[0]),
-  matrixFromEuler: () => (sink += core.batch.matrixFromEuler('ZYX', 'intrinsic', angles)[0]),
-  slerp: () => (sink += core.batch.slerp(qa, qb, ts)[0]),
-  quatRotate: () => (sink += core.batch.quatRotate(qa, vs)[0]),
+  quatMultiply: () => (sink += core.batch.quatMultiply(qa, qb, o4)[0]),
+  matrixFromQuat: () => (sink += core.batch.matrixFromQuat(qa, o9)[0]),
+  quatFromMatrix: () => (sink += core.batch.quatFromMatrix(mats, o4)[0]),
+  matrixFromEuler: () => (sink += core.batch.matrixFromEuler('ZYX', 'intrinsic', angles, o9)[0]),
+  slerp: () => (sink += core.batch.slerp(qa, qb, ts, o4)[0]),
+  quatRotate: () => (sink += core.batch.quatRotate(qa, vs, o3)[0]),
 };
 
 // three.js, its own objects and methods, scratch objects reused (no allocation per item); data

@@ -89,7 +89,7 @@ async function render(message) {
     <section class="hero">
       <h1>${esc(manifest.course.title[lang])}</h1>
       <p class="subtitle">${esc(manifest.course.subtitle[lang])}</p>
-      <p class="after">${esc(manifest.course.after)}</p>
+      <p class="after">${esc(manifest.course.after[lang])}</p>
       ${resume}
     </section>
     <section class="course-map" aria-labelledby="map-title">

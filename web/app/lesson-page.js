@@ -112,9 +112,11 @@ function buildStep(step, i) {
     <div class="step-text">
       <h2 id="${esc(step.id)}-title"><span class="step-number">${i + 1}</span> <span class="step-title"></span></h2>
       <div class="prose"></div>
-      <label class="understood"><input type="checkbox"> <span data-i18n="lesson.understood"></span></label>
     </div>
-    ${hasWidgets ? '<div class="step-aside"></div>' : ''}`;
+    ${hasWidgets ? '<div class="step-aside"></div>' : ''}
+    <div class="step-foot">
+      <label class="understood"><input type="checkbox"> <span data-i18n="lesson.understood"></span></label>
+    </div>`;
   const checkbox = section.querySelector('.understood input');
   checkbox.checked = store.lesson(lessonId).understood.includes(step.id);
   checkbox.addEventListener('change', () => store.setUnderstood(lessonId, step.id, checkbox.checked));
@@ -125,7 +127,7 @@ function buildStep(step, i) {
     details.innerHTML = `<summary data-i18n="lesson.code"></summary>
       <pre><code class="language-cpp">${highlightCpp(code)}</code></pre>`;
     applyStrings(details, lang);
-    section.querySelector('.understood').before(details);
+    section.querySelector('.step-foot').prepend(details);
   });
   return { step, section, aside: section.querySelector('.step-aside') };
 }

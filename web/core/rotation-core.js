@@ -289,8 +289,9 @@ function makeBatch(module) {
    * @param {[string, Float64Array, number][]} inputs name, array and numbers per item of each input
    * @param {number} outStride numbers per item of the result
    * @param {unknown[]} leading arguments that come before the addresses (sequence, kind)
+   * @param {Float64Array} [into] where to write the result (a fresh array when omitted)
    */
-  function run(fn, inputs, outStride, leading = []) {
+  function run(fn, inputs, outStride, leading = [], into = undefined) {
     let n;
     for (const [name, array, stride] of inputs) {
       if (!(array instanceof Float64Array)) throw new Error(`batch.${fn}: ${name} must be a Float64Array`);
@@ -312,11 +313,16 @@ function makeBatch(module) {
     } catch (err) {
       rethrow(`batch.${fn}`, err);
     }
-    return module.HEAPF64.slice(out / 8, out / 8 + n * outStride);
+    const result = module.HEAPF64.subarray(out / 8, out / 8 + n * outStride);
+    if (into === undefined) return result.slice();
+    if (!(into instanceof Float64Array) || into.length !== result.length)
+      throw new Error(`batch.${fn}: out must be a Float64Array of ${result.length} numbers`);
+    into.set(result);
+    return into;
   }
 
   return {
-    quatMultiply: (a, b) =>
+    quatMultiply: (a, b, out) =>
       run(
         'quatMultiply',
         [
@@ -324,15 +330,23 @@ function makeBatch(module) {
           ['b', b, 4],
         ],
         4,
+        [],
+        out,
       ),
-    matrixFromQuat: (q) => run('matrixFromQuat', [['q', q, 4]], 9),
-    quatFromMatrix: (m) => run('quatFromMatrix', [['m', m, 9]], 4),
-    matrixFromEuler: (seq, kind, angles) =>
-      run('matrixFromEuler', [['angles', angles, 3]], 9, [
-        checkArg('batch.matrixFromEuler', 'seq', 'str', seq),
-        checkArg('batch.matrixFromEuler', 'kind', 'str', kind),
-      ]),
-    slerp: (q0, q1, t) =>
+    matrixFromQuat: (q, out) => run('matrixFromQuat', [['q', q, 4]], 9, [], out),
+    quatFromMatrix: (m, out) => run('quatFromMatrix', [['m', m, 9]], 4, [], out),
+    matrixFromEuler: (seq, kind, angles, out) =>
+      run(
+        'matrixFromEuler',
+        [['angles', angles, 3]],
+        9,
+        [
+          checkArg('batch.matrixFromEuler', 'seq', 'str', seq),
+          checkArg('batch.matrixFromEuler', 'kind', 'str', kind),
+        ],
+        out,
+      ),
+    slerp: (q0, q1, t, out) =>
       run(
         'slerp',
         [
@@ -341,8 +355,10 @@ function makeBatch(module) {
           ['t', t, 1],
         ],
         4,
+        [],
+        out,
       ),
-    quatRotate: (q, v) =>
+    quatRotate: (q, v, out) =>
       run(
         'quatRotate',
         [
@@ -350,6 +366,8 @@ function makeBatch(module) {
           ['v', v, 3],
         ],
         3,
+        [],
+        out,
       ),
   };
 }
