@@ -20,6 +20,19 @@ export default defineConfig({
         index: fileURLToPath(new URL('./web/index.html', import.meta.url)),
         lesson: fileURLToPath(new URL('./web/lesson.html', import.meta.url)),
       },
+      // Named vendor chunks: three.js (drawing) and the text stack (markdown-it + KaTeX) change rarely and are
+      // shared by both pages, so a browser caches them across lessons.
+      output: {
+        codeSplitting: {
+          groups: [
+            { name: 'three', test: /node_modules[\\/]three[\\/]/ },
+            {
+              name: 'text',
+              test: /node_modules[\\/](katex|markdown-it[^\\/]*|linkify-it|mdurl|uc\.micro|entities|punycode\.js)[\\/]/,
+            },
+          ],
+        },
+      },
     },
   },
   server: { fs: { allow: [fileURLToPath(new URL('./', import.meta.url))] } },

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 need=()
 have() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
-for pkg in emscripten libglm-dev libgtest-dev cmake ninja-build g++ chromium clang-format; do
+for pkg in emscripten libglm-dev nlohmann-json3-dev libgtest-dev cmake ninja-build g++ chromium clang-format; do
   have "$pkg" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then

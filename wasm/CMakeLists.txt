@@ -14,18 +14,22 @@ set(ROT_SOURCES
   src/matrix.cpp
   src/normalization.cpp
   src/quaternion.cpp)
+file(GLOB EXERCISE_SOURCES CONFIGURE_DEPENDS src/exercise/*.cpp src/exercise/kinds/*.cpp)
+list(APPEND ROT_SOURCES ${EXERCISE_SOURCES})
 
 if(EMSCRIPTEN)
   # Never -I/usr/include inside the wasm build (it drags glibc headers in): an include folder
   # that holds only a link to GLM (TOOLCHAIN.md).
   set(GLM_LINK_DIR ${CMAKE_BINARY_DIR}/glm-include)
   file(MAKE_DIRECTORY ${GLM_LINK_DIR})
-  if(NOT EXISTS ${GLM_LINK_DIR}/glm)
-    file(CREATE_LINK /usr/include/glm ${GLM_LINK_DIR}/glm SYMBOLIC)
-  endif()
+  foreach(lib glm nlohmann)
+    if(NOT EXISTS ${GLM_LINK_DIR}/${lib})
+      file(CREATE_LINK /usr/include/${lib} ${GLM_LINK_DIR}/${lib} SYMBOLIC)
+    endif()
+  endforeach()
 
   add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp)
-  target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
+  target_include_directories(rotcore_wasm PRIVATE include bindings src/exercise ${GLM_LINK_DIR})
   target_compile_options(rotcore_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(OUT_DIR ${CMAKE_SOURCE_DIR}/../web/core/gen)
   set_target_properties(rotcore_wasm PROPERTIES
@@ -43,8 +47,9 @@ else()
   enable_testing()
 
   add_library(rotcore STATIC ${ROT_SOURCES})
+  find_package(nlohmann_json REQUIRED)
   target_include_directories(rotcore PUBLIC include)
-  target_link_libraries(rotcore PUBLIC glm::glm)
+  target_link_libraries(rotcore PUBLIC glm::glm nlohmann_json::nlohmann_json)
   target_compile_options(rotcore PRIVATE -Wall -Wextra -Wpedantic)
 
   file(GLOB ROT_TESTS CONFIGURE_DEPENDS tests/*_test.cpp)

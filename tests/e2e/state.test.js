@@ -40,6 +40,13 @@ describe('the language', () => {
     );
     expect(await page.locator('section.step h2 .step-title').first().textContent()).not.toBe(frenchStep);
     expect(await page.locator('.toc summary').textContent()).toBe('Contents');
+    // the widgets follow: their labels, and the decimal point of their readouts
+    const place = findWidget('frame-rotation');
+    if (place) {
+      const widget = page.locator(`#${place.stepId} .widget[data-widget="frame-rotation"]`);
+      expect(await widget.locator('.widget-title').textContent()).toBe('Turn frame 1 against frame 0');
+      expect(await widget.locator('td').first().textContent()).toMatch(/^−?\d\.\d{3}$/);
+    }
     await page.reload();
     await page.waitForSelector('main[data-ready="true"]');
     expect(await page.locator('h1').textContent()).toBe(lesson.title.en);
@@ -117,6 +124,16 @@ describe('the saved state', () => {
     await gotoLesson(page, lessonAddress(baseUrl, place.lessonId, place.stepId));
     const widget = page.locator(`#${place.stepId} .widget[data-widget="frame-rotation"]`);
     expect(await widget.locator('[data-angle="angle-1"] input[type=text]').inputValue()).toBe('55');
+
+    // erasing asks first, then starts afresh
+    await page.goto(baseUrl);
+    page.once('dialog', (dialog) => dialog.accept());
+    await page.click('#state-panel button[data-action="reset"]');
+    await page.waitForSelector('.state-message.ok');
+    await page.locator(`.lesson-card[data-lesson="${place.lessonId}"] progress[value="0"]`).waitFor();
+    expect(
+      JSON.parse(await page.evaluate(() => localStorage.getItem('mouvements-3d/state'))).lessons,
+    ).toEqual({});
     expect(errors).toEqual([]);
     await page.close();
   });

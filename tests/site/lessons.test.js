@@ -32,7 +32,12 @@ describe('lessons/manifest.json', () => {
   });
 });
 
-describe.each(readyIds())('lesson %s', (id) => {
+// Every ready lesson, and any other folder that already holds a lesson.json (a lesson being written is checked too).
+const lessonIds = [
+  ...new Set([...readyIds(), ...lessonFolders().filter((id) => lessonFileExists(id, 'lesson.json'))]),
+];
+
+describe.each(lessonIds)('lesson %s', (id) => {
   it('has a lesson.json', () => {
     expect(lessonFileExists(id, 'lesson.json'), `lessons/${id}/lesson.json is missing`).toBe(true);
   });
@@ -57,15 +62,20 @@ describe.each(readyIds())('lesson %s', (id) => {
       expect(section.title.length, `${lang}.md #${section.id} title`).toBeGreaterThan(0);
   });
 
-  it('names only widgets that exist, with props they accept', () => {
-    for (const step of lesson.steps) {
-      for (const [index, { widget, props }] of (step.widgets ?? []).entries()) {
-        const where = `${id} step ${step.id} widget ${index}`;
-        expect(Object.keys(WIDGETS), `${where}: no widget "${widget}" in web/widgets/registry.js`).toContain(
-          widget,
-        );
-        expect(validate(WIDGETS[widget].props, props ?? {}), `${where} props`).toEqual([]);
-      }
+  it('names only widgets that exist in web/widgets/registry.js, with props they accept', () => {
+    const uses = lesson.steps.flatMap((step) =>
+      (step.widgets ?? []).map(({ widget, props }, index) => ({
+        where: `${step.id}/${index}`,
+        widget,
+        props,
+      })),
+    );
+    const missing = uses
+      .filter((u) => !Object.hasOwn(WIDGETS, u.widget))
+      .map((u) => `${u.where}: ${u.widget}`);
+    expect(missing, 'widgets named by the lesson but not in the registry').toEqual([]);
+    for (const { where, widget, props } of uses) {
+      expect(validate(WIDGETS[widget].props, props ?? {}), `${where} ${widget} props`).toEqual([]);
     }
   });
 

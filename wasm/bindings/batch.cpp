@@ -26,7 +26,8 @@ void requireCount(int n) {
 
 void requireFiniteItems(const double* p, int n, int stride, const char* what) {
   for (int i = 0; i < n * stride; ++i)
-    if (!std::isfinite(p[i])) itemError(what, i / stride, "must hold finite numbers, got " + formatNumber(p[i]));
+    if (!std::isfinite(p[i]))
+      itemError(what, i / stride, "must hold finite numbers, got " + formatNumber(p[i]));
 }
 
 Quat quatAt(const double* p, int i) { return quat(p[4 * i], p[4 * i + 1], p[4 * i + 2], p[4 * i + 3]); }
@@ -81,13 +82,15 @@ void quatFromMatrix(Address m, Address out, int n) {
     const RotationDefect d = rotationDefect(r, kUnitTolerance);
     Quat q;
     if (!d.isRotation || !kernel::quatFromRotationMatrix(r, q))
-      itemError("m", i, "is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) + ", det = " +
-                            formatNumber(d.determinant));
+      itemError("m", i,
+                "is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
+                    ", det = " + formatNumber(d.determinant));
     put(outAt(out), i, quatCanonical(q));
   }
 }
 
-void matrixFromEuler(const std::string& seqName, const std::string& kindName, Address angles, Address out, int n) {
+void matrixFromEuler(const std::string& seqName, const std::string& kindName, Address angles, Address out,
+                     int n) {
   requireCount(n);
   const EulerSequence seq = parseEulerSequence(seqName);
   const bool intrinsic = parseEulerKind(kindName) == EulerKind::Intrinsic;
@@ -96,7 +99,8 @@ void matrixFromEuler(const std::string& seqName, const std::string& kindName, Ad
   // Extrinsic ABC (a, b, c) is intrinsic CBA (c, b, a) (conventions.hpp, claim 8).
   const int i0 = intrinsic ? seq.first : seq.third, i2 = intrinsic ? seq.third : seq.first;
   for (int i = 0; i < n; ++i) {
-    const Vec3 v = intrinsic ? Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]) : Vec3(a[3 * i + 2], a[3 * i + 1], a[3 * i]);
+    const Vec3 v =
+        intrinsic ? Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]) : Vec3(a[3 * i + 2], a[3 * i + 1], a[3 * i]);
     put(outAt(out), i, kernel::principalProduct(i0, seq.second, i2, v));
   }
 }
@@ -131,7 +135,8 @@ namespace {
 std::vector<double> small;  // result of the two val-based entries; copied by the facade at once
 
 std::vector<double> numbers(const val& array, const char* what, size_t stride) {
-  if (!array.instanceof(val::global("Float64Array"))) throw InvalidInput(std::string(what) + " must be a Float64Array");
+  if (!array.instanceof (val::global("Float64Array")))
+    throw InvalidInput(std::string(what) + " must be a Float64Array");
   std::vector<double> v = emscripten::convertJSArrayToNumberVector<double>(array);
   if (v.size() % stride != 0)
     throw InvalidInput(std::string(what) + " must hold a multiple of " + std::to_string(stride) + " numbers");
@@ -142,7 +147,8 @@ std::vector<double> numbers(const val& array, const char* what, size_t stride) {
 val angularSpeedAlong(const std::string& method, const val& q0Js, const val& q1Js, int samples) {
   const auto q0 = numbers(q0Js, "q0", 4), q1 = numbers(q1Js, "q1", 4);
   if (q0.size() != 4 || q1.size() != 4) throw InvalidInput("q0 and q1 must be one quaternion each");
-  small = rot::angularSpeedAlong(parseInterpolationMethod(method), quatAt(q0.data(), 0), quatAt(q1.data(), 0), samples);
+  small = rot::angularSpeedAlong(parseInterpolationMethod(method), quatAt(q0.data(), 0), quatAt(q1.data(), 0),
+                                 samples);
   return val(emscripten::typed_memory_view(small.size(), small.data()));
 }
 

@@ -15,7 +15,8 @@ std::string formatNumber(double x) {
 }
 
 void requireFinite(double x, const char* what) {
-  if (!std::isfinite(x)) throw InvalidInput(std::string(what) + " must be a finite number, got " + formatNumber(x));
+  if (!std::isfinite(x))
+    throw InvalidInput(std::string(what) + " must be a finite number, got " + formatNumber(x));
 }
 
 void requireFinite(const Vec3& v, const char* what) {
@@ -31,7 +32,8 @@ void requireFinite(const Quat& q, const char* what) {
   const char* names[4] = {"w", "x", "y", "z"};
   for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(parts[i]))
-      throw InvalidInput(std::string(what) + "." + names[i] + " must be a finite number, got " + formatNumber(parts[i]));
+      throw InvalidInput(std::string(what) + "." + names[i] + " must be a finite number, got " +
+                         formatNumber(parts[i]));
   }
 }
 
@@ -47,7 +49,8 @@ Vec3 requireDirection(const Vec3& v, const char* what) {
   requireFinite(v, what);
   const double n = glm::length(v);
   // Below this the direction is noise: no axis can be read from it.
-  if (!(n > 1e-300) || !std::isfinite(n)) throw InvalidInput(std::string(what) + " must be a non-zero vector");
+  if (!(n > 1e-300) || !std::isfinite(n))
+    throw InvalidInput(std::string(what) + " must be a non-zero vector");
   return v / n;
 }
 

@@ -37,7 +37,8 @@ Quat slerp(const Quat& q0, const Quat& q1In, double t, Path path) {
   // q1 = −q0 (a full turn the long way from a rotation to itself): every great circle through
   // q0 and −q0 is a geodesic, so no unique path exists.
   const Quat e = sum(q1, q0);
-  if (dot4(e, e) < 1e-18) throw InvalidInput("slerp from q to −q (a full turn the long way) has no unique path");
+  if (dot4(e, e) < 1e-18)
+    throw InvalidInput("slerp from q to −q (a full turn the long way) has no unique path");
   return kernel::slerpArc(q0, q1, t);
 }
 

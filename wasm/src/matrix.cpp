@@ -74,7 +74,8 @@ namespace rot {
 void requireRotation(const Mat3& m, const char* what) {
   const RotationDefect d = rotationDefect(m, kUnitTolerance);
   if (!d.isRotation)
-    throw InvalidInput(std::string(what) + " is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
+    throw InvalidInput(std::string(what) +
+                       " is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
                        ", det = " + formatNumber(d.determinant) + " (nearestRotation gives the closest one)");
 }
 }  // namespace rot

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "rot/checks.hpp"
-#include "rot/kernels.hpp"
 #include "rot/conventions.hpp"
+#include "rot/kernels.hpp"
 #include "rot/matrix.hpp"
 
 namespace rot {
@@ -107,7 +107,8 @@ Mat3 matrixFromQuat(const Quat& qIn) {
 Quat quatFromMatrix(const Mat3& mm) {
   requireRotation(mm, "matrix");
   Quat q;
-  if (!kernel::quatFromRotationMatrix(mm, q)) throw InvalidInput("matrix is not a rotation (no quaternion has this matrix)");
+  if (!kernel::quatFromRotationMatrix(mm, q))
+    throw InvalidInput("matrix is not a rotation (no quaternion has this matrix)");
   return quatCanonical(q);
 }
 

@@ -29,7 +29,7 @@ const header = mountSiteHeader(document.getElementById('site-header'), {
   onLanguage: (next) => setLanguage(next),
 });
 
-let page = null; // { lesson, widgets } once built
+let page = null; // { lesson, steps, widgets, prev, next } once built
 
 async function prose(language) {
   if (!proseCache.has(language)) proseCache.set(language, await loadProse(lessonId, language));
@@ -89,15 +89,18 @@ async function build() {
     next?.ready
       ? `<a class="next" rel="next" href="${lessonUrl(next.id)}"><span data-i18n="lesson.next"></span></a>`
       : next
-        ? `<p class="next coming" data-next-title='${esc(JSON.stringify(next.title ?? {}))}'></p>`
+        ? '<p class="next coming"></p>'
         : '',
   ].join('');
   page = { lesson, steps, widgets, prev, next };
   await renderText();
   trackCurrentStep(steps);
   scrollToHash();
+  const scrolled = window.scrollY;
+  widgets.setLanguage(lang); // in case the language changed while the lesson loaded
   await Promise.all(steps.map((s) => widgets.mountStep(s.aside, s.step)));
-  scrollToHash();
+  // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
+  if (window.scrollY === scrolled) scrollToHash();
   main.dataset.ready = 'true';
 }
 
@@ -135,7 +138,9 @@ function buildStep(step, i) {
 /** Writes every text of the page in the current language (prose, titles, interface strings). */
 async function renderText() {
   const { lesson, steps, next } = page;
-  const text = await prose(lang);
+  const language = lang;
+  const text = await prose(language);
+  if (language !== lang) return; // switched again meanwhile: that switch renders
   applyDocumentLanguage(lang);
   document.title = `${pick(lesson.title, lang)} — ${manifest.course.title[lang]}`;
   main.querySelector('.lesson-head h1').textContent = pick(lesson.title, lang);
@@ -168,7 +173,8 @@ async function setLanguage(next) {
   store.setLanguage(next);
   lang = next;
   header.setLanguage(next);
-  if (!page) return renderNotFound();
+  if (!lessonId || !isReady(lessonId)) return renderNotFound();
+  if (!page) return; // still loading: build() renders in the language current by then
   await renderText();
   page.widgets.setLanguage(next);
 }

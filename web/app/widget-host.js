@@ -58,7 +58,7 @@ export class WidgetHost {
   fail(host, key, params) {
     const message = document.createElement('p');
     message.className = 'widget-error';
-    message.setAttribute('role', 'alert');
+    message.setAttribute('role', 'note');
     message.dataset.i18n = key;
     message.dataset.i18nParams = JSON.stringify(params);
     message.textContent = t(key, this.lang, params);

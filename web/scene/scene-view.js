@@ -14,17 +14,42 @@ import { BACKGROUND } from './colors.js';
 const scratchPointer = new Vector2();
 
 /**
+ * At most this many scenes hold a WebGL context at once. Chromium keeps 16 per page and silently kills the oldest
+ * beyond; instead we release the scene hidden the longest and rebuild it when it scrolls back. Tests lower the
+ * budget through `window.M3D_MAX_LIVE_SCENES`.
+ */
+const DEFAULT_MAX_LIVE_SCENES = 8;
+/** @type {Set<SceneView>} the scenes that hold a WebGL context now */
+const liveScenes = new Set();
+
+function maxLiveScenes() {
+  const override = Number(globalThis.M3D_MAX_LIVE_SCENES);
+  return Number.isInteger(override) && override > 0 ? override : DEFAULT_MAX_LIVE_SCENES;
+}
+
+/** Frees the context of the scene off-screen the longest, when the budget is spent. */
+function makeRoomForOneContext() {
+  if (liveScenes.size < maxLiveScenes()) return;
+  const hidden = [...liveScenes]
+    .filter((view) => !view.visible)
+    .sort((a, b) => a.hiddenSince - b.hiddenSince);
+  hidden[0]?.releaseContext();
+}
+
+/**
  * One live 3-D scene in the page: a canvas, a camera orbiting the origin, lights, and the course's conventions
  * (right-handed, z up). It renders on demand only — after a change, a camera move or a resize — and not at all
  * while off-screen; the WebGL context is created the first time the scene scrolls into view.
  *
  * The canvas keeps its drawing buffer (preserveDrawingBuffer) so tests can read its pixels; `data-frames` counts
- * the frames drawn, to check that nothing is drawn when nothing moves.
+ * the frames drawn, to check that nothing is drawn when nothing moves; `data-context` says whether the scene holds
+ * a WebGL context ('live') or not ('none' yet, or 'released' to make room for others).
  */
 export class SceneView {
   /**
    * @param {HTMLElement} container the element the canvas fills (its CSS decides the size)
-   * @param {{ label: string, cameraPosition?: number[] }} options label: what the scene shows, for screen readers
+   * @param {{ label: string, cameraPosition?: number[] }} options label: what the scene shows, for screen readers;
+   *   cameraPosition in scene units (a frame axis is 1 long)
    */
   constructor(container, { label, cameraPosition = [2.95, 2.05, 1.55] }) {
     this.container = container;
@@ -43,6 +68,9 @@ export class SceneView {
     this.canvas.className = 'scene-canvas';
     this.canvas.setAttribute('role', 'img');
     this.canvas.dataset.frames = '0';
+    this.canvas.dataset.context = 'none';
+    /** @type {[string, EventListener][]} listeners of the widget on the canvas, moved to a fresh canvas if need be */
+    this.canvasListeners = [];
     this.setLabel(label);
     container.append(this.canvas);
 
@@ -54,6 +82,7 @@ export class SceneView {
 
     this.renderer = null;
     this.visible = false;
+    this.hiddenSince = 0;
     this.dirty = true;
     this.frame = 0;
     this.frames = 0;
@@ -75,43 +104,83 @@ export class SceneView {
   setVisible(visible) {
     this.visible = visible;
     if (!visible) {
+      this.hiddenSince = performance.now();
       cancelAnimationFrame(this.frame);
       this.frame = 0;
       return;
     }
-    if (!this.renderer) {
-      this.renderer = new WebGLRenderer({
-        canvas: this.canvas,
-        antialias: true,
-        preserveDrawingBuffer: true,
-      });
-      this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-      this.resize();
-    }
-    if (this.dirty) this.requestRender();
+    if (this.dirty || !this.renderer) this.requestRender();
+  }
+
+  /**
+   * Creates the WebGL context, making room first if the budget is spent. Called from an animation frame, so that
+   * every scene has heard from its IntersectionObserver and the ones that scrolled away count as hidden.
+   */
+  createRenderer() {
+    makeRoomForOneContext();
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    liveScenes.add(this);
+    this.canvas.dataset.context = 'live';
+    this.applySize();
+  }
+
+  /**
+   * Gives the WebGL context back (the scene is off-screen and others need one). A canvas keeps a lost context for
+   * good, so a fresh canvas takes its place, with the camera controls and the listeners moved over; the scene graph
+   * stays as it is, and the next renderer uploads it again.
+   */
+  releaseContext() {
+    if (!this.renderer) return;
+    cancelAnimationFrame(this.frame);
+    this.frame = 0;
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.renderer = null;
+    liveScenes.delete(this);
+    const fresh = this.canvas.cloneNode(false);
+    fresh.dataset.context = 'released';
+    this.canvas.replaceWith(fresh);
+    this.canvas = fresh;
+    this.controls.connect(fresh);
+    for (const [type, listener] of this.canvasListeners) fresh.addEventListener(type, listener);
+    this.dirty = true;
   }
 
   resize() {
+    this.applySize();
+    this.requestRender();
+  }
+
+  /** Fits the camera and the drawing buffer to the container's size in CSS pixels. */
+  applySize() {
     const width = this.container.clientWidth;
     const height = this.container.clientHeight;
     if (!width || !height) return;
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.renderer?.setSize(width, height, false);
-    this.requestRender();
   }
 
-  /** Asks for one frame; several requests before the next animation frame draw once. */
+  /** Asks for one frame; several requests before the next animation frame draw once, off-screen ones not at all. */
   requestRender() {
     this.dirty = true;
-    if (!this.visible || !this.renderer || this.frame) return;
+    if (!this.visible || this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
+      if (!this.visible) return;
+      if (!this.renderer) this.createRenderer();
       this.dirty = false;
       this.renderer.render(this.scene, this.camera);
       this.frames += 1;
       this.canvas.dataset.frames = String(this.frames);
     });
+  }
+
+  /** Listens on the canvas, and on any canvas that later replaces it (see releaseContext). */
+  listen(type, listener) {
+    this.canvasListeners.push([type, listener]);
+    this.canvas.addEventListener(type, listener);
   }
 
   /**
@@ -122,7 +191,7 @@ export class SceneView {
   enableObjectDrag(targets, onDrag) {
     const raycaster = new Raycaster();
     let last = null;
-    this.canvas.addEventListener('pointerdown', (event) => {
+    this.listen('pointerdown', (event) => {
       const rect = this.canvas.getBoundingClientRect();
       scratchPointer.set(
         ((event.clientX - rect.left) / rect.width) * 2 - 1,
@@ -135,7 +204,7 @@ export class SceneView {
       this.canvas.setPointerCapture(event.pointerId);
       this.canvas.classList.add('dragging');
     });
-    this.canvas.addEventListener('pointermove', (event) => {
+    this.listen('pointermove', (event) => {
       if (!last) return;
       const [x, y] = last;
       last = [event.clientX, event.clientY];
@@ -147,12 +216,13 @@ export class SceneView {
       this.controls.enabled = true;
       this.canvas.classList.remove('dragging');
     };
-    this.canvas.addEventListener('pointerup', end);
-    this.canvas.addEventListener('pointercancel', end);
+    this.listen('pointerup', end);
+    this.listen('pointercancel', end);
   }
 
   dispose() {
     cancelAnimationFrame(this.frame);
+    liveScenes.delete(this);
     this.resizeObserver.disconnect();
     this.intersectionObserver.disconnect();
     this.controls.dispose();

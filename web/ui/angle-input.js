@@ -36,7 +36,7 @@ export class AngleInput {
           <span class="angle-unit" aria-hidden="true">°</span>
         </span>
       </div>
-      <p class="angle-error" id="${id}-error" role="alert" aria-live="polite"></p>`;
+      <p class="angle-error" id="${id}-error" aria-live="polite"></p>`;
     this.label = this.element.querySelector('label');
     this.range = this.element.querySelector('input[type=range]');
     this.number = this.element.querySelector('input[type=text]');

@@ -78,7 +78,8 @@ inline Mat3 principal(int axis, double c, double s) {
 
 /// R_a(x) R_b(y) R_c(z) for principal axes a, b, c (the intrinsic Euler product).
 inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
-  return principal(a, std::cos(angles.x), std::sin(angles.x)) * principal(b, std::cos(angles.y), std::sin(angles.y)) *
+  return principal(a, std::cos(angles.x), std::sin(angles.x)) *
+         principal(b, std::cos(angles.y), std::sin(angles.y)) *
          principal(c, std::cos(angles.z), std::sin(angles.z));
 }
 

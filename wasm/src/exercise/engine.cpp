@@ -1,0 +1,165 @@
+#include <algorithm>
+
+#include "kinds/kinds.hpp"  // src/exercise/kinds
+#include "rot/checks.hpp"
+#include "rot/exercise/exercise.hpp"
+#include "rot/exercise/parse.hpp"
+
+namespace rot::exercise {
+
+const std::vector<std::unique_ptr<Kind>>& allKinds() {
+  static const std::vector<std::unique_ptr<Kind>> kinds = makeAllKinds();
+  return kinds;
+}
+
+namespace {
+const Kind& findKind(const std::string& name) {
+  for (const auto& k : allKinds())
+    if (k->name() == name) return *k;
+  throw InvalidInput("unknown exercise kind \"" + name + "\"");
+}
+
+// The kind's defaults overlaid with `params`; an unknown key or a value of the wrong type is an
+// error of the lesson data, reported with the key.
+Json mergeParams(const Kind& kind, const Json& params) {
+  Json merged = kind.defaults();
+  if (params.is_null()) return merged;
+  if (!params.is_object()) throw InvalidInput("params of \"" + kind.name() + "\" must be an object");
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    if (!merged.contains(it.key()))
+      throw InvalidInput("exercise kind \"" + kind.name() + "\" has no parameter \"" + it.key() + "\"");
+    const Json& def = merged[it.key()];
+    const bool sameType = (def.is_number() && it->is_number()) || (def.is_string() && it->is_string()) ||
+                          (def.is_boolean() && it->is_boolean()) || (def.is_array() && it->is_array());
+    if (!sameType)
+      throw InvalidInput("parameter \"" + it.key() + "\" of \"" + kind.name() + "\" must be of type " +
+                         def.type_name());
+    merged[it.key()] = *it;
+  }
+  return merged;
+}
+
+Json invalid(const std::string& code, int field) {
+  return {{"status", "invalid"}, {"code", code}, {"field", field}};
+}
+
+const char* parseErrorCode(ParseError e) {
+  switch (e) {
+    case ParseError::Empty:
+      return "empty";
+    case ParseError::NotFinite:
+      return "not-finite";
+    default:
+      return "not-a-number";
+  }
+}
+
+// Reads the submission against the answer's shape; returns an "invalid" result instead on failure.
+bool readSubmission(const Json& answer, const Json& submission, Answer& out, Json& error) {
+  if (!submission.is_object()) {
+    error = invalid("malformed", -1);
+    return false;
+  }
+  const size_t count = answer.value("fields", 0);
+  if (count > 0) {
+    const auto it = submission.find("fields");
+    if (it == submission.end() || !it->is_array() || it->size() != count) {
+      error = invalid("wrong-count", -1);
+      return false;
+    }
+    for (size_t i = 0; i < count; ++i) {
+      const Json& f = (*it)[i];
+      std::string text;
+      if (f.is_string()) {
+        text = f.get<std::string>();
+      } else if (f.is_number()) {
+        text = formatNumber(f.get<double>());
+      } else {
+        error = invalid(f.is_null() ? "empty" : "not-a-number", static_cast<int>(i));
+        return false;
+      }
+      const ParsedNumber p = parseNumber(text);
+      if (p.error) {
+        error = invalid(parseErrorCode(*p.error), static_cast<int>(i));
+        return false;
+      }
+      out.numbers.push_back(p.value);
+    }
+  }
+  if (answer.contains("options")) {
+    const auto it = submission.find("choice");
+    const Json& options = answer["options"];
+    if (it == submission.end() || !it->is_string() ||
+        std::find(options.begin(), options.end(), *it) == options.end()) {
+      error = invalid(it == submission.end() || it->is_null() ? "empty" : "unknown-choice", -1);
+      return false;
+    }
+    out.choice = it->get<std::string>();
+  }
+  if (answer.contains("items")) {
+    const auto it = submission.find("order");
+    std::vector<std::string> items = answer["items"].get<std::vector<std::string>>();
+    std::vector<std::string> given;
+    bool ok = it != submission.end() && it->is_array() && it->size() == items.size();
+    if (ok)
+      for (const Json& x : *it) ok = ok && x.is_string() && (given.push_back(x.get<std::string>()), true);
+    std::vector<std::string> a = items, b = given;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (!ok || a != b) {
+      error = invalid("not-a-permutation", -1);
+      return false;
+    }
+    out.order = given;
+  }
+  return true;
+}
+
+Variant makeVariant(const Kind& kind, const Json& merged, const std::string& seedHex) {
+  Rng rng(seedFromHex(seedHex));
+  return kind.generate(merged, rng);
+}
+}  // namespace
+
+Json listKinds() {
+  Json out = Json::array();
+  for (const auto& k : allKinds()) {
+    Rng rng(1);
+    const Variant v = k->generate(k->defaults(), rng);
+    out.push_back({{"kind", k->name()}, {"answer", v.answer}, {"params", k->defaults()}});
+  }
+  return out;
+}
+
+Json generate(const std::string& kindName, const Json& params, const std::string& seedHex) {
+  const Kind& kind = findKind(kindName);
+  const Variant v = makeVariant(kind, mergeParams(kind, params), seedHex);
+  return {{"values", v.values}, {"answer", v.answer}, {"expected", v.expected}};
+}
+
+Json grade(const std::string& kindName, const Json& params, const std::string& seedHex,
+           const Json& submission, const Json& partialCredit) {
+  const Kind& kind = findKind(kindName);
+  const Json merged = mergeParams(kind, params);
+  if (!partialCredit.is_null() && !partialCredit.is_object())
+    throw InvalidInput("partialCredit must be an object of misconception codes to fractions");
+  const Variant v = makeVariant(kind, merged, seedHex);
+  Answer answer;
+  Json error;
+  if (!readSubmission(v.answer, submission, answer, error)) return error;
+  const Judgement j = kind.judge(merged, v, answer);
+  double score = j.correct ? 1.0 : 0.0;
+  if (!j.correct && !j.misconception.empty() && partialCredit.is_object() &&
+      partialCredit.contains(j.misconception)) {
+    const Json& credit = partialCredit[j.misconception];
+    if (!credit.is_number() || credit.get<double>() < 0 || credit.get<double>() > 1)
+      throw InvalidInput("partialCredit." + j.misconception + " must be a number in [0, 1]");
+    score = credit.get<double>();
+  }
+  return {{"status", "graded"},
+          {"correct", j.correct},
+          {"score", score},
+          {"misconception", j.misconception.empty() ? Json(nullptr) : Json(j.misconception)}};
+}
+
+}  // namespace rot::exercise

@@ -1,0 +1,48 @@
+// One entry of ⁰R₁ as a cosine (lesson 1, "cosine-form"): entry (row r, column c) is the cosine of
+// the angle between axis r of frame 0 and axis c of frame 1. Reading (c, r) instead is the
+// transposed convention.
+#include <cmath>
+
+#include "kinds.hpp"
+#include "rot/exercise/kind_tools.hpp"
+
+namespace rot::exercise {
+namespace {
+const char* kFrame0[3] = {"i_0", "j_0", "k_0"};
+const char* kFrame1[3] = {"i_1", "j_1", "k_1"};
+
+double angleDeg(double cosine) { return std::acos(std::max(-1.0, std::min(1.0, cosine))) / kDeg; }
+
+class CosineEntry : public Kind {
+ public:
+  std::string name() const override { return "cosine-entry"; }
+  Json defaults() const override { return {{"angleStepDeg", 30}, {"toleranceDeg", 0.5}}; }
+  Variant generate(const Json& p, Rng& rng) const override {
+    Mat3 R;
+    int r = 0, c = 0;
+    generateDistinct<int>(
+        [&] {
+          R = niceRotation(rng, intParam(p, "angleStepDeg"));
+          r = rng.integer(0, 2);
+          c = rng.integer(0, 2);
+          return 0;
+        },
+        [&](const int&) { return r != c && std::abs(angleDeg(R[c][r]) - angleDeg(R[r][c])) > 1; });
+    const double deg = angleDeg(R[c][r]);
+    return {{{"R", matrixValue(R)}, {"axis0", textValue(kFrame0[r])}, {"axis1", textValue(kFrame1[c])}},
+            {{"type", "number"}, {"fields", 1}, {"unit", "deg"}},
+            fieldsOf(std::vector<double>{deg}),
+            {{"R", toJson(R)}, {"r", r}, {"c", c}}};
+  }
+  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromJson(v.hidden["R"]);
+    const int r = v.hidden["r"], c = v.hidden["c"];
+    const double given = a.numbers[0];
+    return judgeAgainst<double>(angleDeg(R[c][r]), {{"transposed", angleDeg(R[r][c])}}, [&](const double& d) {
+      return std::abs(given - d) <= numberParam(p, "toleranceDeg");
+    });
+  }
+};
+}  // namespace
+std::unique_ptr<Kind> makeCosineEntry() { return std::make_unique<CosineEntry>(); }
+}  // namespace rot::exercise

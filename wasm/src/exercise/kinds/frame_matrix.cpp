@@ -1,0 +1,34 @@
+// Build ⁰R₁ from frame 1's axes given in frame 0 (lesson 1, "two-frames"). The classic mistake is
+// to write the axes as rows, as the lecture's slide does: that is ¹R₀, the transpose.
+#include "kinds.hpp"
+#include "rot/exercise/kind_tools.hpp"
+
+namespace rot::exercise {
+namespace {
+class FrameMatrix : public Kind {
+ public:
+  std::string name() const override { return "frame-matrix"; }
+  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Json& p, Rng& rng) const override {
+    const int step = intParam(p, "angleStepDeg");
+    const Mat3 R =
+        generateDistinct<Mat3>([&] { return niceRotation(rng, step); },
+                               [](const Mat3& m) { return maxEntryDiff(m, glm::transpose(m)) > 0.1; });
+    return {{{"i1", vectorValue(R[0])}, {"j1", vectorValue(R[1])}, {"k1", vectorValue(R[2])}},
+            {{"type", "matrix"}, {"fields", 9}},
+            fieldsOf(R),
+            {{"R", toJson(R)}}};
+  }
+  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromJson(v.hidden["R"]), A = answerMatrix(a);
+    const double tol = numberParam(p, "tolerance");
+    Judgement j = judgeAgainst<Mat3>(R, {{"transposed", glm::transpose(R)}},
+                                     [&](const Mat3& m) { return maxEntryDiff(A, m) <= tol; });
+    if (!j.correct && j.misconception.empty() && !rotationDefect(A, 0.05).isRotation)
+      j.misconception = "not-a-rotation";
+    return j;
+  }
+};
+}  // namespace
+std::unique_ptr<Kind> makeFrameMatrix() { return std::make_unique<FrameMatrix>(); }
+}  // namespace rot::exercise

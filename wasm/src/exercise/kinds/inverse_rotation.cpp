@@ -1,0 +1,33 @@
+// The inverse of a rotation is its transpose (lesson 1, "inverse-transpose").
+#include "kinds.hpp"
+#include "rot/exercise/kind_tools.hpp"
+
+namespace rot::exercise {
+namespace {
+class InverseRotation : public Kind {
+ public:
+  std::string name() const override { return "inverse-rotation"; }
+  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Json& p, Rng& rng) const override {
+    const int step = intParam(p, "angleStepDeg");
+    const Mat3 R =
+        generateDistinct<Mat3>([&] { return niceRotation(rng, step); },
+                               [](const Mat3& m) { return maxEntryDiff(m, glm::transpose(m)) > 0.1; });
+    return {{{"R", matrixValue(R)}},
+            {{"type", "matrix"}, {"fields", 9}},
+            fieldsOf(glm::transpose(R)),
+            {{"R", toJson(R)}}};
+  }
+  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromJson(v.hidden["R"]), A = answerMatrix(a);
+    Judgement j = judgeAgainst<Mat3>(glm::transpose(R), {{"inverse-not-taken", R}}, [&](const Mat3& m) {
+      return maxEntryDiff(A, m) <= numberParam(p, "tolerance");
+    });
+    if (!j.correct && j.misconception.empty() && !rotationDefect(A, 0.05).isRotation)
+      j.misconception = "not-a-rotation";
+    return j;
+  }
+};
+}  // namespace
+std::unique_ptr<Kind> makeInverseRotation() { return std::make_unique<InverseRotation>(); }
+}  // namespace rot::exercise
