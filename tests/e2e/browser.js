@@ -46,7 +46,7 @@ export async function launchBrowser({ locale = 'fr-FR' } = {}) {
 }
 
 /**
- * A new page that records console errors, uncaught exceptions and failed requests.
+ * A new page that records console errors, uncaught exceptions, failed requests and HTTP errors.
  * @param {import('playwright-core').BrowserContext} context
  * @returns {Promise<{ page: import('playwright-core').Page, errors: string[] }>}
  */
@@ -57,7 +57,14 @@ export async function openPage(context) {
     if (message.type() === 'error') errors.push(`console: ${message.text()}`);
   });
   page.on('pageerror', (error) => errors.push(`exception: ${error.message}`));
-  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()}`));
+  // A request cut short because the test navigated on (net::ERR_ABORTED) is not the page's fault; a missing file
+  // is a 404 response, caught below.
+  page.on('requestfailed', (request) => {
+    if (request.failure()?.errorText !== 'net::ERR_ABORTED') errors.push(`request failed: ${request.url()}`);
+  });
+  page.on('response', (response) => {
+    if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`);
+  });
   return { page, errors };
 }
 

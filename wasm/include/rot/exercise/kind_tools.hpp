@@ -80,6 +80,16 @@ T generateDistinct(const std::function<T()>& make, const std::function<bool(cons
   return t;
 }
 
+/// Whether every two of `xs` are at least `minDistance` apart: a variant is kept only if the right
+/// answer and each misconception's answer can be told apart.
+template <typename T, typename Distance>
+bool pairwiseApart(const std::vector<T>& xs, Distance distance, double minDistance) {
+  for (size_t i = 0; i < xs.size(); ++i)
+    for (size_t j = i + 1; j < xs.size(); ++j)
+      if (distance(xs[i], xs[j]) < minDistance) return false;
+  return true;
+}
+
 /// Judges `matches(expected)` first, then each (code, wrong value) in order: the first match
 /// names the misconception. T is whatever the kind compares (a matrix, a vector, a number…).
 template <typename T>

@@ -27,9 +27,9 @@ class AxisAfterSequence : public Kind {
           return 0;
         },
         [&](const int&) {
-          const Vec3 right = image(s, k, deg, axis);
-          return maxDiff(right, image(s, otherKind(k), deg, axis)) > 0.1 &&
-                 maxDiff(right, row(s, k, deg, axis)) > 0.1;
+          return pairwiseApart(std::vector<Vec3>{image(s, k, deg, axis), image(s, otherKind(k), deg, axis),
+                                                 row(s, k, deg, axis)},
+                               maxDiff, 0.1);
         });
     return {{{"euler", eulerValue(s, k, deg)},
              {"sequence", textValue(s.name())},

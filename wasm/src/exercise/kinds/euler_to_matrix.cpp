@@ -17,10 +17,9 @@ class EulerToMatrix : public Kind {
     const EulerKind k = pickKind(p, rng);
     const Vec3 deg = generateDistinct<Vec3>([&] { return niceEulerDeg(rng, s, intParam(p, "angleStepDeg")); },
                                             [&](const Vec3& d) {
-                                              const Mat3 R = eulerMatrixDeg(s, k, d);
-                                              for (const Mat3& m : mistakes(s, k, d))
-                                                if (maxEntryDiff(m, R) < 0.05) return false;
-                                              return true;
+                                              std::vector<Mat3> all = mistakes(s, k, d);
+                                              all.push_back(eulerMatrixDeg(s, k, d));
+                                              return pairwiseApart(all, maxEntryDiff, 0.05);
                                             });
     const Mat3 R = eulerMatrixDeg(s, k, deg);
     return {{{"euler", eulerValue(s, k, deg)},

@@ -44,7 +44,9 @@ class IntrinsicToExtrinsic : public Kind {
     if (maxEntryDiff(eulerMatrixDeg(chosen, EulerKind::Extrinsic, d), R) <= tol) return {true, ""};
     // Same sequence, same angles: the kind changed, nothing else.
     if (chosen.name() == s.name() && maxDiff(d, deg) <= 0.5) return {false, "intrinsic-extrinsic"};
-    if (chosen.name() == reversed(s).name() && maxDiff(d, deg) <= 0.5) return {false, "reversed-triple"};
+    // The sequence reversed but not the angles (Tait–Bryan only: a proper ABA reads the same both ways).
+    if (!s.isProperEuler() && chosen.name() == reversed(s).name() && maxDiff(d, deg) <= 0.5)
+      return {false, "reversed-triple"};
     if (maxEntryDiff(matrixFromEuler(chosen, EulerKind::Extrinsic, d), R) <= tol)
       return {false, "degrees-radians"};
     return {false, ""};

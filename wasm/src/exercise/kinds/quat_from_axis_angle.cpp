@@ -26,10 +26,9 @@ class QuatFromAxisAngle : public Kind {
           return 0;
         },
         [&](const int&) {
-          const auto all = candidates(dir, deg);
-          for (size_t i = 1; i < all.size(); ++i)
-            if (quatDiffUpToSign(all[i].second, all[0].second) < 0.05) return false;
-          return true;
+          std::vector<Quat> all;
+          for (const auto& c : candidates(dir, deg)) all.push_back(c.second);
+          return pairwiseApart(all, quatDiffUpToSign, 0.05);
         });
     return {{{"direction", vectorValue(dir)}, {"angle", numberValue(deg, "deg")}},
             {{"type", "quaternion"}, {"fields", 4}},
