@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { validate } from './json-schema-lite.js';
+import { validate } from './schema.js';
 import {
   lessonFileExists,
   lessonFolders,
