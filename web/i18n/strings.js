@@ -1,10 +1,12 @@
 /**
- * Every string of the site's interface, French and English side by side (lesson prose lives in lessons/, not here).
+ * Every string of the site's interface, French and English side by side (lesson prose lives in lessons/, not here):
+ * the site's own below, and one table per area in web/i18n/strings/<area>.js (widgets, exercises…), merged here so
+ * that areas never edit one shared file.
  * A test (tests/site/i18n.test.js) checks that every key has both languages, the same {placeholders}, and that every
  * key the code uses exists.
  * @type {Record<string, {fr: string, en: string}>}
  */
-export const STRINGS = {
+const SITE_STRINGS = {
   'site.skip': { fr: 'Aller au contenu', en: 'Skip to content' },
   'site.home': { fr: 'Accueil', en: 'Home' },
   'site.language': { fr: 'Langue', en: 'Language' },
@@ -116,3 +118,14 @@ export const STRINGS = {
     en: 'Rotation: RᵀR = I within {orth}, det R = {det}',
   },
 };
+
+const AREA_TABLES = import.meta.glob('./strings/*.js', { eager: true, import: 'STRINGS' });
+
+/** @type {Record<string, {fr: string, en: string}>} */
+export const STRINGS = { ...SITE_STRINGS };
+for (const [file, table] of Object.entries(AREA_TABLES)) {
+  for (const [key, value] of Object.entries(table)) {
+    if (Object.hasOwn(STRINGS, key)) throw new Error(`UI string ${key} is defined twice (again in ${file})`);
+    STRINGS[key] = value;
+  }
+}
