@@ -38,13 +38,18 @@ async function waitUntilServing(url, child, timeoutMs) {
  * before; run alone (`npm run test:e2e`) without a build, this builds once first.
  */
 export default async function setup(project) {
-  if (!existsSync(`${root}dist/index.html`) || !existsSync(`${root}dist/lesson.html`)) {
-    execFileSync(process.execPath, [vite, 'build', '--logLevel', 'warn'], { cwd: root, stdio: 'inherit' });
+  // E2E_DIST=<folder>: build into that folder first and serve it (for working on a change while dist/ is in use).
+  const outDir = process.env.E2E_DIST ?? `${root}dist`;
+  if (process.env.E2E_DIST || !existsSync(`${outDir}/index.html`) || !existsSync(`${outDir}/lesson.html`)) {
+    execFileSync(process.execPath, [vite, 'build', '--logLevel', 'warn', '--outDir', outDir, '--emptyOutDir'], {
+      cwd: root,
+      stdio: 'inherit',
+    });
   }
   const port = await freePort();
   const child = spawn(
     process.execPath,
-    [vite, 'preview', '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
+    [vite, 'preview', '--outDir', outDir, '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
     {
       cwd: root,
       stdio: ['ignore', 'ignore', 'inherit'],
