@@ -59,6 +59,9 @@ else()
   include(GoogleTest)
   gtest_discover_tests(rotcore_tests DISCOVERY_TIMEOUT 60)
 
+  add_executable(rotcore_dump tests/dump_main.cpp)
+  target_link_libraries(rotcore_dump PRIVATE rotcore)
+
   add_executable(rotcore_bench bench/bench_native.cpp)
   target_link_libraries(rotcore_bench PRIVATE rotcore)
   target_compile_options(rotcore_bench PRIVATE -O3)

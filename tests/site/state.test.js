@@ -69,10 +69,10 @@ describe('the saved state schema', () => {
       1: (s) => ({ ...s, lessons: {}, settings: { ...s.settings, theme: 'light' } }),
       2: (s) => ({ ...s, upgradedTwice: true }),
     };
-    const { state, problems } = migrateState(someProgress(), migrations, 3);
+    const { state, problems } = migrateState({ ...someProgress(), schema: 1 }, migrations, 3);
     expect(problems).toEqual([]);
     expect(state).toMatchObject({ schema: 3, upgradedTwice: true, settings: { theme: 'light' } });
-    expect(migrateState(someProgress(), { 1: (s) => s }, 3).problems).toEqual(['no migration from schema 2']);
+    expect(migrateState({ ...someProgress(), schema: 1 }, { 1: (s) => s }, 3).problems).toEqual(['no migration from schema 2']);
   });
 });
 

@@ -2,30 +2,62 @@
  * The shape of everything the course saves in the browser, its version, and how older versions are brought up to
  * date. Pure functions (no localStorage here) so node tests can run them.
  *
- * Version 1:
+ * Version 2 (version 1 had no `student`, and `answers` was an empty placeholder):
  * {
- *   format: 'mouvements-3d-state', schema: 1,
+ *   format: 'mouvements-3d-state', schema: 2,
  *   settings: { lang: 'fr' | 'en' | null },          // null: follow the browser
+ *   student: {                                        // who the exercise variants are made for
+ *     id: string | null, name: string | null,         //   what the student typed once (null: not yet)
+ *     localId: string | null                          //   an anonymous id of this browser until then
+ *   },
  *   lastLesson: string | null,                        // the lesson to resume from the home page
  *   lessons: { [lessonId]: {
  *     lastStep: string | null,                        // the step last read (resume point)
  *     understood: string[],                           // step ids the student marked as understood
  *     widgets: { [stepId/index]: object },            // each widget's own saved controls (angles in degrees)
- *     answers: { [exerciseId]: unknown },             // for the exercise engine
+ *     answers: { [exerciseId]: ExerciseRecord },      // the graded record of each exercise
  *     updatedAt: number                               // ms since the epoch
  *   } }
+ * }
+ * ExerciseRecord (the raw text typed, never a trusted score: the grader regrades from it):
+ * {
+ *   studentId: string,                                // the id the variant (attempt 0) was derived from
+ *   draft: { fields: string[], choice?: string, order?: string[] },   // what the inputs hold now
+ *   attempts: [{ at: number, fields: string[], choice?: string, order?: string[],
+ *                correct: boolean, score: number, misconception: string | null }],  // graded ones only
+ *   hintsShown: number, solutionShown: boolean
  * }
  */
 
 export const STATE_FORMAT = 'mouvements-3d-state';
-export const STATE_SCHEMA_VERSION = 1;
+export const STATE_SCHEMA_VERSION = 2;
 
 /**
  * Upgrades, keyed by the version they upgrade FROM: MIGRATIONS[n](state of version n) → state of version n + 1.
- * Version 1 is the first: none yet. Add one here (and bump STATE_SCHEMA_VERSION) whenever the shape changes.
+ * Add one here (and bump STATE_SCHEMA_VERSION) whenever the shape changes.
  * @type {Record<number, (state: any) => any>}
  */
-export const MIGRATIONS = {};
+export const MIGRATIONS = {
+  // 1 → 2: the student's identity appears; `answers` gets its shape. Version 1 never wrote an answer, so any entry
+  // that does not already have the new shape is dropped rather than guessed at.
+  1: (state) => ({
+    ...state,
+    student: { id: null, name: null, localId: null },
+    lessons: Object.fromEntries(
+      Object.entries(state.lessons ?? {}).map(([id, lesson]) => [
+        id,
+        isPlainObject(lesson) && isPlainObject(lesson.answers)
+          ? {
+              ...lesson,
+              answers: Object.fromEntries(
+                Object.entries(lesson.answers).filter(([, record]) => recordProblems(record).length === 0),
+              ),
+            }
+          : lesson,
+      ]),
+    ),
+  }),
+};
 
 /** @returns {object} the state of a student who has done nothing yet */
 export function emptyState() {
@@ -33,6 +65,7 @@ export function emptyState() {
     format: STATE_FORMAT,
     schema: STATE_SCHEMA_VERSION,
     settings: { lang: null },
+    student: { id: null, name: null, localId: null },
     lastLesson: null,
     lessons: {},
   };
@@ -45,6 +78,48 @@ export function emptyLessonState() {
 
 const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 const isId = (v) => typeof v === 'string' && /^[a-z0-9]+(-[a-z0-9]+)*$/.test(v);
+const isStringList = (v) => Array.isArray(v) && v.every((x) => typeof x === 'string');
+const isTime = (v) => typeof v === 'number' && Number.isFinite(v);
+const isNullableText = (v) => v === null || (typeof v === 'string' && v.length <= 200);
+
+/** What a submission's raw parts must be: text fields, and a choice or an order where the answer has one. */
+function submissionProblems(s) {
+  const problems = [];
+  if (!isStringList(s.fields)) problems.push('fields is not a list of texts');
+  if (s.choice !== undefined && typeof s.choice !== 'string') problems.push('choice is not a text');
+  if (s.order !== undefined && !isStringList(s.order)) problems.push('order is not a list of texts');
+  return problems;
+}
+
+/**
+ * What is wrong with one exercise record (see ExerciseRecord above).
+ * @param {unknown} record
+ * @returns {string[]}
+ */
+export function recordProblems(record) {
+  if (!isPlainObject(record)) return ['is not an object'];
+  const problems = [];
+  if (typeof record.studentId !== 'string' || record.studentId.length === 0)
+    problems.push('studentId is not a text');
+  if (!isPlainObject(record.draft)) problems.push('draft is not an object');
+  else problems.push(...submissionProblems(record.draft).map((p) => `draft.${p}`));
+  if (!Array.isArray(record.attempts)) problems.push('attempts is not a list');
+  else
+    record.attempts.forEach((a, i) => {
+      if (!isPlainObject(a)) return problems.push(`attempts[${i}] is not an object`);
+      problems.push(...submissionProblems(a).map((p) => `attempts[${i}].${p}`));
+      if (!isTime(a.at)) problems.push(`attempts[${i}].at is not a time`);
+      if (typeof a.correct !== 'boolean') problems.push(`attempts[${i}].correct is not true or false`);
+      if (typeof a.score !== 'number' || !(a.score >= 0 && a.score <= 1))
+        problems.push(`attempts[${i}].score is not in [0, 1]`);
+      if (a.misconception !== null && typeof a.misconception !== 'string')
+        problems.push(`attempts[${i}].misconception is not a code`);
+    });
+  if (!Number.isInteger(record.hintsShown) || record.hintsShown < 0)
+    problems.push('hintsShown is not a count');
+  if (typeof record.solutionShown !== 'boolean') problems.push('solutionShown is not true or false');
+  return problems;
+}
 
 /**
  * What is wrong with a state of the CURRENT version (empty list: nothing).
@@ -59,6 +134,9 @@ export function stateProblems(state) {
   if (!isPlainObject(state.settings)) problems.push('settings is missing');
   else if (![null, 'fr', 'en'].includes(state.settings.lang))
     problems.push('settings.lang is not fr, en or null');
+  if (!isPlainObject(state.student)) problems.push('student is missing');
+  else if (!['id', 'name', 'localId'].every((key) => isNullableText(state.student[key])))
+    problems.push('student.id, name and localId are not texts or null');
   if (state.lastLesson !== null && !isId(state.lastLesson)) problems.push('lastLesson is not a lesson id');
   if (!isPlainObject(state.lessons)) return [...problems, 'lessons is missing'];
   for (const [id, lesson] of Object.entries(state.lessons)) {
@@ -75,6 +153,11 @@ export function stateProblems(state) {
     if (!isPlainObject(lesson.widgets) || !Object.values(lesson.widgets).every(isPlainObject))
       problems.push(`${where}.widgets is not a map of objects`);
     if (!isPlainObject(lesson.answers)) problems.push(`${where}.answers is not an object`);
+    else
+      for (const [exerciseId, record] of Object.entries(lesson.answers)) {
+        if (!isId(exerciseId)) problems.push(`${where}.answers.${exerciseId}: not an exercise id`);
+        problems.push(...recordProblems(record).map((p) => `${where}.answers.${exerciseId} ${p}`));
+      }
     if (typeof lesson.updatedAt !== 'number' || !Number.isFinite(lesson.updatedAt))
       problems.push(`${where}.updatedAt is not a number`);
   }

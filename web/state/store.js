@@ -105,6 +105,32 @@ export class Store {
     this.updateLesson(lessonId, (lesson) => (lesson.widgets[key] = value));
   }
 
+  /** @returns {{ id: string|null, name: string|null, localId: string|null }} who the exercises are for */
+  student() {
+    return this.state.student;
+  }
+
+  /**
+   * @param {{ id?: string|null, name?: string|null, localId?: string|null }} change the parts to set
+   */
+  setStudent(change) {
+    this.state.student = { ...this.state.student, ...change };
+    this.save();
+  }
+
+  /**
+   * @param {string} lessonId @param {string} exerciseId
+   * @returns {object|undefined} the exercise's record (schema.js, ExerciseRecord), read only
+   */
+  exerciseRecord(lessonId, exerciseId) {
+    return this.lesson(lessonId).answers[exerciseId];
+  }
+
+  /** @param {string} lessonId @param {string} exerciseId @param {object} record a whole ExerciseRecord */
+  setExerciseRecord(lessonId, exerciseId, record) {
+    this.updateLesson(lessonId, (lesson) => (lesson.answers[exerciseId] = record));
+  }
+
   /** @returns {string} the whole state as the text of an export file */
   exportText() {
     return JSON.stringify({ ...this.state, exportedAt: new Date().toISOString() }, null, 2);

@@ -1,8 +1,16 @@
 import { t } from '../i18n/i18n.js';
-import { parseDegrees } from './parse-angle.js';
+import { parseDecimal, parseDegrees } from './parse-angle.js';
 import { formatNumber } from './format.js';
 
 let nextId = 0;
+
+/** The messages of an angle field (keys of the UI strings); a field of another quantity passes its own. */
+const ANGLE_MESSAGES = {
+  empty: 'angle.empty',
+  invalid: 'angle.invalid',
+  range: 'angle.range',
+  unit: 'angle.degrees',
+};
 
 /**
  * A labelled angle control: a slider and a numeric field bound together, in degrees. Keyboard: the slider moves by
@@ -12,11 +20,31 @@ let nextId = 0;
 export class AngleInput {
   /**
    * @param {{ labelHtml: string, labelText?: string, lang: 'fr'|'en', value?: number, min?: number, max?: number,
-   *   onChange: (degrees: number) => void, name?: string }} options labelHtml may hold KaTeX, labelText is the same
-   *   label as plain text (for the numeric field's accessible name); value, min, max in degrees
+   *   onChange: (degrees: number) => void, name?: string, step?: number, digits?: number, unit?: string,
+   *   messages?: { empty: string, invalid: string, range: string, unit: string } }} options labelHtml may hold
+   *   KaTeX, labelText is the same label as plain text (for the numeric field's accessible name); value, min, max in
+   *   degrees. The last four make the same control serve another quantity (a coordinate): the slider's step, the
+   *   decimals shown for a non-integer value, the unit after the field ('' for none, which also reads the field as a
+   *   plain number) and the keys of its messages.
    */
-  constructor({ labelHtml, labelText = '', lang, value = 0, min = -180, max = 180, onChange, name = '' }) {
+  constructor({
+    labelHtml,
+    labelText = '',
+    lang,
+    value = 0,
+    min = -180,
+    max = 180,
+    onChange,
+    name = '',
+    step = 1,
+    digits = 1,
+    unit = '°',
+    messages = ANGLE_MESSAGES,
+  }) {
     const id = `angle-${++nextId}`;
+    this.digits = digits;
+    this.messages = messages;
+    this.parse = unit === '°' ? parseDegrees : (text, range) => renameValue(parseDecimal(text, range));
     this.lang = lang;
     this.min = min;
     this.max = max;
@@ -29,11 +57,11 @@ export class AngleInput {
     this.element.innerHTML = `
       <label class="angle-label" for="${id}-range" id="${id}-label"></label>
       <div class="angle-controls">
-        <input type="range" id="${id}-range" min="${min}" max="${max}" step="1">
+        <input type="range" id="${id}-range" min="${min}" max="${max}" step="${step}">
         <span class="angle-number">
           <input type="text" inputmode="decimal" id="${id}-number" autocomplete="off" spellcheck="false"
             aria-describedby="${id}-error">
-          <span class="angle-unit" aria-hidden="true">°</span>
+          <span class="angle-unit" aria-hidden="true">${unit}</span>
         </span>
       </div>
       <p class="angle-error" id="${id}-error" aria-live="polite"></p>`;
@@ -61,18 +89,18 @@ export class AngleInput {
   /** @param {'fr'|'en'} lang */
   setLanguage(lang) {
     this.lang = lang;
-    this.number.setAttribute('aria-label', `${this.labelText} (${t('angle.degrees', lang)})`);
+    this.number.setAttribute('aria-label', `${this.labelText} (${t(this.messages.unit, lang)})`);
     if (!this.error.hidden && this.error.dataset.reason) this.showError(this.error.dataset.reason);
     this.number.value = this.format(this.value);
   }
 
   format(degrees) {
-    return formatNumber(degrees, this.lang, Number.isInteger(degrees) ? 0 : 1).replace('−', '-');
+    return formatNumber(degrees, this.lang, Number.isInteger(degrees) ? 0 : this.digits).replace('−', '-');
   }
 
   /** @returns {boolean} whether the field held a valid angle (then applied) */
   readNumber() {
-    const result = parseDegrees(this.number.value, this);
+    const result = this.parse(this.number.value, this);
     if (!result.ok) {
       this.showError(result.reason);
       return false;
@@ -84,7 +112,7 @@ export class AngleInput {
 
   showError(reason) {
     const text = this.number.value.trim();
-    const key = { empty: 'angle.empty', invalid: 'angle.invalid', range: 'angle.range' }[reason];
+    const key = this.messages[reason];
     this.error.dataset.reason = reason;
     this.error.textContent = t(key, this.lang, { text, min: this.min, max: this.max });
     this.error.hidden = false;
@@ -115,4 +143,9 @@ export class AngleInput {
     if (from !== 'number') this.clearError();
     this.onChange(degrees);
   }
+}
+
+/** parseDecimal's result with its value under the name the control reads. */
+function renameValue(result) {
+  return result.ok ? { ok: true, degrees: result.value } : result;
 }

@@ -5,17 +5,28 @@
  * @param {{ min: number, max: number }} range degrees, inclusive
  * @returns {{ ok: true, degrees: number } | { ok: false, reason: 'empty'|'invalid'|'range' }}
  */
-export function parseDegrees(text, { min, max }) {
+export function parseDegrees(text, range) {
+  const result = parseDecimal(String(text ?? '').trim().replace(/°$/, ''), range);
+  return result.ok ? { ok: true, degrees: result.value } : result;
+}
+
+/**
+ * Reads a plain number typed by the student (a coordinate, a matrix entry): the same grammar as an angle without
+ * the degree sign. Never throws.
+ * @param {string} text what was typed
+ * @param {{ min?: number, max?: number }} [range] inclusive; unbounded by default
+ * @returns {{ ok: true, value: number } | { ok: false, reason: 'empty'|'invalid'|'range' }}
+ */
+export function parseDecimal(text, { min = -Infinity, max = Infinity } = {}) {
   const cleaned = String(text ?? '')
     .trim()
-    .replace(/°$/, '')
     .replace(/\s+/g, '')
     .replace(/^−/, '-')
     .replace(',', '.');
   if (cleaned === '') return { ok: false, reason: 'empty' };
   if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(cleaned)) return { ok: false, reason: 'invalid' };
-  const degrees = Number(cleaned);
-  if (!Number.isFinite(degrees)) return { ok: false, reason: 'invalid' };
-  if (degrees < min || degrees > max) return { ok: false, reason: 'range' };
-  return { ok: true, degrees };
+  const value = Number(cleaned);
+  if (!Number.isFinite(value)) return { ok: false, reason: 'invalid' };
+  if (value < min || value > max) return { ok: false, reason: 'range' };
+  return { ok: true, value };
 }

@@ -20,8 +20,9 @@ int niceAngleDeg(Rng& rng, int stepDeg, bool allowZero) {
 Mat3 niceRotation(Rng& rng, int stepDeg) {
   const int first = rng.integer(0, 2);
   const int second = (first + rng.integer(1, 2)) % 3;
-  return rotationAboutPrincipalAxis(first, niceAngleDeg(rng, stepDeg) * kDeg) *
-         rotationAboutPrincipalAxis(second, niceAngleDeg(rng, stepDeg) * kDeg);
+  const int a = niceAngleDeg(rng, stepDeg);
+  const int b = niceAngleDeg(rng, stepDeg);
+  return rotationAboutPrincipalAxis(first, a * kDeg) * rotationAboutPrincipalAxis(second, b * kDeg);
 }
 
 double clean(double x) {

@@ -21,6 +21,10 @@ std::string seedToHex(uint64_t seed);
 uint64_t seedFromHex(const std::string& hex);
 
 /// xoshiro256** (Blackman & Vigna), seeded through SplitMix64.
+/// \warning Draw in separate statements: C++ leaves the order in which a call's arguments (or an
+/// operator's operands) are evaluated unspecified, and GCC and clang choose differently, so
+/// f(rng.next(), rng.next()) gives one variant natively and another in WebAssembly
+/// (tests/core/native-wasm.test.js catches it).
 class Rng {
  public:
   explicit Rng(uint64_t seed);

@@ -20,9 +20,7 @@ class AxisAfterSequence : public Kind {
         [&] {
           s = pickSequence(p, rng);
           k = pickKind(p, rng);
-          deg = Vec3(niceAngleDeg(rng, intParam(p, "angleStepDeg")),
-                     niceAngleDeg(rng, intParam(p, "angleStepDeg")),
-                     niceAngleDeg(rng, intParam(p, "angleStepDeg")));
+          for (int i = 0; i < 3; ++i) deg[i] = niceAngleDeg(rng, intParam(p, "angleStepDeg"));
           axis = rng.integer(0, 2);
           return 0;
         },

@@ -22,7 +22,7 @@ class ChangeOfFrame : public Kind {
     generateDistinct<int>(
         [&] {
           R = niceRotation(rng, step);
-          x = Vec3(rng.integer(-3, 3), rng.integer(-3, 3), rng.integer(-3, 3));
+          for (int i = 0; i < 3; ++i) x[i] = rng.integer(-3, 3);
           return 0;
         },
         [&](const int&) { return maxDiff(R * x, glm::transpose(R) * x) > 0.1; });

@@ -12,10 +12,12 @@ class ComposeQuaternions : public Kind {
     Quat q1, q2;
     generateDistinct<int>(
         [&] {
-          q1 = quatAboutPrincipalAxis(rng.integer(0, 2),
-                                      niceAngleDeg(rng, intParam(p, "angleStepDeg")) * kDeg);
-          q2 = quatAboutPrincipalAxis(rng.integer(0, 2),
-                                      niceAngleDeg(rng, intParam(p, "angleStepDeg")) * kDeg);
+          const int axis1 = rng.integer(0, 2);
+          const int deg1 = niceAngleDeg(rng, intParam(p, "angleStepDeg"));
+          const int axis2 = rng.integer(0, 2);
+          const int deg2 = niceAngleDeg(rng, intParam(p, "angleStepDeg"));
+          q1 = quatAboutPrincipalAxis(axis1, deg1 * kDeg);
+          q2 = quatAboutPrincipalAxis(axis2, deg2 * kDeg);
           return 0;
         },
         [&](const int&) { return quatDiffUpToSign(quatMultiply(q2, q1), quatMultiply(q1, q2)) > 0.05; });

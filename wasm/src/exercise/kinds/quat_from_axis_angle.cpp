@@ -21,7 +21,8 @@ class QuatFromAxisAngle : public Kind {
     int deg = 0;
     generateDistinct<int>(
         [&] {
-          dir = rng.pick(kDirections) * (rng.integer(0, 1) ? 1.0 : -1.0);
+          dir = rng.pick(kDirections);
+          if (rng.integer(0, 1)) dir = -dir;
           deg = std::abs(niceAngleDeg(rng, intParam(p, "angleStepDeg")));
           return 0;
         },

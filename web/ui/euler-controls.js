@@ -1,0 +1,197 @@
+import { t } from '../i18n/i18n.js';
+import { renderTex } from '../content/markdown.js';
+import { AngleInput } from './angle-input.js';
+import { formatNumber } from './format.js';
+import { radToDeg } from './units.js';
+
+/**
+ * Controls shared by the Euler-angle widgets: a sequence picker (the 12 sequences, intrinsic or extrinsic), three
+ * labelled angle inputs whose labels follow the sequence and the kind, and the formatting of angle triples.
+ * Angles here are degrees (the UI's unit); widgets convert with units.js before calling the core.
+ */
+
+export const PROPER_SEQUENCES = ['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
+export const TAIT_BRYAN_SEQUENCES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+export const ALL_SEQUENCES = [...PROPER_SEQUENCES, ...TAIT_BRYAN_SEQUENCES];
+
+/** The lecture's names of the three angles, as TeX and as plain text. */
+export const PHI_THETA_PSI = [
+  { tex: '\\varphi', text: 'φ' },
+  { tex: '\\theta', text: 'θ' },
+  { tex: '\\psi', text: 'ψ' },
+];
+export const ABC = [
+  { tex: 'a', text: 'a' },
+  { tex: 'b', text: 'b' },
+  { tex: 'c', text: 'c' },
+];
+
+/**
+ * The axis the i-th angle turns about: intrinsic angles turn about the moving axes, marked with primes (z, y′, x″);
+ * extrinsic ones about the fixed axes of frame 0 (x₀, y₀, z₀).
+ * @returns {{ tex: string, text: string, letter: 'x'|'y'|'z' }}
+ */
+export function stepAxisName(sequence, kind, i) {
+  const letter = sequence[i].toLowerCase();
+  if (kind === 'extrinsic') return { tex: `${letter}_0`, text: `${letter}₀`, letter };
+  return { tex: `${letter}${"'".repeat(i)}`, text: `${letter}${['', '′', '″'][i]}`, letter };
+}
+
+/** The product the sequence stands for, in TeX: intrinsic R_A(a)R_B(b)R_C(c), extrinsic R_C(c)R_B(b)R_A(a). */
+export function productTex(sequence, kind, names = PHI_THETA_PSI) {
+  const factors = [0, 1, 2].map((i) => `R_${sequence[i].toLowerCase()}(${names[i].tex})`);
+  return (kind === 'intrinsic' ? factors : factors.reverse()).join('\\,');
+}
+
+/** Degrees with at most two decimals, no trailing zeros, the decimal comma in French: "30°", "0,17°". */
+export function formatDegrees(degrees, lang) {
+  const rounded = Math.round(degrees * 100) / 100;
+  let text = formatNumber(rounded, lang, 2);
+  text = text.replace(/([.,]\d*?)0+$/, '$1').replace(/[.,]$/, '');
+  return `${text}°`;
+}
+
+/** A triple of core angles (radians) as the UI prints it: "(30°, 45°, 60°)". */
+export function formatTriple(radians, lang) {
+  return `(${radians.map((a) => formatDegrees(radToDeg(a), lang)).join(lang === 'fr' ? ' ; ' : ', ')})`;
+}
+
+let pickerCount = 0;
+
+/**
+ * The 12 sequences (proper Euler and Tait–Bryan groups) in a select, and intrinsic/extrinsic as two radio buttons.
+ */
+export class SequencePicker {
+  /**
+   * @param {{ lang: 'fr'|'en', sequence: string, kind?: 'intrinsic'|'extrinsic', showKind?: boolean,
+   *   onChange: (sequence: string, kind: string) => void }} options
+   */
+  constructor({ lang, sequence, kind = 'intrinsic', showKind = true, onChange }) {
+    const id = `sequence-${++pickerCount}`;
+    this.sequence = sequence;
+    this.kind = kind;
+    this.onChange = onChange;
+    this.element = document.createElement('div');
+    this.element.className = 'sequence-picker';
+    const options = (list) => list.map((s) => `<option value="${s}">${s}</option>`).join('');
+    this.element.innerHTML = `
+      <label class="sequence-field"><span class="sequence-label"></span>
+        <select name="sequence" id="${id}-select">
+          <optgroup data-group="proper">${options(PROPER_SEQUENCES)}</optgroup>
+          <optgroup data-group="tait-bryan">${options(TAIT_BRYAN_SEQUENCES)}</optgroup>
+        </select></label>
+      <fieldset class="kind-field"${showKind ? '' : ' hidden'}><legend></legend>
+        <label><input type="radio" name="${id}-kind" value="intrinsic"> <span data-kind="intrinsic"></span></label>
+        <label><input type="radio" name="${id}-kind" value="extrinsic"> <span data-kind="extrinsic"></span></label>
+      </fieldset>`;
+    this.select = this.element.querySelector('select');
+    this.radios = [...this.element.querySelectorAll('input[type=radio]')];
+    this.select.addEventListener('change', () => {
+      this.sequence = this.select.value;
+      this.onChange(this.sequence, this.kind);
+    });
+    for (const radio of this.radios) {
+      radio.addEventListener('change', () => {
+        if (!radio.checked) return;
+        this.kind = radio.value;
+        this.onChange(this.sequence, this.kind);
+      });
+    }
+    this.show(sequence, kind);
+    this.setLanguage(lang);
+  }
+
+  /** Shows a sequence and kind without calling back. */
+  show(sequence, kind = this.kind) {
+    this.sequence = sequence;
+    this.kind = kind;
+    this.select.value = sequence;
+    for (const radio of this.radios) radio.checked = radio.value === kind;
+  }
+
+  /** @param {'fr'|'en'} lang */
+  setLanguage(lang) {
+    this.element.querySelector('.sequence-label').textContent = t('l2.sequence', lang);
+    this.element.querySelector('optgroup[data-group=proper]').label = t('l2.proper', lang);
+    this.element.querySelector('optgroup[data-group=tait-bryan]').label = t('l2.taitBryan', lang);
+    this.element.querySelector('legend').textContent = t('l2.kind', lang);
+    this.element.querySelector('[data-kind=intrinsic]').textContent = t('euler.intrinsic', lang);
+    this.element.querySelector('[data-kind=extrinsic]').textContent = t('euler.extrinsic', lang);
+  }
+}
+
+/**
+ * Three angle inputs (slider + numeric field, degrees) in a fieldset, labelled "φ — angle 1 about z" etc. for the
+ * current sequence and kind. `data-angle` is angle-1, angle-2, angle-3 (the tests find them so).
+ */
+export class AngleTriple {
+  /**
+   * @param {{ lang: 'fr'|'en', values: number[], names?: {tex: string, text: string}[],
+   *   onChange: (values: number[], index: number) => void }} options values in degrees
+   */
+  constructor({ lang, values, names = PHI_THETA_PSI, onChange }) {
+    this.lang = lang;
+    this.names = names;
+    this.values = [...values];
+    this.sequence = 'ZYZ';
+    this.kind = 'intrinsic';
+    this.legendKey = 'l2.angles';
+    this.element = document.createElement('fieldset');
+    this.element.className = 'angles';
+    this.element.innerHTML = '<legend></legend>';
+    this.inputs = this.values.map(
+      (value, i) =>
+        new AngleInput({
+          labelHtml: '',
+          lang,
+          value,
+          name: `angle-${i + 1}`,
+          onChange: (degrees) => {
+            this.values[i] = degrees;
+            onChange([...this.values], i);
+          },
+        }),
+    );
+    this.element.append(...this.inputs.map((input) => input.element));
+  }
+
+  /** Relabels the inputs for a sequence and kind. */
+  setSequence(sequence, kind) {
+    this.sequence = sequence;
+    this.kind = kind;
+    this.setLanguage(this.lang);
+  }
+
+  /** Shows values (degrees) without calling back. */
+  show(values) {
+    this.values = [...values];
+    this.inputs.forEach((input, i) => input.show(values[i]));
+  }
+
+  /** @param {'fr'|'en'} lang */
+  setLanguage(lang) {
+    this.lang = lang;
+    this.element.querySelector('legend').textContent = t('l2.angles', lang, {
+      seq: this.sequence,
+      kind: t(this.kind === 'intrinsic' ? 'euler.intrinsic' : 'euler.extrinsic', lang),
+    });
+    this.inputs.forEach((input, i) => {
+      const axis = stepAxisName(this.sequence, this.kind, i);
+      const name = this.names[i];
+      input.setLabel(
+        `${renderTex(name.tex)} — ${t('euler.angle', lang, { n: i + 1, axis: renderTex(axis.tex) })}`,
+        `${name.text} — ${t('euler.angle', lang, { n: i + 1, axis: axis.text })}`,
+      );
+      input.setLanguage(lang);
+    });
+  }
+}
+
+/** Angles saved by a widget, if they are three numbers in the UI's range. */
+export function validDegrees(value) {
+  return Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((a) => Number.isFinite(a) && Math.abs(a) <= 180)
+    ? [...value]
+    : null;
+}
