@@ -43,3 +43,15 @@ export function setObjectRotation(object, m, t) {
   matrix4FromCore(m, t, object.matrix);
   object.matrixWorldNeedsUpdate = true;
 }
+
+/**
+ * Poses `object` by any 3×3 matrix, not only a rotation: a reflection, a shear, a scaling, even a singular matrix
+ * (the matrix editor shows what a typed matrix does to a frame). The matrix goes in exactly as for a rotation;
+ * three.js draws mirrored objects with their faces turned the right way (it checks the determinant itself).
+ * @param {import('three').Object3D} object
+ * @param {number[]} m any linear map, 9 numbers row-major
+ * @param {number[]} [t] translation [x, y, z]
+ */
+export function setObjectLinearMap(object, m, t) {
+  setObjectRotation(object, m, t);
+}

@@ -8,3 +8,6 @@ export const AXIS_CSS = { x: '#c21f1f', y: '#1f8a1f', z: '#1f5fd6' };
 export const ACCENT = 0xe08a00;
 export const BODY_COLORS = { hull: 0xe9e2cf, nose: 0x4a4a55, fin: 0x8e44ad, wingTip: 0xf2b632 };
 export const BACKGROUND = 0xf7f7f4;
+/** the cross product x × y of the handedness widget (the lesson's "yellow arrow") */
+export const CROSS_COLOR = 0xe3b200;
+export const CROSS_CSS = '#8a6a00';

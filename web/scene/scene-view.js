@@ -186,19 +186,14 @@ export class SceneView {
   /**
    * Lets the student drag `targets` (e.g. the body) to turn them; dragging elsewhere still orbits the camera.
    * @param {import('three').Object3D[]} targets what can be grabbed
-   * @param {(dxPixels: number, dyPixels: number) => void} onDrag called with the pointer's motion since the last call
+   * @param {(dxPixels: number, dyPixels: number, event: PointerEvent) => void} onDrag called with the pointer's
+   *   motion since the last call (and the event, for a widget that follows the pointer itself: see pointerRay)
    */
   enableObjectDrag(targets, onDrag) {
     const raycaster = new Raycaster();
     let last = null;
     this.listen('pointerdown', (event) => {
-      const rect = this.canvas.getBoundingClientRect();
-      scratchPointer.set(
-        ((event.clientX - rect.left) / rect.width) * 2 - 1,
-        -((event.clientY - rect.top) / rect.height) * 2 + 1,
-      );
-      raycaster.setFromCamera(scratchPointer, this.camera);
-      if (raycaster.intersectObjects(targets, true).length === 0) return;
+      if (this.pointerRay(event, raycaster).intersectObjects(targets, true).length === 0) return;
       last = [event.clientX, event.clientY];
       this.controls.enabled = false;
       this.canvas.setPointerCapture(event.pointerId);
@@ -208,7 +203,7 @@ export class SceneView {
       if (!last) return;
       const [x, y] = last;
       last = [event.clientX, event.clientY];
-      onDrag(event.clientX - x, event.clientY - y);
+      onDrag(event.clientX - x, event.clientY - y, event);
     });
     const end = () => {
       if (!last) return;
@@ -218,6 +213,22 @@ export class SceneView {
     };
     this.listen('pointerup', end);
     this.listen('pointercancel', end);
+  }
+
+  /**
+   * The ray from the camera through the pointer, to find where in the scene a drag is (a point dragged on a plane).
+   * @param {PointerEvent} event
+   * @param {Raycaster} [raycaster] reused if given
+   * @returns {Raycaster}
+   */
+  pointerRay(event, raycaster = new Raycaster()) {
+    const rect = this.canvas.getBoundingClientRect();
+    scratchPointer.set(
+      ((event.clientX - rect.left) / rect.width) * 2 - 1,
+      -((event.clientY - rect.top) / rect.height) * 2 + 1,
+    );
+    raycaster.setFromCamera(scratchPointer, this.camera);
+    return raycaster;
   }
 
   dispose() {

@@ -51,6 +51,14 @@ export function formatDegrees(degrees, lang) {
   return `${text}°`;
 }
 
+/** Degrees as TeX, for formulas: "70^\\circ", "0{,}17^\\circ" in French. */
+export function degreesTex(degrees, lang) {
+  return formatDegrees(degrees, lang)
+    .replace('°', '^\\circ')
+    .replace('−', '-')
+    .replace(',', '{,}');
+}
+
 /** A triple of core angles (radians) as the UI prints it: "(30°, 45°, 60°)". */
 export function formatTriple(radians, lang) {
   return `(${radians.map((a) => formatDegrees(radToDeg(a), lang)).join(lang === 'fr' ? ' ; ' : ', ')})`;
@@ -194,4 +202,14 @@ export function validDegrees(value) {
     value.every((a) => Number.isFinite(a) && Math.abs(a) <= 180)
     ? [...value]
     : null;
+}
+
+/** The first candidate that is one of the 12 sequences. */
+export function pickSequence(...candidates) {
+  return candidates.find((s) => ALL_SEQUENCES.includes(s));
+}
+
+/** The first candidate that is a kind, else 'intrinsic'. */
+export function pickKind(...candidates) {
+  return candidates.find((k) => k === 'intrinsic' || k === 'extrinsic') ?? 'intrinsic';
 }

@@ -1,0 +1,48 @@
+/**
+ * Regrades one submission with the core: every attempt from its raw answer and the student's seed
+ * for attempt 0 (the graded variant), exactly as the page graded it. An exercise scores the best of
+ * its first `attempts` graded attempts; invalid input never counted in the page and does not here.
+ */
+
+/**
+ * @param {import('../core/rotation-core').RotationCore} core
+ * @param {ReturnType<import('./course.js').courseDefinition>} course
+ * @param {object} submission a validated submission
+ */
+export function gradeSubmission(core, course, submission) {
+  const byKey = new Map();
+  for (const ex of submission.exercises) byKey.set(`${ex.lessonId}/${ex.exerciseId}`, ex);
+  const studentId = submission.student.id;
+  const results = course.exercises.map((ex) => {
+    const handed = byKey.get(ex.key);
+    const seed = core.exercises.deriveSeed(course.id, studentId, ex.key, 0);
+    const graded = [];
+    for (const attempt of handed?.attempts ?? []) {
+      if (graded.length >= ex.attempts) break;
+      const r = core.exercises.grade(ex.kind, ex.params, seed, attempt.submission, ex.partialCredit);
+      if (r.status === 'graded') graded.push(r);
+    }
+    const best = graded.reduce((m, r) => Math.max(m, r.score), 0);
+    return {
+      key: ex.key,
+      lessonId: ex.lessonId,
+      exerciseId: ex.exerciseId,
+      points: ex.points,
+      fraction: best,
+      earned: best * ex.points,
+      attemptsGraded: graded.length,
+      correct: graded.some((r) => r.correct),
+      misconceptions: graded.map((r) => r.misconception).filter(Boolean),
+    };
+  });
+  const total = results.reduce((s, r) => s + r.earned, 0);
+  const max = results.reduce((s, r) => s + r.points, 0);
+  return {
+    studentId,
+    name: submission.student.name ?? '',
+    email: submission.student.email ?? '',
+    total,
+    max,
+    results,
+  };
+}
