@@ -7,3 +7,4 @@ bash scripts/setup.sh
 bash scripts/build-native.sh >/dev/null
 bash scripts/build-wasm.sh >/dev/null
 node bench/core-bench.mjs "$@"
+node bench/grader-bench.mjs

@@ -1,0 +1,54 @@
+// The class report's numbers, from the grader's own details.json.
+import { beforeAll, expect, test } from 'vitest';
+import { core as loadCore } from '../core/load.js';
+import { detailsJson, gradeClass } from '../../web/grader/gradebook.js';
+import { classReport, validateGrades } from '../../web/report/class-report.js';
+import { course, studentSubmission } from './fixtures.js';
+
+let core;
+beforeAll(async () => {
+  core = await loadCore();
+});
+
+test('distribution, success rates and misconceptions of a graded class', () => {
+  const c = course();
+  const plans = [
+    { 'l1/frame': 'right', 'l1/quat': 'right', 'l2/order': 'right' }, // 4
+    { 'l1/frame': ['transposed', 'transposed'], 'l2/order': 'right' }, // 1
+    { 'l1/frame': ['transposed', 'right'] }, // 2
+    {}, // 0
+  ];
+  const files = plans.map((plan, i) => ({
+    name: `${i}.json`,
+    content: JSON.stringify(studentSubmission(core, c, { id: `s${i}` }, plan)),
+  }));
+  const grades = detailsJson(c, gradeClass(core, c, files, null), core.version);
+  const checked = validateGrades(JSON.parse(JSON.stringify(grades)));
+  expect(checked.ok).toBe(true);
+  const r = classReport(checked.grades, 4);
+  expect(r).toMatchObject({ students: 4, max: 4, mean: 7 / 4, median: 1.5 });
+  expect(r.histogram.map((h) => h.count)).toEqual([1, 1, 1, 1]);
+  const frame = r.perExercise.find((e) => e.key === 'l1/frame');
+  expect(frame).toMatchObject({ attempted: 3, correct: 2, successRate: 0.5 });
+  expect(frame.misconceptions).toEqual([{ code: 'transposed', count: 3 }]);
+  expect(r.perExercise.find((e) => e.key === 'l1/quat').successRate).toBe(0.25);
+});
+
+test('a file that is not the grader’s output is refused with a reason', () => {
+  expect(validateGrades({ hello: 1 })).toEqual({ ok: false, reason: 'not-grades' });
+  expect(validateGrades({ format: 'mouvements-3d/grades', version: 2 })).toEqual({
+    ok: false,
+    reason: 'version',
+  });
+  expect(validateGrades({ format: 'mouvements-3d/grades', version: 1, course: {}, students: [] })).toEqual({
+    ok: false,
+    reason: 'incomplete',
+  });
+  expect(validateGrades(null).ok).toBe(false);
+});
+
+test('an empty class gives zeros, not NaN', () => {
+  const r = classReport({ course: { exercises: [{ key: 'a', points: 2 }] }, students: [] });
+  expect(r).toMatchObject({ students: 0, mean: 0, median: 0, max: 2 });
+  expect(r.perExercise[0].successRate).toBe(0);
+});

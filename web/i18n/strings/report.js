@@ -1,0 +1,40 @@
+/** The class report page's strings (web/report.html). */
+export const STRINGS = {
+  'report.title': { fr: 'Rapport de classe', en: 'Class report' },
+  'report.intro': {
+    fr: 'Ouvrez le fichier details.json écrit par le correcteur (npm run grade). Il reste sur votre machine : rien n’est envoyé.',
+    en: 'Open the details.json file written by the grader (npm run grade). It stays on your machine: nothing is sent anywhere.',
+  },
+  'report.open': { fr: 'Ouvrir details.json', en: 'Open details.json' },
+  'report.notJson': { fr: 'Ce fichier n’est pas du JSON lisible.', en: 'This file is not readable JSON.' },
+  'report.error.not-grades': {
+    fr: 'Ce fichier n’est pas un details.json du correcteur.',
+    en: 'This file is not a details.json from the grader.',
+  },
+  'report.error.version': {
+    fr: 'Ce details.json vient d’une autre version du correcteur.',
+    en: 'This details.json comes from another version of the grader.',
+  },
+  'report.error.incomplete': {
+    fr: 'Ce details.json est incomplet ou abîmé.',
+    en: 'This details.json is incomplete or damaged.',
+  },
+  'report.summary': {
+    fr: '{students} étudiant(s) notés sur {max} points ; moyenne {mean}, médiane {median}. {missing} sans remise, {rejected} fichier(s) rejeté(s).',
+    en: '{students} student(s) graded out of {max} points; mean {mean}, median {median}. {missing} without a submission, {rejected} file(s) rejected.',
+  },
+  'report.distribution': { fr: 'Répartition des notes', en: 'Score distribution' },
+  'report.scoreRange': { fr: 'Note', en: 'Score' },
+  'report.count': { fr: 'Étudiants', en: 'Students' },
+  'report.success': { fr: 'Réussite par exercice', en: 'Success rate per exercise' },
+  'report.exercise': { fr: 'Exercice', en: 'Exercise' },
+  'report.rate': { fr: 'Réussite', en: 'Success' },
+  'report.correctOf': { fr: '{correct} sur {students}', en: '{correct} of {students}' },
+  'report.misconceptions': {
+    fr: 'Erreurs typiques les plus fréquentes',
+    en: 'Most frequent misconceptions',
+  },
+  'report.noMisconception': { fr: 'Aucune erreur typique relevée.', en: 'No misconception found.' },
+  'report.times': { fr: '{count} fois', en: '{count} times' },
+  'report.unknownCode': { fr: 'Code {code} (sans explication)', en: 'Code {code} (no explanation)' },
+};
