@@ -1,15 +1,22 @@
 import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
+import { resolve } from 'node:path';
 
 // The site's pages live in web/ (vite's root); lessons/ sits beside it and is imported as data
 // (JSON, Markdown and C++ as raw text), so the build is one static folder that needs no network.
 const webRoot = fileURLToPath(new URL('./web/', import.meta.url));
+// The course configuration the site is built with (README: Running a course): course.json, or the
+// file COURSE_CONFIG names.
+export const courseConfigPath = process.env.COURSE_CONFIG
+  ? resolve(process.env.COURSE_CONFIG)
+  : fileURLToPath(new URL('./course.json', import.meta.url));
 
 export default defineConfig({
   root: webRoot,
   // Relative asset URLs: the built site works from any static server and any sub-path.
   base: './',
   publicDir: false,
+  resolve: { alias: { '@course-config': courseConfigPath } },
   build: {
     outDir: fileURLToPath(new URL('./dist/', import.meta.url)),
     emptyOutDir: true,
