@@ -41,15 +41,31 @@ export default async function setup(project) {
   // E2E_DIST=<folder>: build into that folder first and serve it (for working on a change while dist/ is in use).
   const outDir = process.env.E2E_DIST ?? `${root}dist`;
   if (process.env.E2E_DIST || !existsSync(`${outDir}/index.html`) || !existsSync(`${outDir}/lesson.html`)) {
-    execFileSync(process.execPath, [vite, 'build', '--logLevel', 'warn', '--outDir', outDir, '--emptyOutDir'], {
-      cwd: root,
-      stdio: 'inherit',
-    });
+    execFileSync(
+      process.execPath,
+      [vite, 'build', '--logLevel', 'warn', '--outDir', outDir, '--emptyOutDir'],
+      {
+        cwd: root,
+        stdio: 'inherit',
+      },
+    );
   }
   const port = await freePort();
   const child = spawn(
     process.execPath,
-    [vite, 'preview', '--outDir', outDir, '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
+    // --bypass-lock: several e2e runs (each its own build and port) may share the project.
+    [
+      vite,
+      'preview',
+      '--bypass-lock',
+      '--outDir',
+      outDir,
+      '--port',
+      String(port),
+      '--strictPort',
+      '--host',
+      '127.0.0.1',
+    ],
     {
       cwd: root,
       stdio: ['ignore', 'ignore', 'inherit'],

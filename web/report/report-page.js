@@ -48,7 +48,7 @@ function distribution(r) {
     .join('');
   return `<section aria-labelledby="dist"><h2 id="dist">${t('report.distribution', lang)}</h2>
     <table class="report-table"><thead><tr><th scope="col">${t('report.scoreRange', lang)}</th><th scope="col"></th>
-    <th scope="col">${t('report.count', lang)}</th></tr></thead><tbody>${rows}</tbody></table></section>`;
+    <th scope="col" class="num">${t('report.count', lang)}</th></tr></thead><tbody>${rows}</tbody></table></section>`;
 }
 
 function successRates(r) {
@@ -62,7 +62,7 @@ function successRates(r) {
     .join('');
   return `<section aria-labelledby="succ"><h2 id="succ">${t('report.success', lang)}</h2>
     <table class="report-table"><thead><tr><th scope="col">${t('report.exercise', lang)}</th><th scope="col"></th>
-    <th scope="col">${t('report.rate', lang)}</th></tr></thead><tbody>${rows}</tbody></table></section>`;
+    <th scope="col" class="num">${t('report.rate', lang)}</th></tr></thead><tbody>${rows}</tbody></table></section>`;
 }
 
 function misconceptions(r) {

@@ -1,0 +1,83 @@
+// The class report, as an instructor uses it: open the grader's details.json, read the charts and
+// the misconceptions' explanations, switch language; a wrong file gets a message.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { DESKTOP, PHONE, horizontalOverflow, launchBrowser, openPage, screenshot } from './browser.js';
+import { loadRotationCore } from '../../web/core/rotation-core.js';
+import { detailsJson, gradeClass } from '../../web/grader/gradebook.js';
+import { course, studentSubmission } from '../grader/fixtures.js';
+
+const baseUrl = inject('baseUrl');
+let browser;
+let details;
+beforeAll(async () => {
+  browser = await launchBrowser({ locale: 'en-GB' });
+  const core = await loadRotationCore();
+  const c = course();
+  const plans = [
+    { 'l1/frame': 'right', 'l1/quat': 'right', 'l2/order': 'right' },
+    { 'l1/frame': ['transposed', 'transposed'], 'l2/order': 'wrong' },
+    { 'l1/frame': ['transposed', 'right'], 'l1/quat': 'wrong' },
+  ];
+  const files = plans.map((plan, i) => ({
+    name: `${i}.json`,
+    content: JSON.stringify(studentSubmission(core, c, { id: `s${i}`, name: `Student ${i}` }, plan)),
+  }));
+  details = detailsJson(c, gradeClass(core, c, files, null), core.version);
+});
+afterAll(() => browser?.close());
+
+async function openReport(page, content) {
+  await page.goto(`${baseUrl}report.html`);
+  await page.setInputFiles('#grades-file', {
+    name: 'details.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(content),
+  });
+}
+
+describe('the class report', () => {
+  it('draws the distribution, success rates and misconceptions, with explanations, in both languages', async () => {
+    const { page, errors } = await openPage(browser.context);
+    await openReport(page, JSON.stringify(details));
+    await page.waitForSelector('#report-body table');
+    const summary = await page.textContent('.report-summary');
+    expect(summary).toContain('3 student(s) graded out of 4 points');
+    const rows = page.locator('#succ + table tbody tr');
+    expect(await rows.count()).toBe(3);
+    expect(await rows.nth(0).textContent()).toContain('l1/frame');
+    expect(await rows.nth(0).textContent()).toMatch(/67 %/);
+    const misconceptions = await page.textContent('.misconception-list');
+    expect(misconceptions).toContain('transposed');
+    expect(misconceptions).toContain('3 times');
+    // The explanation comes from lessons/misconceptions.json, not a bare code.
+    expect(await page.textContent('.explanation')).not.toMatch(/no explanation/);
+    await screenshot(page, 'report-desktop-en');
+    await page.click('button[data-lang="fr"]');
+    expect(await page.textContent('h1')).toBe('Rapport de classe');
+    expect(await page.textContent('.report-summary')).toContain('3 étudiant(s)');
+    await page.setViewportSize(PHONE);
+    expect(await horizontalOverflow(page)).toBe(0);
+    await screenshot(page, 'report-phone-fr');
+    await page.setViewportSize(DESKTOP);
+    expect(errors).toEqual([]);
+  });
+
+  it('refuses a file that is not the grader’s output, with a message', async () => {
+    const { page, errors } = await openPage(browser.context);
+    await openReport(page, '{"not": "grades"}');
+    await page.waitForSelector('.report-message:not(:empty)');
+    expect(await page.textContent('.report-message')).toMatch(
+      /not a details\.json|n’est pas un details\.json/,
+    );
+    await page.setInputFiles('#grades-file', {
+      name: 'x.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from('{oops'),
+    });
+    await page.waitForFunction(() =>
+      /JSON/.test(document.querySelector('.report-message')?.textContent ?? ''),
+    );
+    expect(await page.locator('#report-body table').count()).toBe(0);
+    expect(errors).toEqual([]);
+  });
+});
