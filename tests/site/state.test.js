@@ -72,7 +72,9 @@ describe('the saved state schema', () => {
     const { state, problems } = migrateState({ ...someProgress(), schema: 1 }, migrations, 3);
     expect(problems).toEqual([]);
     expect(state).toMatchObject({ schema: 3, upgradedTwice: true, settings: { theme: 'light' } });
-    expect(migrateState({ ...someProgress(), schema: 1 }, { 1: (s) => s }, 3).problems).toEqual(['no migration from schema 2']);
+    expect(migrateState({ ...someProgress(), schema: 1 }, { 1: (s) => s }, 3).problems).toEqual([
+      'no migration from schema 2',
+    ]);
   });
 });
 

@@ -11,6 +11,7 @@ import { renderInline, renderMarkdown } from '../content/markdown.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
 import { escapeHtml as esc } from '../lib/html.js';
 import { WidgetHost } from './widget-host.js';
+import { mountLessonExercises } from '../exercises/lesson-exercises.js';
 
 /**
  * A lesson page, `lesson.html?id=<lesson>#<step>`: the lesson's steps in order, each with its prose (Markdown with
@@ -29,7 +30,7 @@ const header = mountSiteHeader(document.getElementById('site-header'), {
   onLanguage: (next) => setLanguage(next),
 });
 
-let page = null; // { lesson, steps, widgets, prev, next } once built
+let page = null; // { lesson, steps, widgets, exercises, prev, next } once built
 
 async function prose(language) {
   if (!proseCache.has(language)) proseCache.set(language, await loadProse(lessonId, language));
@@ -92,13 +93,16 @@ async function build() {
         ? '<p class="next coming"></p>'
         : '',
   ].join('');
-  page = { lesson, steps, widgets, prev, next };
+  // Each step's exercises (web/exercises/) go after its text; they word themselves and follow setLanguage.
+  const exercises = mountLessonExercises({ lesson, steps, store, lang });
+  page = { lesson, steps, widgets, exercises, prev, next };
   await renderText();
   trackCurrentStep(steps);
   scrollToHash();
   const scrolled = window.scrollY;
   widgets.setLanguage(lang); // in case the language changed while the lesson loaded
-  await Promise.all(steps.map((s) => widgets.mountStep(s.aside, s.step)));
+  exercises.setLanguage(lang);
+  await Promise.all([...steps.map((s) => widgets.mountStep(s.aside, s.step)), exercises.ready]);
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
   if (window.scrollY === scrolled) scrollToHash();
   main.dataset.ready = 'true';
@@ -177,6 +181,7 @@ async function setLanguage(next) {
   if (!page) return; // still loading: build() renders in the language current by then
   await renderText();
   page.widgets.setLanguage(next);
+  page.exercises.setLanguage(next);
 }
 
 /** The step crossing a line 40 % down the window is the one being read: saved as the resume point. */

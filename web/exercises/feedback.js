@@ -54,7 +54,8 @@ export function attachFeedback(table, result, kind) {
   const verdict = verdictOf(result);
   let explanation = null;
   if (verdict === 'invalid') explanation = wordsFor(table, 'invalid', result.code, { field: result.field });
-  else if (result.misconception) explanation = wordsFor(table, 'misconceptions', result.misconception, { kind });
+  else if (result.misconception)
+    explanation = wordsFor(table, 'misconceptions', result.misconception, { kind });
   return { ...result, verdict, explanation };
 }
 

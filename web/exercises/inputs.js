@@ -86,7 +86,10 @@ function radioGroup(options, { lang, name, onInput, legendKey }) {
   };
 }
 
-/** A list put in order with Move up / Move down buttons, or Alt+↑ / Alt+↓ on a focused item. */
+/**
+ * A list put in order with Move left / Move right buttons, or Alt+arrow keys on a focused item (← and ↑ move it
+ * towards the start: the list reads left to right like the product it builds, and wraps on a phone).
+ */
 function orderList(items, { lang, onInput }) {
   const list = document.createElement('ol');
   list.className = 'ex-order';
@@ -102,13 +105,14 @@ function orderList(items, { lang, onInput }) {
         label.className = 'ex-order-label';
         label.innerHTML = renderTex(orderItemTex(item));
         li.setAttribute('aria-label', t('exercises.orderItem', l, { n: i + 1, total: order.length }));
-        const up = button('↑', t('exercises.moveUp', l), () => move(i, -1), i === 0);
-        const down = button('↓', t('exercises.moveDown', l), () => move(i, 1), i === order.length - 1);
+        const up = button('←', t('exercises.moveUp', l), () => move(i, -1), i === 0);
+        const down = button('→', t('exercises.moveDown', l), () => move(i, 1), i === order.length - 1);
         li.append(label, up, down);
         li.addEventListener('keydown', (event) => {
-          if (!event.altKey || (event.key !== 'ArrowUp' && event.key !== 'ArrowDown')) return;
+          const delta = { ArrowUp: -1, ArrowLeft: -1, ArrowDown: 1, ArrowRight: 1 }[event.key];
+          if (!event.altKey || !delta) return;
           event.preventDefault();
-          move(i, event.key === 'ArrowUp' ? -1 : 1);
+          move(i, delta);
         });
         return li;
       }),
@@ -208,7 +212,12 @@ export function buildInputs(answer, { lang, onInput }) {
       numbersIn(ANGLE, unitText(answer.unit), 'exercises.angleBox');
       break;
     case 'principal-rotation':
-      group = radioGroup(answer.options, { lang, name: nextId('axis'), onInput, legendKey: 'exercises.whichAxis' });
+      group = radioGroup(answer.options, {
+        lang,
+        name: nextId('axis'),
+        onInput,
+        legendKey: 'exercises.whichAxis',
+      });
       element.append(group.fieldset);
       numbersIn(ANGLE, unitText(answer.unit ?? 'deg'), 'exercises.angleBox');
       break;
@@ -242,7 +251,12 @@ export function buildInputs(answer, { lang, onInput }) {
       break;
     }
     case 'choice':
-      group = radioGroup(answer.options, { lang, name: nextId('choice'), onInput, legendKey: 'exercises.chooseOne' });
+      group = radioGroup(answer.options, {
+        lang,
+        name: nextId('choice'),
+        onInput,
+        legendKey: 'exercises.chooseOne',
+      });
       element.append(group.fieldset);
       break;
     case 'order':
@@ -277,6 +291,10 @@ export function buildInputs(answer, { lang, onInput }) {
       boxes.forEach((b, i) => (b.value = draft?.fields?.[i] ?? ''));
       group?.set(draft?.choice);
       if (order && draft?.order) order.set(draft.order);
+    },
+    /** @param {number} field @returns {string|null} the name of a box as its label reads (row 1, column 2…) */
+    fieldLabel(field) {
+      return boxes.length > 1 ? (boxes[field]?.getAttribute('aria-label') ?? null) : null;
     },
     /** Highlights the box the core found at fault (or the choice / order when `field` < 0) and focuses it. */
     mark(field) {

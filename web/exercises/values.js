@@ -19,7 +19,7 @@ const gcd = (a, b) => (b === 0 ? a : gcd(b, a % b));
  * @param {number} [digits]
  * @returns {string}
  */
-export function numberTex(x, lang, digits = 3) {
+export function numberTex(x, lang, digits = 3, frac = '\\tfrac') {
   if (Math.abs(x) < 1e-12) return '0';
   for (const r of EXACT_DENOMINATORS) {
     for (const q of EXACT_ROOTS) {
@@ -33,7 +33,7 @@ export function numberTex(x, lang, digits = 3) {
       const root = q === 1 ? '' : `\\sqrt{${q}}`;
       const top = q === 1 ? String(num) : num === 1 ? root : `${num}${root}`;
       const sign = n < 0 ? '-' : '';
-      return den === 1 ? `${sign}${top}` : `${sign}\\tfrac{${top}}{${den}}`;
+      return den === 1 ? `${sign}${top}` : `${sign}${frac}{${top}}{${den}}`;
     }
   }
   return decimalTex(x, lang, digits);
@@ -56,9 +56,21 @@ function unitTex(x, unit, lang) {
   return numberTex(x, lang);
 }
 
-const matrixTex = (m, lang) =>
-  `\\begin{bmatrix}${[0, 1, 2].map((r) => [0, 1, 2].map((c) => numberTex(m[3 * r + c], lang)).join(' & ')).join(' \\\\ ')}\\end{bmatrix}`;
-const columnTex = (v, lang) => `\\begin{pmatrix}${v.map((x) => numberTex(x, lang)).join(' \\\\ ')}\\end{pmatrix}`;
+// In matrices and columns, fractions at full size and rows set apart: inline, KaTeX would set them in text style,
+// and even at full size the rows of √3/4 over −1/2 touch without the extra gap.
+const cellTex = (x, lang) => numberTex(x, lang, 3, '\\dfrac');
+const stretched = (body) => `{\\def\\arraystretch{1.15}${body}}`;
+const rowGap = (cells) => (cells.some((c) => c.includes('frac')) ? ' \\\\[0.6em] ' : ' \\\\ ');
+function matrixTex(m, lang) {
+  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => cellTex(m[3 * r + c], lang)));
+  return stretched(
+    `\\begin{bmatrix}${rows.map((row) => row.join(' & ')).join(rowGap(rows.flat()))}\\end{bmatrix}`,
+  );
+}
+function columnTex(v, lang) {
+  const cells = v.map((x) => cellTex(x, lang));
+  return stretched(`\\begin{pmatrix}${cells.join(rowGap(cells))}\\end{pmatrix}`);
+}
 const quaternionTex = (q, lang) => `\\left[\\,${q.map((x) => numberTex(x, lang)).join(',\\ ')}\\,\\right]`;
 const tripleTex = (angles, unit, lang) => `(${angles.map((a) => unitTex(a, unit, lang)).join(',\\ ')})`;
 const EULER_NAMES = '(\\varphi,\\ \\theta,\\ \\psi)';
@@ -68,8 +80,8 @@ export function kindWord(kind, lang) {
   return kind === 'extrinsic' ? t('exercises.extrinsic', lang) : t('exercises.intrinsic', lang);
 }
 
-/** Text values that read as symbols: `i_0`, `k_1`, an axis letter. */
-const isSymbol = (text) => /^[a-z](_[0-9])?$/.test(text);
+/** Text values that read as symbols: `i_0`, `k_1`, an axis letter, a frame number. */
+const isSymbol = (text) => /^([a-z](_[0-9])?|[0-9])$/.test(text);
 const escapeMarkdown = (text) => text.replace(/[\\`*_{}[\]<>#+!|$]/g, (c) => `\\${c}`);
 const escapeTexText = (text) => text.replace(/[\\{}$&#^_%~]/g, (c) => `\\${c}`);
 
@@ -129,7 +141,7 @@ export function valueMarkdown(v, lang) {
 export function fillTemplate(template, values, lang) {
   let out = '';
   let inMath = false;
-  for (let i = 0; i < template.length; ) {
+  for (let i = 0; i < template.length;) {
     if (template.startsWith('{{', i)) {
       const end = template.indexOf('}}', i);
       const name = end < 0 ? '' : template.slice(i + 2, end).trim();

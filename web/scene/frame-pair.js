@@ -9,7 +9,14 @@ import { makeAsymmetricBody } from './body.js';
  * @returns {{ frame0: Group, frame1: Group, axes1: Group, body: Group | null }}
  */
 export function makeFramePair({ letters = 'xyz', body = true, labelHeight } = {}) {
-  const frame0 = makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55, letters, labelHeight });
+  const frame0 = makeFrameAxes({
+    index: 0,
+    length: 1.25,
+    radius: 0.012,
+    opacity: 0.55,
+    letters,
+    labelHeight,
+  });
   const frame1 = new Group();
   const axes1 = makeFrameAxes({ index: 1, letters, labelHeight });
   const object = body ? makeAsymmetricBody() : null;

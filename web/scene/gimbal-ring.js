@@ -1,11 +1,4 @@
-import {
-  CylinderGeometry,
-  Group,
-  Mesh,
-  MeshLambertMaterial,
-  SphereGeometry,
-  TorusGeometry,
-} from 'three';
+import { CylinderGeometry, Group, Mesh, MeshLambertMaterial, SphereGeometry, TorusGeometry } from 'three';
 import { AXIS_COLORS, AXIS_CSS, ACCENT } from './colors.js';
 import { makeTextSprite } from './text-sprite.js';
 
@@ -44,8 +37,9 @@ export function makeGimbalRing({ axis, radius, label, tube = 0.03 }) {
   const knob = new Mesh(new SphereGeometry(tube * 2.4, 16, 12), material);
   knob.position.set(...KNOB_AT[axis].map((c) => c * radius));
   const text = makeTextSprite(label, AXIS_CSS[axis], 0.17);
-  const tip = axis === 'x' ? [1, 0, 0] : axis === 'y' ? [0, 1, 0] : [0, 0, 1];
-  text.position.set(...tip.map((c) => c * (radius * 1.15 + 0.12)));
+  // the label rides beside the knob, so that each ring's name follows its own turn and two aligned rings'
+  // names stay apart
+  text.position.set(...KNOB_AT[axis].map((c) => c * (radius + 0.2)));
   ring.add(torus, axle, knob, text);
 
   ring.userData.setHighlight = (on) => {

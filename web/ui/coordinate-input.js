@@ -16,7 +16,15 @@ const COORDINATE_MESSAGES = {
  * @returns {AngleInput}
  */
 export function makeCoordinateInput({ min = -2, max = 2, ...options }) {
-  return new AngleInput({ ...options, min, max, step: 0.05, digits: 2, unit: '', messages: COORDINATE_MESSAGES });
+  return new AngleInput({
+    ...options,
+    min,
+    max,
+    step: 0.05,
+    digits: 2,
+    unit: '',
+    messages: COORDINATE_MESSAGES,
+  });
 }
 
 /**

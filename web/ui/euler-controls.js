@@ -1,6 +1,6 @@
 import { t } from '../i18n/i18n.js';
 import { renderTex } from '../content/markdown.js';
-import { AngleInput } from './angle-input.js';
+import { EulerAnglesInput } from './euler-input.js';
 import { formatNumber } from './format.js';
 import { radToDeg } from './units.js';
 
@@ -53,10 +53,7 @@ export function formatDegrees(degrees, lang) {
 
 /** Degrees as TeX, for formulas: "70^\\circ", "0{,}17^\\circ" in French. */
 export function degreesTex(degrees, lang) {
-  return formatDegrees(degrees, lang)
-    .replace('°', '^\\circ')
-    .replace('−', '-')
-    .replace(',', '{,}');
+  return formatDegrees(degrees, lang).replace('°', '^\\circ').replace('−', '-').replace(',', '{,}');
 }
 
 /** A triple of core angles (radians) as the UI prints it: "(30°, 45°, 60°)". */
@@ -129,38 +126,24 @@ export class SequencePicker {
 }
 
 /**
- * Three angle inputs (slider + numeric field, degrees) in a fieldset, labelled "φ — angle 1 about z" etc. for the
- * current sequence and kind. `data-angle` is angle-1, angle-2, angle-3 (the tests find them so).
+ * The Euler-angle fieldset of the kit (euler-input.js: three AngleInputs, data-angle angle-1 … angle-3) made to
+ * follow a sequence and a kind that the student can change, and to name the angles as the lesson does (φ, θ, ψ;
+ * a, b, c): "φ — angle 1 about z", "θ — angle 2 about y′"…
  */
-export class AngleTriple {
+export class AngleTriple extends EulerAnglesInput {
   /**
-   * @param {{ lang: 'fr'|'en', values: number[], names?: {tex: string, text: string}[],
-   *   onChange: (values: number[], index: number) => void }} options values in degrees
+   * @param {{ lang: 'fr'|'en', values: number[], names?: {tex: string, text: string}[], sequence?: string,
+   *   kind?: 'intrinsic'|'extrinsic', onChange: (values: number[]) => void }} options values in degrees
    */
-  constructor({ lang, values, names = PHI_THETA_PSI, onChange }) {
-    this.lang = lang;
+  constructor({ lang, values, names = PHI_THETA_PSI, sequence = 'ZYZ', kind = 'intrinsic', onChange }) {
+    super({ sequence, kind, angles: values, lang, onChange });
     this.names = names;
-    this.values = [...values];
-    this.sequence = 'ZYZ';
-    this.kind = 'intrinsic';
-    this.legendKey = 'l2.angles';
-    this.element = document.createElement('fieldset');
-    this.element.className = 'angles';
-    this.element.innerHTML = '<legend></legend>';
-    this.inputs = this.values.map(
-      (value, i) =>
-        new AngleInput({
-          labelHtml: '',
-          lang,
-          value,
-          name: `angle-${i + 1}`,
-          onChange: (degrees) => {
-            this.values[i] = degrees;
-            onChange([...this.values], i);
-          },
-        }),
-    );
-    this.element.append(...this.inputs.map((input) => input.element));
+    this.setLanguage(lang);
+  }
+
+  /** @returns {number[]} degrees */
+  get values() {
+    return this.value;
   }
 
   /** Relabels the inputs for a sequence and kind. */
@@ -170,38 +153,23 @@ export class AngleTriple {
     this.setLanguage(this.lang);
   }
 
-  /** Shows values (degrees) without calling back. */
-  show(values) {
-    this.values = [...values];
-    this.inputs.forEach((input, i) => input.show(values[i]));
-  }
-
   /** @param {'fr'|'en'} lang */
   setLanguage(lang) {
     this.lang = lang;
-    this.element.querySelector('legend').textContent = t('l2.angles', lang, {
+    const names = this.names ?? PHI_THETA_PSI; // the base constructor calls this before `names` is set
+    this.legend.textContent = t('l2.angles', lang, {
       seq: this.sequence,
       kind: t(this.kind === 'intrinsic' ? 'euler.intrinsic' : 'euler.extrinsic', lang),
     });
     this.inputs.forEach((input, i) => {
       const axis = stepAxisName(this.sequence, this.kind, i);
-      const name = this.names[i];
       input.setLabel(
-        `${renderTex(name.tex)} — ${t('euler.angle', lang, { n: i + 1, axis: renderTex(axis.tex) })}`,
-        `${name.text} — ${t('euler.angle', lang, { n: i + 1, axis: axis.text })}`,
+        `${renderTex(names[i].tex)} — ${t('euler.angle', lang, { n: i + 1, axis: renderTex(axis.tex) })}`,
+        `${names[i].text} — ${t('euler.angle', lang, { n: i + 1, axis: axis.text })}`,
       );
       input.setLanguage(lang);
     });
   }
-}
-
-/** Angles saved by a widget, if they are three numbers in the UI's range. */
-export function validDegrees(value) {
-  return Array.isArray(value) &&
-    value.length === 3 &&
-    value.every((a) => Number.isFinite(a) && Math.abs(a) <= 180)
-    ? [...value]
-    : null;
 }
 
 /** The first candidate that is one of the 12 sequences. */

@@ -65,7 +65,11 @@ export class EulerAnglesInput {
    * @param {number} dx pixels @param {number} dy pixels
    */
   dragBy(dx, dy) {
-    this.set([wrap(this.angles[0] + dx * DEGREES_PER_PIXEL), clamp(this.angles[1] + dy * DEGREES_PER_PIXEL), this.angles[2]]);
+    this.set([
+      wrap(this.angles[0] + dx * DEGREES_PER_PIXEL),
+      clamp(this.angles[1] + dy * DEGREES_PER_PIXEL),
+      this.angles[2],
+    ]);
   }
 
   /** @param {'fr'|'en'} lang */

@@ -59,7 +59,8 @@ export class MatrixInput {
       ),
     );
     if (this.problems?.length) this.showProblems(this.problems);
-    else this.fields.forEach((field) => field !== document.activeElement && (field.value = this.format(field)));
+    else
+      this.fields.forEach((field) => field !== document.activeElement && (field.value = this.format(field)));
   }
 
   /** The entry of a field as it is shown: as typed when it was typed, else a short decimal. */
@@ -113,4 +114,3 @@ export class MatrixInput {
       .join(' ');
   }
 }
-

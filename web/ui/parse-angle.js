@@ -6,7 +6,12 @@
  * @returns {{ ok: true, degrees: number } | { ok: false, reason: 'empty'|'invalid'|'range' }}
  */
 export function parseDegrees(text, range) {
-  const result = parseDecimal(String(text ?? '').trim().replace(/°$/, ''), range);
+  const result = parseDecimal(
+    String(text ?? '')
+      .trim()
+      .replace(/°$/, ''),
+    range,
+  );
   return result.ok ? { ok: true, degrees: result.value } : result;
 }
 

@@ -78,10 +78,12 @@ export class StepPlayer {
     if (this.frame) return;
     this.last = performance.now();
     const tick = (now) => {
-      const delta = ((now - this.last) / this.stepMs) * Math.sign(this.target - this.progress);
-      this.last = now;
-      const next = this.progress + delta;
-      const arrived = (delta >= 0 && next >= this.target) || (delta <= 0 && next <= this.target);
+      // a frame's timestamp can precede the performance.now() read when the motion started: never step backwards
+      const elapsed = Math.max(0, now - this.last);
+      this.last = Math.max(this.last, now);
+      const direction = Math.sign(this.target - this.progress);
+      const next = this.progress + (elapsed / this.stepMs) * direction;
+      const arrived = direction === 0 || (direction > 0 ? next >= this.target : next <= this.target);
       this.progress = arrived ? this.target : next;
       this.onProgress(this.progress);
       this.frame = arrived ? 0 : requestAnimationFrame(tick);
@@ -111,7 +113,7 @@ export class StepPlayer {
   setLanguage(lang) {
     this.lang = lang;
     this.element.querySelector('.step-buttons').setAttribute('aria-label', t('l2.playback', lang));
-    this.buttons.start.textContent = `⏮ ${t('l2.toStart', lang)}`;
+    this.buttons.start.textContent = `↺ ${t('l2.toStart', lang)}`;
     this.buttons.back.textContent = `◀ ${t('l2.stepBack', lang)}`;
     this.buttons.forward.textContent = `${t('l2.stepForward', lang)} ▶`;
     this.refresh();

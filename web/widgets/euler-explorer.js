@@ -1,10 +1,9 @@
-import { Group } from 'three';
 import { SceneView } from '../scene/scene-view.js';
-import { makeFrameAxes } from '../scene/frame-axes.js';
-import { makeAsymmetricBody } from '../scene/body.js';
+import { makeFramePair } from '../scene/frame-pair.js';
 import { makeUnitSphere } from '../scene/unit-sphere.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { MatrixView } from '../ui/matrix-view.js';
+import { validAngles } from '../ui/euler-input.js';
 import {
   AngleTriple,
   PHI_THETA_PSI,
@@ -12,7 +11,6 @@ import {
   pickKind,
   pickSequence,
   productTex,
-  validDegrees,
 } from '../ui/euler-controls.js';
 import { degToRad } from '../ui/units.js';
 import { t } from '../i18n/i18n.js';
@@ -29,7 +27,7 @@ import './euler-widgets.css';
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
   let kind = pickKind(saved?.kind, props.kind);
-  let angles = validDegrees(saved?.angles) ?? validDegrees(props.angles) ?? [30, 45, 60];
+  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 45, 60];
   let language = lang;
 
   host.classList.add('widget-euler-explorer');
@@ -50,13 +48,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const note = host.querySelector('[data-readout=independent]');
 
   const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
-  const turned = new Group();
-  turned.add(makeFrameAxes({ index: 1 }), makeAsymmetricBody());
-  view.scene.add(
-    makeUnitSphere(),
-    makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }),
-    turned,
-  );
+  const { frame0, frame1: turned } = makeFramePair();
+  view.scene.add(makeUnitSphere(), frame0, turned);
 
   const picker = new SequencePicker({
     lang,

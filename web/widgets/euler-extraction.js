@@ -1,10 +1,11 @@
 import { SceneView } from '../scene/scene-view.js';
-import { makeFrameAxes } from '../scene/frame-axes.js';
+import { makeFramePair } from '../scene/frame-pair.js';
 import { makeGhostBody } from '../scene/ghost.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { isProperSequence, lockFamilyMember } from '../scene/euler-steps.js';
 import { AngleInput } from '../ui/angle-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
+import { validAngles } from '../ui/euler-input.js';
 import { formatError } from '../ui/format.js';
 import {
   AngleTriple,
@@ -14,7 +15,6 @@ import {
   formatTriple,
   pickKind,
   pickSequence,
-  validDegrees,
 } from '../ui/euler-controls.js';
 import { degToRad, radToDeg } from '../ui/units.js';
 import { t } from '../i18n/i18n.js';
@@ -34,7 +34,7 @@ const SOLUTION_COLORS = { angles: 0x1f77b4, alternative: 0xe08a00 };
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
   let kind = pickKind(saved?.kind, props.kind);
-  let angles = validDegrees(saved?.angles) ?? validDegrees(props.angles) ?? [30, 45, 60];
+  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 45, 60];
   let free = Number.isFinite(saved?.free) && Math.abs(saved.free) <= 180 ? saved.free : 0;
   let language = lang;
 
@@ -68,17 +68,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const familyBox = $('.family');
 
   const view = new SceneView($('.scene-box'), { label: '' });
-  const frame1 = makeFrameAxes({ index: 1 });
+  const { frame0, frame1 } = makeFramePair({ body: false });
   const ghosts = {
-    angles: makeGhostBody({ color: SOLUTION_COLORS.angles, opacity: 0.4 }),
+    angles: makeGhostBody({ color: SOLUTION_COLORS.angles, opacity: 0.55 }),
     alternative: makeGhostBody({ color: SOLUTION_COLORS.alternative, opacity: 0.9, wireframe: true }),
   };
-  view.scene.add(
-    makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }),
-    frame1,
-    ghosts.angles,
-    ghosts.alternative,
-  );
+  view.scene.add(frame0, frame1, ghosts.angles, ghosts.alternative);
 
   const picker = new SequencePicker({
     lang,
@@ -190,7 +185,10 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     $('[data-solution=alternative] .solution-name').textContent = t('l2.readAlternative', next);
     $('.family-name').textContent = t('extract.familyMember', next);
     const freeName = PHI_THETA_PSI[slots().free];
-    freeInput.setLabel(t('extract.freeAngle', next, { angle: freeName.text }), t('extract.freeAngle', next, { angle: freeName.text }));
+    freeInput.setLabel(
+      t('extract.freeAngle', next, { angle: freeName.text }),
+      t('extract.freeAngle', next, { angle: freeName.text }),
+    );
     freeInput.setLanguage(next);
     picker.setLanguage(next);
     triple.setLanguage(next);

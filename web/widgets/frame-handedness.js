@@ -60,7 +60,10 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     [...host.querySelectorAll('[data-readout]')].map((el) => [el.dataset.readout, el]),
   );
 
-  const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
+  const view = new SceneView(host.querySelector('.scene-box'), {
+    label: '',
+    cameraPosition: [3.5, 2.5, 1.7],
+  });
   const drawn = new Group(); // the frame and the cross product, rebuilt on each flip
   view.scene.add(drawn);
 
@@ -84,13 +87,13 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       drawn.remove(child);
       disposeObject(child);
     }
-    const arrow = makeArrow(cross, { length: 1.45, radius: 0.045, color: CROSS_COLOR, opacity: 0.55 });
+    const arrow = makeArrow(cross, { length: 1.38, radius: 0.045, color: CROSS_COLOR, opacity: 0.55 });
     const label = makeTextSprite(`${names[0]} × ${names[1]}`, CROSS_CSS, 0.2);
-    label.position.set(...cross.map((c) => c * 1.66)); // past the tip, clear of the z label
+    label.position.set(...cross.map((c) => c * 1.56)); // past the tip, clear of the z label
     drawn.add(makeFrameAxes({ letters, directions: axes, labelHeight: 0.26 }), arrow, label);
 
     const [x, y, z] = names;
-    out.axes.textContent = axes.map((v, i) => `${names[i]} = ${formatVector(v, language, 0)}`).join('   ');
+    out.axes.textContent = axes.map((v, i) => `${names[i]} = ${formatVector(v, language, 0)}`).join('\n');
     out.cross.textContent = `${x} × ${y} = ${formatVector(cross, language, 0)} = ${right ? '' : '−'}${z}`;
     out.handedness.dataset.handed = right ? 'right' : 'left';
     out.handedness.textContent = t(right ? 'handedness.right' : 'handedness.left', language, {
@@ -101,10 +104,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     out.flips.textContent =
       count === 2
         ? t('handedness.twoFlips', language, { axis: names[kept] })
-        : t(
-            ['handedness.noFlip', 'handedness.oneFlip', '', 'handedness.threeFlips'][count],
-            language,
-          );
+        : t(['handedness.noFlip', 'handedness.oneFlip', '', 'handedness.threeFlips'][count], language);
     view.requestRender();
     save({ flipped: [...flipped] });
   }

@@ -15,6 +15,7 @@ import {
   thirdAxis,
 } from '../scene/euler-steps.js';
 import { MatrixView } from '../ui/matrix-view.js';
+import { validAngles } from '../ui/euler-input.js';
 import { formatError, formatNumber } from '../ui/format.js';
 import {
   AngleTriple,
@@ -26,7 +27,6 @@ import {
   pickSequence,
   productTex,
   stepAxisName,
-  validDegrees,
 } from '../ui/euler-controls.js';
 import { lessonPointer } from '../ui/lesson-pointer.js';
 import { degToRad, radToDeg } from '../ui/units.js';
@@ -52,7 +52,7 @@ const RADII = [1.32, 1.12, 0.92];
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
-  let angles = validDegrees(saved?.angles) ?? validDegrees(props.angles) ?? [30, 40, 40];
+  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 40, 40];
   let nudge = saved?.nudge === true;
   let language = lang;
 
@@ -89,16 +89,21 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const nudgeBox = $('input[name=nudge]');
   nudgeBox.checked = nudge;
 
-  const view = new SceneView($('.scene-box'), { label: '', cameraPosition: [3.7, 2.6, 2.1] });
+  const view = new SceneView($('.scene-box'), { label: '', cameraPosition: [3.3, 2.3, 2.2] });
   const rig = new Group();
   const wheel = makeAsymmetricBody();
-  wheel.scale.setScalar(0.6);
+  wheel.scale.setScalar(0.85);
   const wheelHolder = new Group();
   wheelHolder.add(wheel);
   const lost = new Group();
   const lostArrow = makeArrow([1, 0, 0], { length: 1.7, radius: 0.02, color: 0x6b6b75, opacity: 0.8 });
   lost.add(lostArrow);
-  view.scene.add(makeFrameAxes({ index: 0, length: 1.6, radius: 0.01, opacity: 0.4 }), rig, wheelHolder, lost);
+  view.scene.add(
+    makeFrameAxes({ index: 0, length: 1.6, radius: 0.01, opacity: 0.4 }),
+    rig,
+    wheelHolder,
+    lost,
+  );
   let rings = [];
   let lostLabel = null;
 
@@ -187,10 +192,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       : near
         ? t('gimbal.near', language)
         : t('gimbal.free', language);
-    detLine.textContent = t(isProperSequence(sequence) ? 'gimbal.detProper' : 'gimbal.detTaitBryan', language, {
-      axes: axisNames.join(', '),
-      det: formatNumber(det, language),
-    });
+    detLine.textContent = t(
+      isProperSequence(sequence) ? 'gimbal.detProper' : 'gimbal.detTaitBryan',
+      language,
+      {
+        axes: axisNames.join(', '),
+        det: formatNumber(det, language),
+      },
+    );
 
     // At the lock: the direction no slider can start (P1 applied to the third unit axis), and the collapsed matrix
     lost.visible = locked;
@@ -203,9 +212,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       const sign = family.relation === 'sum' ? '+' : '-';
       // R_B(0) = I drops out (ZYZ at θ = 0 is Rz(φ + ψ)); at θ = π or ±90° the middle factor stays
       const middle =
-        Math.abs(angles[1]) < 1e-9 ? '' : `\\,R_{${sequence[1].toLowerCase()}}(${degreesTex(angles[1], language)})`;
+        Math.abs(angles[1]) < 1e-9
+          ? ''
+          : `\\,R_{${sequence[1].toLowerCase()}}(${degreesTex(angles[1], language)})`;
       const combined = degreesTex(radToDeg(readSelf.angles[0]), language);
-      const check = core.geodesicAngleMatrices(core.matrixFromEuler(sequence, 'intrinsic', readSelf.angles), R);
+      const check = core.geodesicAngleMatrices(
+        core.matrixFromEuler(sequence, 'intrinsic', readSelf.angles),
+        R,
+      );
       collapsed.innerHTML = `${renderTex(
         `R = R_{${first}}(\\varphi ${sign} \\psi)${middle} = R_{${first}}(${combined})${middle}`,
       )} ${t('gimbal.collapsedCheck', language, { error: formatError(check, language) })}`;

@@ -1,13 +1,12 @@
-import { Group } from 'three';
 import { SceneView } from '../scene/scene-view.js';
-import { makeFrameAxes } from '../scene/frame-axes.js';
-import { makeAsymmetricBody } from '../scene/body.js';
+import { makeFramePair } from '../scene/frame-pair.js';
 import { makeArrow, pointArrow } from '../scene/arrow.js';
 import { makeGhostBody } from '../scene/ghost.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { ACCENT } from '../scene/colors.js';
 import { orientationAt, otherReading, stepAxis } from '../scene/euler-steps.js';
 import { MatrixView } from '../ui/matrix-view.js';
+import { validAngles } from '../ui/euler-input.js';
 import { StepPlayer } from '../ui/step-player.js';
 import {
   ABC,
@@ -16,7 +15,6 @@ import {
   formatDegrees,
   pickSequence,
   stepAxisName,
-  validDegrees,
 } from '../ui/euler-controls.js';
 import { degToRad, radToDeg } from '../ui/units.js';
 import { renderTex } from '../content/markdown.js';
@@ -34,7 +32,7 @@ import './euler-widgets.css';
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYX');
-  let angles = validDegrees(saved?.angles) ?? validDegrees(props.angles) ?? [50, 35, 60];
+  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [50, 35, 60];
   let progress = 0;
   let language = lang;
 
@@ -42,7 +40,6 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   host.innerHTML = `
     <h3 class="widget-title"></h3>
     <div class="picker-slot"></div>
-    <div class="angles-slot"></div>
     <div class="player-slot"></div>
     <div class="side-by-side">
       <section class="side" data-side="intrinsic">
@@ -59,7 +56,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       </section>
     </div>
     <p class="readout-check" data-readout="between"></p>
-    <p class="scene-hint"></p>`;
+    <p class="scene-hint"></p>
+    <div class="angles-slot"></div>`;
   const title = host.querySelector('.widget-title');
   const hint = host.querySelector('.scene-hint');
   const between = host.querySelector('[data-readout=between]');
@@ -68,21 +66,24 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     const element = host.querySelector(`.side[data-side=${kind}]`);
     const view = new SceneView(element.querySelector('.scene-box'), {
       label: '',
-      cameraPosition: [3.1, 2.2, 1.7],
+      cameraPosition: [2.7, 1.9, 1.5],
     });
-    const turned = new Group();
-    turned.add(makeFrameAxes({ index: 1 }), makeAsymmetricBody());
+    const { frame0, frame1: turned } = makeFramePair();
     const ghost = makeGhostBody({ color: 0x7f8c8d, opacity: 0.22 });
     const axisArrow = makeArrow([0, 0, 1], { length: 1.55, radius: 0.03, color: ACCENT, opacity: 0.75 });
-    view.scene.add(
-      makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }),
-      ghost,
-      turned,
-      axisArrow,
-    );
+    view.scene.add(frame0, ghost, turned, axisArrow);
     const matrix = new MatrixView({ nameTex: '', name: kind, lang });
     element.querySelector('.readout').append(matrix.element);
-    return { kind, element, view, turned, ghost, axisArrow, matrix, list: element.querySelector('.step-list') };
+    return {
+      kind,
+      element,
+      view,
+      turned,
+      ghost,
+      axisArrow,
+      matrix,
+      list: element.querySelector('.step-list'),
+    };
   });
 
   const picker = new SequencePicker({
@@ -141,7 +142,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       const current = Math.min(2, Math.floor(progress + 1e-9));
       const moving = progress < 3 - 1e-9;
       side.axisArrow.visible = moving;
-      if (moving) pointArrow(side.axisArrow, stepAxis(core, reading.sequence, reading.kind, reading.angles, current));
+      if (moving)
+        pointArrow(side.axisArrow, stepAxis(core, reading.sequence, reading.kind, reading.angles, current));
       [...side.list.children].forEach((item, k) => {
         item.classList.toggle('done', progress >= k + 1 - 1e-9);
         item.classList.toggle('current', moving && k === current);
@@ -174,11 +176,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       side.list.innerHTML = [0, 1, 2]
         .map((k) => {
           const axis = stepAxisName(reading.sequence, reading.kind, k);
-          const about = t('ie.stepAbout', language, {
+          const text = t('ie.stepAbout', language, {
             axis: `<span class="axis-${axis.letter}">${renderTex(axis.tex)}</span>`,
             angle: renderTex(reading.names[k].tex),
+            product: renderTex(productSoFar(reading, k + 1)),
           });
-          return `<li data-step="${k + 1}">${about}: ${renderTex(productSoFar(reading, k + 1))}</li>`;
+          return `<li data-step="${k + 1}">${text}</li>`;
         })
         .join('');
       side.matrix.setLanguage(language);

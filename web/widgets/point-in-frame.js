@@ -22,11 +22,11 @@ const scratchHit = new Vector3();
  * matrix whose columns are the axes); the scene draws each projection: the segment v_i e_i along axis i, in its
  * colour, and the dashed line from the point to it.
  *
- * Props: point ([1.2, 0.8, 0.6]: the coordinates at first, each in [-2, 2]).
+ * Props: point ([0.6, 1.4, 0.9]: the coordinates at first, each in [-2, 2]).
  * Saved: { point: [v1, v2, v3] }.
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
-  let v = validPoint(saved?.point) ?? validPoint(props.point) ?? [1.2, 0.8, 0.6];
+  let v = validPoint(saved?.point) ?? validPoint(props.point) ?? [0.6, 1.4, 0.9];
   let language = lang;
   const axes = core.matrixFromFrameAxes([1, 0, 0], [0, 1, 0], [0, 0, 1]);
 
@@ -50,27 +50,26 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   const view = new SceneView(host.querySelector('.scene-box'), {
     label: '',
-    cameraPosition: [3.9, 2.9, 2.3],
+    cameraPosition: [3.2, 2.4, 2.0],
   });
   const point = makePoint({ label: 'v' });
   const drawn = new Group(); // projections, rebuilt when the point moves
   view.scene.add(makeFrameAxes({ labelHeight: 0.26 }), point, drawn);
 
-  const inputs = AXES.map(
-    (axis, i) =>
-      makeCoordinateInput({
-        labelHtml: renderTex(`v_${i + 1}`),
-        labelText: `v${i + 1}`,
-        lang,
-        value: v[i],
-        min: -RANGE,
-        max: RANGE,
-        name: `v${i + 1}`,
-        onChange: (value) => {
-          v = v.map((old, j) => (j === i ? value : old));
-          update();
-        },
-      }),
+  const inputs = AXES.map((axis, i) =>
+    makeCoordinateInput({
+      labelHtml: renderTex(`v_${i + 1}`),
+      labelText: `v${i + 1}`,
+      lang,
+      value: v[i],
+      min: -RANGE,
+      max: RANGE,
+      name: `v${i + 1}`,
+      onChange: (value) => {
+        v = v.map((old, j) => (j === i ? value : old));
+        update();
+      },
+    }),
   );
   inputs.forEach((input, i) => input.element.classList.add(`axis-${AXES[i]}`));
   host.querySelector('.coordinates').append(...inputs.map((input) => input.element));
@@ -97,14 +96,19 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     const p = core.matApply(axes, v);
     // each coordinate read back as a dot product with its axis: v_i = v · e_i, the rows of Aᵀ
     const read = core.matApply(core.matTranspose(axes), p);
-    const feet = [0, 1, 2].map((i) => core.matApply(axes, [0, 1, 2].map((j) => (j === i ? read[i] : 0))));
+    const feet = [0, 1, 2].map((i) =>
+      core.matApply(
+        axes,
+        [0, 1, 2].map((j) => (j === i ? read[i] : 0)),
+      ),
+    );
     point.position.set(...p);
     for (const child of [...drawn.children]) {
       drawn.remove(child);
       disposeObject(child);
     }
     drawn.add(
-      makeProjections(p, feet, { radius: 0.035 }),
+      makeProjections(p, feet, { radius: 0.045, opacity: 0.85 }),
       makeSegment([0, 0, 0], p, { color: 0x2b2b33, radius: 0.012 }),
       // the point's shadow on the (x, y) plane: where it is when v3 = 0
       makeDashedLine(p, [p[0], p[1], 0], { color: 0x9aa0a6 }),
@@ -134,7 +138,9 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 }
 
 function validPoint(value) {
-  return Array.isArray(value) && value.length === 3 && value.every((c) => Number.isFinite(c) && Math.abs(c) <= RANGE)
+  return Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((c) => Number.isFinite(c) && Math.abs(c) <= RANGE)
     ? [...value]
     : null;
 }

@@ -1,12 +1,10 @@
-import { Group } from 'three';
 import { SceneView } from '../scene/scene-view.js';
-import { makeFrameAxes } from '../scene/frame-axes.js';
-import { makeAsymmetricBody } from '../scene/body.js';
+import { makeFramePair } from '../scene/frame-pair.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { AngleInput } from '../ui/angle-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
+import { validAngles } from '../ui/euler-input.js';
 import { formatError } from '../ui/format.js';
-import { validDegrees } from '../ui/euler-controls.js';
 import { degToRad } from '../ui/units.js';
 import { renderTex } from '../content/markdown.js';
 import { t } from '../i18n/i18n.js';
@@ -28,7 +26,7 @@ const CONTROLS = [
  * Props: angles ([roll, pitch, yaw], degrees). Saved: { angles: [roll, pitch, yaw] }.
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
-  const angles = validDegrees(saved?.angles) ?? validDegrees(props.angles) ?? [20, 15, 30];
+  const angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [20, 15, 30];
   let language = lang;
 
   host.classList.add('widget-roll-pitch-yaw');
@@ -53,9 +51,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     label: '',
     cameraPosition: [2.6, 2.4, 1.5],
   });
-  const plane = new Group();
-  plane.add(makeFrameAxes({ index: 1 }), makeAsymmetricBody());
-  view.scene.add(makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }), plane);
+  const { frame0, frame1: plane } = makeFramePair();
+  view.scene.add(frame0, plane);
 
   const inputs = CONTROLS.map(
     (control, i) =>
@@ -105,7 +102,9 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       headers[i].textContent = t(key, next);
     });
     CONTROLS.forEach((control, i) => {
-      const about = t('rpy.about', next, { axis: `<span class="axis-${control.axis}">${control.axis}</span>` });
+      const about = t('rpy.about', next, {
+        axis: `<span class="axis-${control.axis}">${control.axis}</span>`,
+      });
       inputs[i].setLabel(
         `${t(control.key, next)} ${renderTex(control.tex)} — ${about}`,
         `${t(control.key, next)} ${control.text} — ${t('rpy.about', next, { axis: control.axis })}`,

@@ -1,0 +1,315 @@
+// The exercise panels in Chromium: a student gives their id, answers right, wrong, with a misconception and with
+// input that does not parse, sees the matching feedback, the hints and the worked solution, practises on other
+// variants without touching the graded record, and finds everything again after a reload. The expected answers
+// are computed here, in node, with the same core for that student's seed.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+import {
+  DESKTOP,
+  PHONE,
+  SCREENSHOTS,
+  gotoLesson,
+  horizontalOverflow,
+  launchBrowser,
+  openPage,
+} from './browser.js';
+import { manifest, readyLessons } from './course.js';
+import { loadRotationCore } from '../../web/core/rotation-core.js';
+
+const baseUrl = inject('baseUrl');
+// The seed's course id: the manifest's when it has one (web/exercises/lesson-exercises.js does the same).
+const COURSE_ID = manifest.course.id ?? 'mouvements-3d';
+const STUDENT = '21901234';
+const lessons = Object.fromEntries(readyLessons().map(({ id, lesson }) => [id, lesson]));
+const exerciseOf = (lessonId, id) => lessons[lessonId].exercises.find((e) => e.id === id);
+
+let browser;
+let core;
+let page;
+let errors;
+beforeAll(async () => {
+  core = await loadRotationCore();
+  browser = await launchBrowser({ locale: 'en-US' });
+  ({ page, errors } = await openPage(browser.context));
+});
+afterAll(() => browser?.close());
+
+/** The graded (attempt 0) or practice variant of an exercise for STUDENT, as the core makes it in node. */
+function variantOf(lessonId, id, attempt = 0) {
+  const exercise = exerciseOf(lessonId, id);
+  const seed = core.exercises.deriveSeed(COURSE_ID, STUDENT, id, attempt);
+  return { seed, exercise, ...core.exercises.generate(exercise.kind, exercise.params ?? {}, seed) };
+}
+
+const panel = (id) => page.locator(`#exercise-${id}`);
+async function typeFields(id, fields) {
+  const boxes = panel(id).locator('input.ex-box');
+  expect(await boxes.count()).toBe(fields.length);
+  for (let i = 0; i < fields.length; i++) await boxes.nth(i).fill(fields[i]);
+}
+async function check(id) {
+  const before = await panel(id).locator('.ex-feedback').innerHTML();
+  await panel(id).locator('.ex-check').click();
+  await page.waitForFunction(
+    ([selector, html]) => document.querySelector(selector)?.innerHTML !== html,
+    [`#exercise-${id} .ex-feedback`, before],
+  );
+}
+const verdict = (id) => panel(id).locator('.ex-feedback').getAttribute('data-verdict');
+const feedbackText = (id) => panel(id).locator('.ex-feedback').textContent();
+const attemptsText = (id) => panel(id).locator('.ex-attempts').textContent();
+
+async function shoot(locator, name) {
+  await mkdir(SCREENSHOTS, { recursive: true });
+  // A panel taller than the window is shot in pieces; the sticky site header would cover part of it.
+  await page.addStyleTag({ content: '.site-header { position: static !important; }' });
+  await locator.scrollIntoViewIfNeeded();
+  await locator.screenshot({ path: join(SCREENSHOTS, `exercises-${name}.png`) });
+}
+
+describe('exercises in lesson 1', () => {
+  it('starts anonymous, then takes the student id once', async () => {
+    await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    const identity = page.locator('.ex-identity').first();
+    await identity.waitFor();
+    expect(await page.locator('.ex-identity').count()).toBe(1);
+    const anonymousSeed = await panel('frame-matrix').getAttribute('data-seed');
+    await shoot(identity, 'identity-form-desktop');
+    // an empty id is refused with a message
+    await identity.locator('input[name="studentId"]').fill('  ');
+    await identity.locator('.ex-identity-save').click();
+    expect(await identity.locator('.ex-identity-message').textContent()).toMatch(/student id/);
+    await identity.locator('input[name="studentId"]').fill(STUDENT);
+    await identity.locator('input[name="studentName"]').fill('Ada Lovelace');
+    await identity.locator('.ex-identity-save').click();
+    await page.waitForFunction(() =>
+      document.querySelector('.ex-identity strong')?.textContent?.includes('Ada'),
+    );
+    expect(await identity.locator('strong').textContent()).toBe(`Ada Lovelace (${STUDENT})`);
+    // the variants are now the student's
+    const { seed } = variantOf('frames-cosine', 'frame-matrix');
+    expect(await panel('frame-matrix').getAttribute('data-seed')).toBe(seed);
+    expect(seed).not.toBe(anonymousSeed);
+    expect(await panel('frame-matrix').locator('.ex-statement .katex').count()).toBeGreaterThan(0);
+  });
+
+  it('reports `abc` without counting it, names the transposed matrix, hints, then grades the right answer', async () => {
+    const id = 'frame-matrix';
+    const { expected } = variantOf('frames-cosine', id);
+    await shoot(panel(id), 'frame-matrix-statement-desktop');
+
+    // not a number: the message, the box highlighted, no attempt used
+    await typeFields(id, ['abc', ...expected.fields.slice(1)]);
+    await check(id);
+    expect(await verdict(id)).toBe('invalid');
+    expect(await feedbackText(id)).toMatch(
+      /not counted as an attempt:Box “row 1, column 1”: This is not a number the grader can read/,
+    );
+    expect(await panel(id).locator('input.ex-box').first().getAttribute('aria-invalid')).toBe('true');
+    expect(await attemptsText(id)).toBe('Attempts: 0 of 3');
+    await shoot(panel(id), 'invalid-desktop');
+
+    // the transpose: frame 1's axes written as rows
+    const transposed = [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => expected.fields[i]);
+    await typeFields(id, transposed);
+    expect(await panel(id).locator('input.ex-box').first().getAttribute('aria-invalid')).toBeNull();
+    await check(id);
+    expect(await verdict(id)).toBe('wrong');
+    expect(await feedbackText(id)).toMatch(/as rows: that is ¹R₀ = \(⁰R₁\)ᵀ/);
+    expect(await attemptsText(id)).toBe('Attempts: 1 of 3');
+    await shoot(panel(id), 'misconception-desktop');
+
+    // hints one by one
+    const hintButton = panel(id).locator('.ex-hint-button');
+    expect(await hintButton.textContent()).toBe('Hint (1/2)');
+    await hintButton.click();
+    expect(await panel(id).locator('.ex-hint').count()).toBe(1);
+    await hintButton.click();
+    expect(await panel(id).locator('.ex-hint').count()).toBe(2);
+    expect(await hintButton.isHidden()).toBe(true);
+
+    // right, with exact forms typed as a student would
+    await typeFields(id, expected.fields);
+    await check(id);
+    expect(await verdict(id)).toBe('correct');
+    expect(await feedbackText(id)).toMatch(/Right! 2 of 2 pt/);
+    expect(await attemptsText(id)).toBe('Attempts: 2 of 3');
+    expect(await panel(id).locator('.ex-check').isDisabled()).toBe(true);
+    const solution = panel(id).locator('.ex-solution');
+    expect(await solution.isVisible()).toBe(true);
+    expect(await solution.locator('.katex').count()).toBeGreaterThan(0);
+    await shoot(panel(id), 'frame-matrix-solved-desktop');
+    // the panel in its page, as a reader at 1280 × 720 sees it
+    await panel(id).evaluate((el) => el.scrollIntoView({ block: 'start' }));
+    await page.screenshot({ path: join(SCREENSHOTS, 'exercises-page-desktop.png') });
+  });
+
+  it('says wrong without a misconception, and shows the worked solution on request', async () => {
+    const id = 'cosine-entry';
+    const { expected } = variantOf('frames-cosine', id);
+    const solutionButton = panel(id).locator('.ex-solution-button');
+    expect(await solutionButton.isDisabled()).toBe(true); // not before a first attempt
+    // 7° off: neither the angle nor the transposed entry's
+    await typeFields(id, [String(Number(expected.fields[0]) + 7)]);
+    await check(id);
+    expect(await verdict(id)).toBe('wrong');
+    expect(await panel(id).locator('.ex-explanation').count()).toBe(0);
+    expect(await feedbackText(id)).toMatch(/Not right \(0 of 1 pt\).*2 attempt\(s\) left/);
+    await solutionButton.click();
+    const solution = panel(id).locator('.ex-solution');
+    await solution.waitFor();
+    expect(await solution.textContent()).toMatch(/arccosine/);
+    expect(await panel(id).locator('.ex-check').isDisabled()).toBe(true);
+  });
+
+  it('gives partial credit where the lesson says so', async () => {
+    const id = 'identify-elementary';
+    const { expected } = variantOf('frames-cosine', id);
+    await panel(id).locator(`input[type="radio"][value="${expected.choice}"]`).check();
+    await typeFields(id, [String(-Number(expected.fields[0]))]);
+    await check(id);
+    expect(await verdict(id)).toBe('partial');
+    expect(await feedbackText(id)).toMatch(/Partly right: 1 of 2 pt.*wrong sign/);
+    await shoot(panel(id), 'partial-desktop');
+  });
+
+  it('practises on other variants without touching the graded record', async () => {
+    const id = 'cosine-entry';
+    const gradedStatement = await panel(id).locator('.ex-statement').innerHTML();
+    await panel(id).locator('.ex-practice-new').click();
+    const practice = variantOf('frames-cosine', id, 1);
+    await page.waitForFunction(
+      (s) => document.querySelector('#exercise-cosine-entry')?.dataset.seed === s,
+      practice.seed,
+    );
+    expect(await panel(id).getAttribute('data-mode')).toBe('practice');
+    expect(await panel(id).locator('.ex-mode').textContent()).toBe('Practice: variant 1, not graded');
+    expect(await panel(id).locator('.ex-statement').innerHTML()).not.toBe(gradedStatement);
+    expect(await attemptsText(id)).toBe('Attempts: 0 of 3');
+    await typeFields(id, practice.expected.fields);
+    await check(id);
+    expect(await verdict(id)).toBe('correct');
+    await panel(id).locator('.ex-practice-new').click();
+    const second = variantOf('frames-cosine', id, 2);
+    await page.waitForFunction(
+      (s) => document.querySelector('#exercise-cosine-entry')?.dataset.seed === s,
+      second.seed,
+    );
+    await panel(id).locator('.ex-practice-back').click();
+    expect(await panel(id).getAttribute('data-mode')).toBe('graded');
+    expect(await panel(id).locator('.ex-statement').innerHTML()).toBe(gradedStatement);
+    expect(await attemptsText(id)).toBe('Attempts: 1 of 3');
+    expect(await verdict(id)).toBe('wrong');
+  });
+
+  it('keeps answers, attempts and results across a reload', async () => {
+    const { expected } = variantOf('frames-cosine', 'frame-matrix');
+    const draft = variantOf('frames-cosine', 'inverse-rotation');
+    await typeFields(
+      'inverse-rotation',
+      draft.expected.fields.map((x, i) => (i === 0 ? '√3/2' : x)),
+    );
+    await page.reload();
+    await page.waitForSelector('main[data-ready="true"]');
+    await panel('frame-matrix').locator('.ex-feedback[data-verdict="correct"]').waitFor();
+    const boxes = panel('frame-matrix').locator('input.ex-box');
+    expect(await boxes.evaluateAll((els) => els.map((e) => e.value))).toEqual(expected.fields);
+    expect(await attemptsText('frame-matrix')).toBe('Attempts: 2 of 3');
+    expect(await panel('cosine-entry').locator('.ex-solution').isVisible()).toBe(true);
+    expect(await panel('inverse-rotation').locator('input.ex-box').first().inputValue()).toBe('√3/2');
+    expect(await page.locator('.ex-identity strong').textContent()).toBe(`Ada Lovelace (${STUDENT})`);
+    // what is saved: raw text, timestamps, results; the practice variants left no trace
+    const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('mouvements-3d/state')));
+    expect(saved.schema).toBe(2);
+    expect(saved.student).toMatchObject({ id: STUDENT, name: 'Ada Lovelace' });
+    const record = saved.lessons['frames-cosine'].answers['frame-matrix'];
+    expect(record.studentId).toBe(STUDENT);
+    expect(record.attempts.map((a) => [a.correct, a.misconception])).toEqual([
+      [false, 'transposed'],
+      [true, null],
+    ]);
+    expect(record.attempts.every((a) => Number.isFinite(a.at) && a.at > 1.6e12)).toBe(true);
+    expect(record.attempts[0].fields[0]).toBe(expected.fields[0]);
+    expect(saved.lessons['frames-cosine'].answers['cosine-entry'].attempts).toHaveLength(1);
+  });
+
+  it('follows the language switch', async () => {
+    await page.click('.language-switch button[data-lang="fr"]');
+    await page.waitForFunction(
+      () => document.querySelector('#exercise-frame-matrix .ex-check')?.textContent === 'Vérifier',
+    );
+    expect(await feedbackText('frame-matrix')).toMatch(/Juste ! 2 pt sur 2/);
+    expect(await panel('frame-matrix').locator('.ex-statement').textContent()).toMatch(/Le repère 1/);
+    await shoot(panel('frame-matrix'), 'frame-matrix-fr-desktop');
+    await page.click('.language-switch button[data-lang="en"]');
+    await page.waitForFunction(
+      () => document.querySelector('#exercise-frame-matrix .ex-check')?.textContent === 'Check',
+    );
+  });
+});
+
+describe('exercises in lesson 2', () => {
+  it('orders a product with the keyboard and grades it', async () => {
+    await gotoLesson(page, `${baseUrl}lesson.html?id=euler-angles#order-matters`);
+    const id = 'euler-product-order';
+    const { expected } = variantOf('euler-angles', id);
+    const list = panel(id).locator('.ex-order');
+    for (let target = 0; target < expected.order.length; target++) {
+      const item = expected.order[target];
+      const items = await list.locator('li').evaluateAll((els) => els.map((e) => e.dataset.item));
+      for (let at = items.indexOf(item); at > target; at--) {
+        await list.locator(`li[data-item="${item}"]`).focus();
+        await page.keyboard.press('Alt+ArrowUp');
+      }
+    }
+    expect(await list.locator('li').evaluateAll((els) => els.map((e) => e.dataset.item))).toEqual(
+      expected.order,
+    );
+    // the moved item keeps the focus, so a keyboard user can keep going
+    expect(await page.evaluate(() => document.activeElement?.classList.contains('ex-order-item'))).toBe(true);
+    await check(id);
+    expect(await verdict(id)).toBe('correct');
+    await shoot(panel(id), 'order-desktop');
+  });
+
+  it('takes a sequence choice and three angles, and names the kept-order mistake', async () => {
+    const id = 'intrinsic-to-extrinsic';
+    const { expected, values } = variantOf('euler-angles', id);
+    // the intrinsic sequence kept, the angles kept: only the word changed
+    await panel(id).locator('select').selectOption(values.sequence.value);
+    await typeFields(id, values.euler.value.map(String));
+    await check(id);
+    expect(await verdict(id)).toBe('wrong');
+    expect(await feedbackText(id)).toMatch(/reverse the letters AND the angles/);
+    await panel(id).locator('select').selectOption(expected.choice);
+    await typeFields(id, expected.fields);
+    await check(id);
+    expect(await verdict(id)).toBe('correct');
+    await shoot(panel(id), 'euler-desktop');
+  });
+
+  it('asks for a choice before checking a choice', async () => {
+    const id = 'gimbal-lock';
+    await check(id);
+    expect(await verdict(id)).toBe('invalid');
+    expect(await feedbackText(id)).toMatch(/Choose an answer before checking/);
+    expect(await attemptsText(id)).toBe('Attempts: 0 of 2');
+    await shoot(panel(id), 'choice-desktop');
+  });
+
+  it('fits a phone: no horizontal overflow, and the panels read at 390 px', async () => {
+    await page.setViewportSize(PHONE);
+    await gotoLesson(page, `${baseUrl}lesson.html?id=euler-angles#angles-from-matrix`);
+    expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
+    await shoot(panel('matrix-to-euler-lock'), 'matrix-to-euler-phone');
+    await shoot(panel('euler-product-order'), 'order-phone');
+    await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
+    await shoot(panel('frame-matrix'), 'frame-matrix-phone');
+    await shoot(panel('identify-elementary'), 'partial-phone');
+    await shoot(page.locator('.ex-identity'), 'identity-phone');
+    await page.setViewportSize(DESKTOP);
+    expect(errors).toEqual([]);
+  });
+});

@@ -1,0 +1,256 @@
+// Every code the core can return has its words in French and English (lessons/misconceptions.json), and
+// web/exercises/feedback.js attaches them. The codes are collected twice: read from the kinds' and the engine's
+// sources, and returned by grading constructed mistakes over many variants (so a code added in C++ without words
+// fails here).
+import { beforeAll, describe, expect, it } from 'vitest';
+import { readdirSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { core as loadCore } from '../core/load.js';
+import table from '../../lessons/misconceptions.json';
+import { attachFeedback, knownCodes, verdictOf, wordsFor } from '../../web/exercises/feedback.js';
+import { renderInline } from '../../web/content/markdown.js';
+
+const exerciseSrc = fileURLToPath(new URL('../../wasm/src/exercise/', import.meta.url));
+const read = (path) => readFileSync(path, 'utf8');
+
+/** Misconception codes written in the kinds: `{false, "code"}`, `misconception = "code"`, `{"code", wrongValue}`. */
+function codesInKinds() {
+  const codes = new Set();
+  for (const file of readdirSync(`${exerciseSrc}kinds`).filter((f) => f.endsWith('.cpp'))) {
+    const text = read(`${exerciseSrc}kinds/${file}`);
+    for (const m of text.matchAll(/\{\s*false,\s*"([a-z-]+)"\s*\}/g)) codes.add(m[1]);
+    for (const m of text.matchAll(/misconception\s*=\s*"([a-z-]+)"/g)) codes.add(m[1]);
+    // a (code, wrong value) pair of judgeAgainst or of a candidate list: the value is an expression, not a string
+    for (const m of text.matchAll(
+      /\{\s*"([a-z][a-z-]*)",\s*(?!")(?:glm::|m\[|image\(|row\(|wrong\b|R\b|quat\()/g,
+    ))
+      codes.add(m[1]);
+  }
+  return codes;
+}
+
+/** Invalid-input codes of the engine (and the facade's own `malformed`). */
+function invalidCodes() {
+  const codes = new Set();
+  const engine = read(`${exerciseSrc}engine.cpp`);
+  for (const m of engine.matchAll(/invalid\(\s*"([a-z-]+)"/g)) codes.add(m[1]);
+  for (const m of engine.matchAll(/return\s+"([a-z-]+)";/g)) codes.add(m[1]);
+  for (const m of engine.matchAll(/\?\s*"([a-z-]+)"\s*:\s*"([a-z-]+)"/g)) codes.add(m[1]).add(m[2]);
+  const facade = read(fileURLToPath(new URL('../../web/core/rotation-core.js', import.meta.url)));
+  for (const m of facade.matchAll(/code:\s*'([a-z-]+)'/g)) codes.add(m[1]);
+  return codes;
+}
+
+const bilingual = (entry) =>
+  typeof entry?.fr === 'string' &&
+  entry.fr.trim().length > 20 &&
+  typeof entry?.en === 'string' &&
+  entry.en.trim().length > 20;
+
+describe('lessons/misconceptions.json', () => {
+  it('words every misconception code the kinds can return, in both languages', () => {
+    const codes = codesInKinds();
+    // the source scan must see the codes we know of, or it is not reading the kinds any more
+    for (const known of [
+      'transposed',
+      'half-angle',
+      'unnormalized',
+      'sum-difference',
+      'wrong-frame-direction',
+    ])
+      expect(codes, known).toContain(known);
+    for (const code of codes) expect(bilingual(table.misconceptions[code]), code).toBe(true);
+  });
+
+  it('words every invalid-input code, in both languages', () => {
+    const codes = invalidCodes();
+    expect([...codes].sort()).toEqual(
+      expect.arrayContaining([
+        'empty',
+        'malformed',
+        'not-a-number',
+        'not-a-permutation',
+        'not-finite',
+        'unknown-choice',
+        'wrong-count',
+      ]),
+    );
+    for (const code of codes) {
+      const entry = table.invalid[code];
+      expect(entry && entry.fr.length > 0 && entry.en.length > 0, code).toBe(true);
+    }
+  });
+
+  it('typesets its formulas (the panel renders the words as inline Markdown with KaTeX)', () => {
+    for (const section of ['misconceptions', 'invalid'])
+      for (const [code, entry] of Object.entries(table[section]))
+        for (const words of [entry, entry.noField, ...Object.values(entry.byKind ?? {})].filter(Boolean))
+          for (const lang of ['fr', 'en']) {
+            expect((words[lang].match(/\$/g) ?? []).length % 2, `${code}.${lang}: unbalanced $`).toBe(0);
+            expect(renderInline(words[lang], lang), `${code}.${lang}`).not.toMatch(/katex-error/);
+          }
+  });
+
+  it('has the documented codes too, and only well-formed entries', () => {
+    for (const code of [
+      'radians-degrees',
+      'reversed-order',
+      'intrinsic-extrinsic',
+      'scalar-last',
+      'conjugate',
+    ])
+      expect(bilingual(table.misconceptions[code]), code).toBe(true);
+    for (const section of ['misconceptions', 'invalid'])
+      for (const [code, entry] of Object.entries(table[section])) {
+        expect(
+          Object.keys(entry).filter((k) => !['fr', 'en', 'byKind', 'noField'].includes(k)),
+          code,
+        ).toEqual([]);
+        for (const [kind, words] of Object.entries(entry.byKind ?? {}))
+          expect(bilingual(words), `${code}/${kind}`).toBe(true);
+        if (entry.noField) expect(entry.noField.fr && entry.noField.en, code).toBeTruthy();
+      }
+  });
+});
+
+describe('codes the core returns for constructed mistakes', () => {
+  let core;
+  beforeAll(async () => {
+    core = await loadCore();
+  });
+
+  const transpose = (f) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => f[i]);
+  const neg = (x) => String(-Number(x));
+  /** Wrong answers any kind can get: the usual transformations of the expected answer. */
+  function mistakes(answer, expected) {
+    const f = expected.fields ?? [];
+    const out = [];
+    if (answer.type === 'matrix')
+      out.push({ fields: transpose(f) }, { fields: f.map((x) => String(2 * Number(x))) });
+    if (answer.type === 'vector') out.push({ fields: f.map(neg) }, { fields: [f[1], f[0], f[2]] });
+    if (answer.type === 'quaternion')
+      out.push({ fields: [f[0], neg(f[1]), neg(f[2]), neg(f[3])] }, { fields: [f[1], f[2], f[3], f[0]] });
+    if (answer.type === 'number')
+      out.push({ fields: [neg(f[0])] }, { fields: [String((Number(f[0]) * Math.PI) / 180)] });
+    if (answer.type === 'principal-rotation')
+      out.push(
+        { choice: expected.choice, fields: [neg(f[0])] },
+        { choice: expected.choice, fields: [String((Number(f[0]) * Math.PI) / 180)] },
+      );
+    if (answer.type === 'euler') {
+      const choice = expected.choice ? { choice: expected.choice } : {};
+      out.push(
+        { ...choice, fields: [f[2], f[1], f[0]] },
+        { ...choice, fields: f.map((x) => String((Number(x) * Math.PI) / 180)) },
+      );
+    }
+    for (const option of answer.options ?? []) out.push({ choice: option, fields: f });
+    if (answer.type === 'order') {
+      const [a, b, c] = answer.items;
+      for (const order of [
+        [a, b, c],
+        [a, c, b],
+        [b, a, c],
+        [b, c, a],
+        [c, a, b],
+        [c, b, a],
+      ])
+        out.push({ order });
+    }
+    // input that does not parse
+    out.push(
+      { fields: f.map(() => 'abc') },
+      { fields: f.map(() => '') },
+      { fields: [] },
+      { fields: f.map(() => '1/0') },
+    );
+    return out;
+  }
+
+  it('every code returned has its words, and the words attach', () => {
+    const seen = new Set();
+    for (const { kind } of core.exercises.kinds()) {
+      for (let i = 0; i < 60; i++) {
+        const seed = core.exercises.deriveSeed('feedback-test', `s${i}`, kind, 0);
+        const { answer, expected } = core.exercises.generate(kind, {}, seed);
+        for (const submission of mistakes(answer, expected)) {
+          const result = core.exercises.grade(kind, {}, seed, submission, {});
+          const withWords = attachFeedback(table, result, kind);
+          const code = result.status === 'invalid' ? result.code : result.misconception;
+          if (!code) continue;
+          seen.add(`${result.status === 'invalid' ? 'invalid' : 'misconception'}:${code}`);
+          expect(withWords.explanation, `${kind} ${code}`).not.toBeNull();
+          expect(withWords.explanation.fr.length, code).toBeGreaterThan(0);
+          expect(withWords.explanation.en.length, code).toBeGreaterThan(0);
+        }
+      }
+    }
+    // the constructed mistakes reach the codes of lessons 1 and 2 (and the quaternion kinds')
+    for (const code of [
+      'misconception:transposed',
+      'misconception:angle-sign',
+      'misconception:degrees-radians',
+      'misconception:reversed-triple',
+      'misconception:intrinsic-extrinsic',
+      'misconception:determinant-ignored',
+      'misconception:not-a-rotation',
+      'misconception:missed-lock',
+      'misconception:false-lock',
+      'misconception:reversed-order',
+      'misconception:conjugate',
+      'misconception:scalar-last',
+      'invalid:not-a-number',
+      'invalid:empty',
+      'invalid:wrong-count',
+      'invalid:not-finite',
+    ])
+      expect(seen, code).toContain(code);
+  });
+});
+
+describe('web/exercises/feedback.js', () => {
+  it('names the verdict', () => {
+    expect(verdictOf({ status: 'invalid', code: 'empty', field: 0 })).toBe('invalid');
+    expect(verdictOf({ status: 'graded', correct: true, score: 1, misconception: null })).toBe('correct');
+    expect(verdictOf({ status: 'graded', correct: false, score: 0.5, misconception: 'unnormalized' })).toBe(
+      'partial',
+    );
+    expect(verdictOf({ status: 'graded', correct: false, score: 0, misconception: null })).toBe('wrong');
+  });
+
+  it('words a code for its kind where the table has a special wording', () => {
+    const general = wordsFor(table, 'misconceptions', 'transposed', { kind: 'frame-matrix' });
+    const special = wordsFor(table, 'misconceptions', 'transposed', { kind: 'cosine-entry' });
+    expect(general.en).toMatch(/rows/);
+    expect(special.en).toMatch(/\(column, row\)/);
+    expect(special).not.toEqual(general);
+  });
+
+  it('words an empty choice differently from an empty box', () => {
+    expect(wordsFor(table, 'invalid', 'empty', { field: 2 }).en).toMatch(/box is empty/);
+    expect(wordsFor(table, 'invalid', 'empty', { field: -1 }).en).toMatch(/Choose/);
+  });
+
+  it('keeps the result as it is and adds the verdict and the words', () => {
+    const result = { status: 'graded', correct: false, score: 0, misconception: 'transposed' };
+    const out = attachFeedback(table, result, 'frame-matrix');
+    expect(out).toMatchObject(result);
+    expect(out.verdict).toBe('wrong');
+    expect(out.explanation.fr).toMatch(/lignes/);
+    expect(attachFeedback(table, { ...result, misconception: 'no-such-code' }).explanation).toBeNull();
+    expect(
+      attachFeedback(table, { status: 'graded', correct: true, score: 1, misconception: null }).explanation,
+    ).toBeNull();
+  });
+
+  it('lists the codes it knows (for the instructor’s report)', () => {
+    const codes = knownCodes(table);
+    expect(codes.misconceptions).toContain('half-angle');
+    expect(codes.invalid).toContain('not-a-permutation');
+  });
+
+  it('touches no DOM and reads no file, so the grader can import it in node', () => {
+    const source = read(fileURLToPath(new URL('../../web/exercises/feedback.js', import.meta.url)));
+    expect(source).not.toMatch(/\bdocument\b|\bwindow\b|^import /m);
+  });
+});

@@ -1,0 +1,319 @@
+import { pick, t } from '../i18n/i18n.js';
+import { renderInline, renderMarkdown } from '../content/markdown.js';
+import { attachFeedback } from './feedback.js';
+import { buildInputs } from './inputs.js';
+import { answerMarkdown, fillTemplate } from './values.js';
+
+/**
+ * One exercise of a lesson: its statement with the student's variant, inputs for its answer type, Check, hints, the
+ * worked solution, and a practice mode. Every variant and every grade comes from the core (core.exercises); this
+ * file only shows them and keeps the record.
+ *
+ * The graded variant is attempt 0 of deriveSeed(course, student, exercise, attempt). Its record (raw answers, each
+ * graded attempt with its time and result, hints and solution seen) is saved in the student's state; invalid input
+ * is reported and never counted. Practice variants are attempts 1, 2, … and live in memory only, so practising never
+ * changes the graded record.
+ */
+
+const VERDICT_KEYS = {
+  correct: 'exercises.correct',
+  partial: 'exercises.partial',
+  wrong: 'exercises.wrong',
+  invalid: 'exercises.invalid',
+};
+
+const emptyRecord = (studentId) => ({
+  studentId,
+  draft: { fields: [] },
+  attempts: [],
+  hintsShown: 0,
+  solutionShown: false,
+});
+
+/** A score × points for a sentence: at most two decimals, a comma in French. */
+function pointsText(x, lang) {
+  const text = String(Math.round(x * 100) / 100);
+  return lang === 'fr' ? text.replace('.', ',') : text;
+}
+
+/**
+ * @param {HTMLElement} host
+ * @param {{
+ *   exercise: object, number: number, core: object, table: object, lang: 'fr'|'en',
+ *   courseId: string, student: { id: string }, lessonId: string,
+ *   store: import('../state/store.js').Store
+ * }} options exercise: one entry of lesson.json's "exercises"; number: its place in the lesson (1, 2, …)
+ * @returns {{ setLanguage(lang: 'fr'|'en'): void, destroy(): void }}
+ */
+export function mountExercise(host, options) {
+  const { exercise, number, core, table, courseId, student, lessonId, store } = options;
+  let lang = options.lang;
+  const maxAttempts = exercise.attempts ?? 3;
+  const points = exercise.points ?? 1;
+
+  const root = document.createElement('article');
+  root.className = 'exercise';
+  root.id = `exercise-${exercise.id}`;
+  root.dataset.exercise = exercise.id;
+  root.dataset.kind = exercise.kind;
+  root.innerHTML = `
+    <header class="ex-head">
+      <h3 class="ex-title"></h3>
+      <span class="ex-points"></span>
+      <span class="ex-mode"></span>
+    </header>
+    <div class="ex-statement prose"></div>
+    <form class="ex-form" novalidate>
+      <div class="ex-inputs-slot"></div>
+      <div class="ex-actions">
+        <button type="submit" class="ex-check"></button>
+        <span class="ex-attempts"></span>
+      </div>
+    </form>
+    <div class="ex-feedback" role="status" aria-live="polite"></div>
+    <ol class="ex-hints"></ol>
+    <div class="ex-help">
+      <button type="button" class="ex-hint-button"></button>
+      <button type="button" class="ex-solution-button"></button>
+      <button type="button" class="ex-practice-new"></button>
+      <button type="button" class="ex-practice-back"></button>
+    </div>
+    <section class="ex-solution" hidden>
+      <h4 class="ex-solution-title"></h4>
+      <div class="ex-solution-body prose"></div>
+    </section>`;
+  host.append(root);
+  const $ = (selector) => root.querySelector(selector);
+
+  // The variant on screen: attempt 0 (graded) or a practice attempt, with its record.
+  let attempt = 0;
+  let practiceCount = 0;
+  let seed = '';
+  let variant = null;
+  let inputs = null;
+  let record = null;
+  let feedback = null; // the last result with its words, re-worded on a language switch
+  let failure = null; // lesson data the core refused (bad params): shown instead of the exercise
+
+  const graded = () => attempt === 0;
+  const finished = () =>
+    record.solutionShown || record.attempts.length >= maxAttempts || record.attempts.some((a) => a.correct);
+  const persist = () => {
+    if (graded()) store.setExerciseRecord(lessonId, exercise.id, record);
+  };
+
+  function load(nextAttempt) {
+    attempt = nextAttempt;
+    feedback = null;
+    failure = null;
+    seed = core.exercises.deriveSeed(courseId, student.id, exercise.id, attempt);
+    root.dataset.seed = seed;
+    root.dataset.mode = graded() ? 'graded' : 'practice';
+    try {
+      variant = core.exercises.generate(exercise.kind, exercise.params ?? {}, seed);
+    } catch (error) {
+      failure = error.message;
+      variant = null;
+    }
+    const saved = graded() ? store.exerciseRecord(lessonId, exercise.id) : undefined;
+    // A record made for another student id is another variant: start afresh (it is replaced on the first action).
+    record = saved && saved.studentId === student.id ? structuredClone(saved) : emptyRecord(student.id);
+    const slot = $('.ex-inputs-slot');
+    slot.replaceChildren();
+    inputs = null;
+    if (variant) {
+      inputs = buildInputs(variant.answer, {
+        lang,
+        onInput: () => {
+          record.draft = inputs.read();
+          persist();
+        },
+      });
+      slot.append(inputs.element);
+      inputs.fill(record.draft);
+      const last = record.attempts.at(-1);
+      if (last && graded()) feedback = attachFeedback(table, { status: 'graded', ...last }, exercise.kind);
+    }
+    render();
+  }
+
+  function check() {
+    if (!variant || finished()) return;
+    inputs.clearMarks();
+    const submission = inputs.read();
+    let result;
+    try {
+      result = core.exercises.grade(
+        exercise.kind,
+        exercise.params ?? {},
+        seed,
+        submission,
+        exercise.partialCredit ?? {},
+      );
+    } catch (error) {
+      failure = error.message;
+      return render();
+    }
+    feedback = attachFeedback(table, result, exercise.kind);
+    record.draft = submission;
+    if (result.status === 'invalid') {
+      render();
+      inputs.mark(result.field);
+      return;
+    }
+    record.attempts.push({
+      at: Date.now(),
+      ...submission,
+      correct: result.correct,
+      score: result.score,
+      misconception: result.misconception,
+    });
+    // Out of attempts: the worked solution comes by itself.
+    if (!result.correct && record.attempts.length >= maxAttempts) record.solutionShown = true;
+    persist();
+    render();
+  }
+
+  function render() {
+    $('.ex-title').textContent = t('exercises.title', lang, { n: number });
+    $('.ex-points').textContent = t('exercises.points', lang, { points: pointsText(points, lang) });
+    $('.ex-mode').textContent = graded() ? '' : t('exercises.practiceBadge', lang, { n: attempt });
+    $('.ex-mode').hidden = graded();
+    if (failure || !variant) {
+      $('.ex-statement').textContent = t('exercises.broken', lang, { reason: failure ?? '' });
+      $('.ex-form').hidden = true;
+      $('.ex-help').hidden = true;
+      return;
+    }
+    $('.ex-form').hidden = false;
+    $('.ex-help').hidden = false;
+    $('.ex-statement').innerHTML = renderMarkdown(
+      fillTemplate(pick(exercise.statement, lang), variant.values, lang),
+      lang,
+    );
+    inputs.setLanguage(lang);
+
+    const done = finished();
+    inputs.setDisabled(done);
+    const check = $('.ex-check');
+    check.textContent = t('exercises.check', lang);
+    check.disabled = done;
+    $('.ex-attempts').textContent = t('exercises.attempts', lang, {
+      used: record.attempts.length,
+      max: maxAttempts,
+    });
+
+    renderFeedback();
+
+    const hints = exercise.hints ?? [];
+    $('.ex-hints').replaceChildren(
+      ...hints.slice(0, record.hintsShown).map((hint, i) => {
+        const li = document.createElement('li');
+        li.className = 'ex-hint prose';
+        li.innerHTML = renderMarkdown(
+          `**${t('exercises.hintLabel', lang, { n: i + 1 })}** ${fillTemplate(pick(hint, lang), variant.values, lang)}`,
+          lang,
+        );
+        return li;
+      }),
+    );
+    const hintButton = $('.ex-hint-button');
+    hintButton.hidden = record.hintsShown >= hints.length;
+    hintButton.textContent = t('exercises.showHint', lang, { n: record.hintsShown + 1, total: hints.length });
+
+    const solutionButton = $('.ex-solution-button');
+    solutionButton.hidden = record.solutionShown || record.attempts.some((a) => a.correct);
+    solutionButton.disabled = record.attempts.length === 0;
+    solutionButton.textContent = t(
+      graded() ? 'exercises.showSolution' : 'exercises.showSolutionPractice',
+      lang,
+    );
+    solutionButton.title = record.attempts.length === 0 ? t('exercises.solutionAfterAttempt', lang) : '';
+
+    const solved = record.attempts.some((a) => a.correct);
+    const solution = $('.ex-solution');
+    solution.hidden = !(record.solutionShown || solved);
+    if (!solution.hidden) {
+      $('.ex-solution-title').textContent = t('exercises.solution', lang);
+      const text = pick(exercise.solution, lang);
+      const answer = answerMarkdown(variant.answer, variant.expected, lang);
+      const withAnswer = text.includes('{{answer}}')
+        ? text.replaceAll('{{answer}}', answer)
+        : `${text}\n\n${t('exercises.expected', lang)} ${answer}`;
+      $('.ex-solution-body').innerHTML = renderMarkdown(fillTemplate(withAnswer, variant.values, lang), lang);
+    }
+
+    $('.ex-practice-new').textContent = t('exercises.practiceNew', lang);
+    $('.ex-practice-back').textContent = t('exercises.practiceBack', lang);
+    $('.ex-practice-back').hidden = graded();
+  }
+
+  function renderFeedback() {
+    const box = $('.ex-feedback');
+    box.replaceChildren();
+    box.dataset.verdict = feedback?.verdict ?? '';
+    if (!feedback) return;
+    const head = document.createElement('p');
+    head.className = 'ex-verdict';
+    const earned = feedback.verdict === 'invalid' ? 0 : feedback.score * points;
+    head.textContent = t(VERDICT_KEYS[feedback.verdict], lang, {
+      earned: pointsText(earned, lang),
+      points: pointsText(points, lang),
+    });
+    box.append(head);
+    if (feedback.explanation) {
+      const why = document.createElement('p');
+      why.className = 'ex-explanation';
+      why.innerHTML = renderInline(feedback.explanation[lang], lang); // the words may hold $…$ formulas
+      // With several boxes, say which one the core could not read (it is also outlined).
+      const where = feedback.verdict === 'invalid' ? inputs.fieldLabel(feedback.field) : null;
+      if (where) why.prepend(document.createTextNode(t('exercises.invalidField', lang, { box: where })));
+      box.append(why);
+    }
+    if (feedback.verdict === 'wrong' || feedback.verdict === 'partial') {
+      const left = maxAttempts - record.attempts.length;
+      const next = document.createElement('p');
+      next.className = 'ex-next';
+      next.textContent =
+        left > 0 && !record.solutionShown
+          ? t('exercises.attemptsLeft', lang, { n: left })
+          : t('exercises.noAttemptsLeft', lang);
+      box.append(next);
+    }
+  }
+
+  root.querySelector('.ex-form').addEventListener('submit', (event) => {
+    event.preventDefault();
+    check();
+  });
+  $('.ex-hint-button').addEventListener('click', () => {
+    record.hintsShown += 1;
+    persist();
+    render();
+    root.querySelectorAll('.ex-hint')[record.hintsShown - 1]?.scrollIntoView({ block: 'nearest' });
+  });
+  $('.ex-solution-button').addEventListener('click', () => {
+    if (record.attempts.length === 0) return;
+    record.solutionShown = true; // seeing the worked solution ends the graded attempts
+    persist();
+    render();
+  });
+  $('.ex-practice-new').addEventListener('click', () => {
+    practiceCount += 1;
+    load(practiceCount);
+    root.scrollIntoView({ block: 'nearest' });
+  });
+  $('.ex-practice-back').addEventListener('click', () => load(0));
+
+  load(0);
+
+  return {
+    setLanguage(next) {
+      lang = next;
+      render();
+    },
+    destroy() {
+      root.remove();
+    },
+  };
+}
