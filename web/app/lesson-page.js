@@ -99,12 +99,13 @@ async function build() {
   await renderText();
   trackCurrentStep(steps);
   scrollToHash();
-  const scrolled = window.scrollY;
+  const readerMoved = watchReaderMoves();
   widgets.setLanguage(lang); // in case the language changed while the lesson loaded
   exercises.setLanguage(lang);
   await Promise.all([...steps.map((s) => widgets.mountStep(s.aside, s.step)), exercises.ready]);
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
-  if (window.scrollY === scrolled) scrollToHash();
+  // (Not judged by scrollY: the browser's scroll anchoring moves it too while the widgets grow.)
+  if (!readerMoved()) scrollToHash();
   main.dataset.ready = 'true';
 }
 
@@ -204,6 +205,18 @@ function markCurrent(stepId) {
     if (link.getAttribute('href') === `#${stepId}`) link.setAttribute('aria-current', 'step');
     else link.removeAttribute('aria-current');
   }
+}
+
+/** @returns {() => boolean} whether the reader has scrolled, typed or clicked since the call */
+function watchReaderMoves() {
+  let moved = false;
+  const events = ['wheel', 'touchmove', 'keydown', 'pointerdown'];
+  const onMove = () => {
+    moved = true;
+    for (const e of events) window.removeEventListener(e, onMove);
+  };
+  for (const e of events) window.addEventListener(e, onMove, { passive: true });
+  return () => moved;
 }
 
 function scrollToHash() {
