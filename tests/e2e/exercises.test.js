@@ -3,6 +3,7 @@
 // variants without touching the graded record, and finds everything again after a reload. The expected answers
 // are computed here, in node, with the same core for that student's seed.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { readFileSync } from 'node:fs';
 import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import {
@@ -14,12 +15,12 @@ import {
   launchBrowser,
   openPage,
 } from './browser.js';
-import { manifest, readyLessons } from './course.js';
+import { readyLessons } from './course.js';
 import { loadRotationCore } from '../../web/core/rotation-core.js';
 
 const baseUrl = inject('baseUrl');
-// The seed's course id: the manifest's when it has one (web/exercises/lesson-exercises.js does the same).
-const COURSE_ID = manifest.course.id ?? 'mouvements-3d';
+// The course id the site was built with (course.json: vite.config.js reads the same file, unless COURSE_CONFIG).
+const COURSE_ID = JSON.parse(readFileSync(new URL('../../course.json', import.meta.url), 'utf8')).id;
 const STUDENT = '21901234';
 const lessons = Object.fromEntries(readyLessons().map(({ id, lesson }) => [id, lesson]));
 const exerciseOf = (lessonId, id) => lessons[lessonId].exercises.find((e) => e.id === id);
@@ -38,7 +39,8 @@ afterAll(() => browser?.close());
 /** The graded (attempt 0) or practice variant of an exercise for STUDENT, as the core makes it in node. */
 function variantOf(lessonId, id, attempt = 0) {
   const exercise = exerciseOf(lessonId, id);
-  const seed = core.exercises.deriveSeed(COURSE_ID, STUDENT, id, attempt);
+  // the grader's seed key: "<lesson>/<exercise>" (docs/submissions.md)
+  const seed = core.exercises.deriveSeed(COURSE_ID, STUDENT, `${lessonId}/${id}`, attempt);
   return { seed, exercise, ...core.exercises.generate(exercise.kind, exercise.params ?? {}, seed) };
 }
 

@@ -157,11 +157,12 @@ function button(text, label, onClick, disabled) {
   return b;
 }
 
-const box = (tex, label = tex) => ({ tex, label });
-const AXES = [box('x'), box('y'), box('z')];
-const QUATERNION = [box('w'), box('x'), box('y'), box('z')];
-const EULER = [box('\\varphi', 'φ'), box('\\theta', 'θ'), box('\\psi', 'ψ')];
-const ANGLE = [box('\\theta', 'θ')];
+/** A box's visible name (TeX) and the name its spoken label uses. */
+const named = (tex, label = tex) => ({ tex, label });
+const AXES = [named('x'), named('y'), named('z')];
+const QUATERNION = [named('w'), named('x'), named('y'), named('z')];
+const EULER = [named('\\varphi', 'φ'), named('\\theta', 'θ'), named('\\psi', 'ψ')];
+const ANGLE = [named('\\theta', 'θ')];
 const unitText = (unit) => (unit === 'rad' ? 'rad' : unit === 'deg' ? '°' : '');
 
 /**
@@ -171,7 +172,7 @@ const unitText = (unit) => (unit === 'rad' ? 'rad' : unit === 'deg' ? '°' : '')
 export function buildInputs(answer, { lang, onInput }) {
   const element = document.createElement('div');
   element.className = `ex-inputs ex-inputs-${answer.type}`;
-  let boxes = [];
+  const boxes = [];
   let group = null; // a radio group: the choice
   let order = null;
   const relabel = []; // (lang) => void: every text and label, re-worded on a language switch
@@ -209,7 +210,9 @@ export function buildInputs(answer, { lang, onInput }) {
       numbersIn(QUATERNION, '', 'exercises.component');
       break;
     case 'number':
-      numbersIn(ANGLE, unitText(answer.unit), 'exercises.angleBox');
+      // With a unit the number is an angle (the statement says which unit); without one, a plain value.
+      if (answer.unit) numbersIn(ANGLE, unitText(answer.unit), 'exercises.angleBox');
+      else numbersIn([named('x')], '', 'exercises.component');
       break;
     case 'principal-rotation':
       group = radioGroup(answer.options, {

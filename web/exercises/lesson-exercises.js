@@ -1,6 +1,6 @@
 import './exercises.css';
 import misconceptions from '../../lessons/misconceptions.json';
-import { manifest } from '../app/course-data.js';
+import { courseId, exerciseSettings, showSolutions } from '../app/course-config.js';
 import { getCore } from '../app/core.js';
 import { t } from '../i18n/i18n.js';
 import { currentStudent, mountIdentityPanel } from './identity.js';
@@ -10,12 +10,6 @@ import { mountExercise } from './panel.js';
  * The exercises of a lesson page: each step's exercises ("step" in lesson.json) after that step's text, and one
  * identity panel before the first of them. Changing the student id remakes every panel with that student's variants.
  */
-
-/**
- * The course id that seeds the variants. The manifest has none yet (docs: the course configuration of the
- * instructor's grading issue will provide it); until then the course's fixed name keeps seeds stable.
- */
-export const COURSE_ID = manifest.course.id ?? 'mouvements-3d';
 
 /**
  * @param {{
@@ -64,7 +58,9 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
           core,
           table: misconceptions,
           lang,
-          courseId: COURSE_ID,
+          courseId,
+          // points, attempts and whether it counts: the course configuration's, over the lesson's own
+          settings: { ...exerciseSettings(lesson.id, exercise), showSolutions },
           student,
           lessonId: lesson.id,
           store,

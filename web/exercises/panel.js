@@ -9,7 +9,8 @@ import { answerMarkdown, fillTemplate } from './values.js';
  * worked solution, and a practice mode. Every variant and every grade comes from the core (core.exercises); this
  * file only shows them and keeps the record.
  *
- * The graded variant is attempt 0 of deriveSeed(course, student, exercise, attempt). Its record (raw answers, each
+ * The graded variant is attempt 0 of deriveSeed(course id, student id, "<lesson>/<exercise>", attempt), the seed the
+ * instructor's grader regrades with (docs/submissions.md). Its record (raw answers, each
  * graded attempt with its time and result, hints and solution seen) is saved in the student's state; invalid input
  * is reported and never counted. Practice variants are attempts 1, 2, … and live in memory only, so practising never
  * changes the graded record.
@@ -41,15 +42,18 @@ function pointsText(x, lang) {
  * @param {{
  *   exercise: object, number: number, core: object, table: object, lang: 'fr'|'en',
  *   courseId: string, student: { id: string }, lessonId: string,
+ *   settings: { counts: boolean, points: number, attempts: number, showSolutions: boolean },
  *   store: import('../state/store.js').Store
- * }} options exercise: one entry of lesson.json's "exercises"; number: its place in the lesson (1, 2, …)
+ * }} options exercise: one entry of lesson.json's "exercises"; number: its place in the lesson (1, 2, …);
+ *   settings: from the course configuration (web/app/course-config.js)
  * @returns {{ setLanguage(lang: 'fr'|'en'): void, destroy(): void }}
  */
 export function mountExercise(host, options) {
-  const { exercise, number, core, table, courseId, student, lessonId, store } = options;
+  const { exercise, number, core, table, courseId, student, lessonId, store, settings } = options;
   let lang = options.lang;
-  const maxAttempts = exercise.attempts ?? 3;
-  const points = exercise.points ?? 1;
+  const maxAttempts = settings.attempts;
+  const points = settings.points;
+  const seedKey = `${lessonId}/${exercise.id}`;
 
   const root = document.createElement('article');
   root.className = 'exercise';
@@ -106,7 +110,7 @@ export function mountExercise(host, options) {
     attempt = nextAttempt;
     feedback = null;
     failure = null;
-    seed = core.exercises.deriveSeed(courseId, student.id, exercise.id, attempt);
+    seed = core.exercises.deriveSeed(courseId, student.id, seedKey, attempt);
     root.dataset.seed = seed;
     root.dataset.mode = graded() ? 'graded' : 'practice';
     try {
@@ -169,14 +173,21 @@ export function mountExercise(host, options) {
       misconception: result.misconception,
     });
     // Out of attempts: the worked solution comes by itself.
-    if (!result.correct && record.attempts.length >= maxAttempts) record.solutionShown = true;
+    if (!result.correct && record.attempts.length >= maxAttempts && settings.showSolutions)
+      record.solutionShown = true;
     persist();
     render();
   }
 
   function render() {
     $('.ex-title').textContent = t('exercises.title', lang, { n: number });
-    $('.ex-points').textContent = t('exercises.points', lang, { points: pointsText(points, lang) });
+    $('.ex-points').textContent = t(
+      settings.counts ? 'exercises.points' : 'exercises.pointsNotCounted',
+      lang,
+      {
+        points: pointsText(points, lang),
+      },
+    );
     $('.ex-mode').textContent = graded() ? '' : t('exercises.practiceBadge', lang, { n: attempt });
     $('.ex-mode').hidden = graded();
     if (failure || !variant) {
@@ -222,7 +233,8 @@ export function mountExercise(host, options) {
     hintButton.textContent = t('exercises.showHint', lang, { n: record.hintsShown + 1, total: hints.length });
 
     const solutionButton = $('.ex-solution-button');
-    solutionButton.hidden = record.solutionShown || record.attempts.some((a) => a.correct);
+    solutionButton.hidden =
+      !settings.showSolutions || record.solutionShown || record.attempts.some((a) => a.correct);
     solutionButton.disabled = record.attempts.length === 0;
     solutionButton.textContent = t(
       graded() ? 'exercises.showSolution' : 'exercises.showSolutionPractice',
@@ -232,7 +244,7 @@ export function mountExercise(host, options) {
 
     const solved = record.attempts.some((a) => a.correct);
     const solution = $('.ex-solution');
-    solution.hidden = !(record.solutionShown || solved);
+    solution.hidden = !settings.showSolutions || !(record.solutionShown || solved);
     if (!solution.hidden) {
       $('.ex-solution-title').textContent = t('exercises.solution', lang);
       const text = pick(exercise.solution, lang);
@@ -277,7 +289,10 @@ export function mountExercise(host, options) {
       next.textContent =
         left > 0 && !record.solutionShown
           ? t('exercises.attemptsLeft', lang, { n: left })
-          : t('exercises.noAttemptsLeft', lang);
+          : t(
+              settings.showSolutions ? 'exercises.noAttemptsLeft' : 'exercises.noAttemptsLeftNoSolution',
+              lang,
+            );
       box.append(next);
     }
   }
@@ -293,7 +308,7 @@ export function mountExercise(host, options) {
     root.querySelectorAll('.ex-hint')[record.hintsShown - 1]?.scrollIntoView({ block: 'nearest' });
   });
   $('.ex-solution-button').addEventListener('click', () => {
-    if (record.attempts.length === 0) return;
+    if (record.attempts.length === 0 || !settings.showSolutions) return;
     record.solutionShown = true; // seeing the worked solution ends the graded attempts
     persist();
     render();

@@ -6,6 +6,10 @@
 export const STRINGS = {
   'exercises.title': { fr: 'Exercice {n}', en: 'Exercise {n}' },
   'exercises.points': { fr: '{points} pt', en: '{points} pt' },
+  'exercises.pointsNotCounted': {
+    fr: '{points} pt, hors de la note du cours',
+    en: '{points} pt, not counted in the course grade',
+  },
   'exercises.practiceBadge': {
     fr: 'Entraînement : variante {n}, non notée',
     en: 'Practice: variant {n}, not graded',
@@ -23,6 +27,10 @@ export const STRINGS = {
   'exercises.noAttemptsLeft': {
     fr: 'Plus d’essai noté : la solution détaillée est ci-dessous.',
     en: 'No graded attempts left: the worked solution is below.',
+  },
+  'exercises.noAttemptsLeftNoSolution': {
+    fr: 'Plus d’essai noté. Entraînez-vous sur une autre variante.',
+    en: 'No graded attempts left. Practise on another variant.',
   },
   'exercises.correct': {
     fr: 'Juste ! {earned} pt sur {points}.',
