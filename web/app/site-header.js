@@ -37,5 +37,7 @@ export function mountSiteHeader(host, { lang, onLanguage }) {
 /** @param {HTMLElement} host @param {'fr'|'en'} lang */
 export function renderSiteFooter(host, lang) {
   host.className = 'site-footer';
-  host.textContent = t('site.footer', lang);
+  host.innerHTML = '<span></span> · <a href="./report.html"></a>';
+  host.querySelector('span').textContent = t('site.footer', lang);
+  host.querySelector('a').textContent = t('site.classReport', lang);
 }

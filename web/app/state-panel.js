@@ -1,4 +1,6 @@
 import { t } from '../i18n/i18n.js';
+import { getCore } from './core.js';
+import { exportSubmission } from '../exercises/export-submission.js';
 
 /**
  * Export, import and erase of the whole saved state. Export downloads a JSON file; import reads one, checks it
@@ -12,6 +14,7 @@ export function renderStatePanel(host, { store, lang, onChanged }) {
     <h2 id="state-title"></h2>
     <p class="state-explain"></p>
     <div class="state-actions">
+      <button type="button" data-action="submit" class="primary"></button>
       <button type="button" data-action="export"></button>
       <label class="file-button"><input type="file" accept="application/json,.json" data-action="import"><span></span></label>
       <button type="button" data-action="reset" class="danger"></button>
@@ -20,6 +23,8 @@ export function renderStatePanel(host, { store, lang, onChanged }) {
   host.setAttribute('aria-labelledby', 'state-title');
   host.querySelector('h2').textContent = t('state.title', lang);
   host.querySelector('.state-explain').textContent = t('state.explain', lang);
+  const submitButton = host.querySelector('[data-action=submit]');
+  submitButton.textContent = t('state.submit', lang);
   const exportButton = host.querySelector('[data-action=export]');
   const importInput = host.querySelector('[data-action=import]');
   const resetButton = host.querySelector('[data-action=reset]');
@@ -28,15 +33,21 @@ export function renderStatePanel(host, { store, lang, onChanged }) {
   host.querySelector('.file-button span').textContent = t('state.import', lang);
   resetButton.textContent = t('state.reset', lang);
 
-  exportButton.addEventListener('click', () => {
-    const blob = new Blob([store.exportText()], { type: 'application/json' });
-    const link = document.createElement('a');
-    link.href = URL.createObjectURL(blob);
-    link.download = `mouvements-3d-progress-${new Date().toISOString().slice(0, 10)}.json`;
-    document.body.append(link);
-    link.click();
-    link.remove();
-    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  exportButton.addEventListener('click', () =>
+    download(store.exportText(), `mouvements-3d-progress-${new Date().toISOString().slice(0, 10)}.json`),
+  );
+
+  // The file to hand in: answers only, for the instructor's grader (docs/submissions.md).
+  submitButton.addEventListener('click', async () => {
+    const file = exportSubmission(store, await getCore());
+    if (!file) {
+      message.textContent = t('state.submitNeedsId', lang);
+      message.className = 'state-message error';
+      return;
+    }
+    download(file.text, file.fileName);
+    message.textContent = t('state.submitted', lang, { file: file.fileName, count: file.count });
+    message.className = 'state-message ok';
   });
 
   importInput.addEventListener('change', async () => {
@@ -66,4 +77,15 @@ export function renderStatePanel(host, { store, lang, onChanged }) {
       message.className = 'state-message ok';
     },
   };
+}
+
+function download(text, fileName) {
+  const blob = new Blob([text], { type: 'application/json' });
+  const link = document.createElement('a');
+  link.href = URL.createObjectURL(blob);
+  link.download = fileName;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 1000);
 }

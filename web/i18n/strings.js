@@ -15,6 +15,8 @@ const SITE_STRINGS = {
     en: 'Interactive course after the lecture “Mouvements 3-D” by C. Gentil and M. Neveu.',
   },
 
+  'site.classReport': { fr: 'Enseignants : rapport de classe', en: 'Instructors: class report' },
+
   'home.map': { fr: 'Plan du cours', en: 'Course map' },
   'home.start': { fr: 'Commencer', en: 'Start' },
   'home.resumeAt': { fr: 'Reprendre à « {step} »', en: 'Resume at “{step}”' },
@@ -33,6 +35,15 @@ const SITE_STRINGS = {
   'state.explain': {
     fr: 'Elle est enregistrée dans ce navigateur. Exportez-la dans un fichier pour la garder ou la transférer.',
     en: 'It is saved in this browser. Export it to a file to keep it or move it to another browser.',
+  },
+  'state.submit': { fr: 'Exporter ma remise (à déposer)', en: 'Export my submission (to hand in)' },
+  'state.submitNeedsId': {
+    fr: 'Indiquez d’abord votre numéro d’étudiant (dans un panneau d’exercices d’une leçon) : la remise est faite à votre nom.',
+    en: 'Enter your student id first (in the exercise panel of any lesson): the submission is made in your name.',
+  },
+  'state.submitted': {
+    fr: '{file} enregistré ({count} exercice(s)). Déposez ce fichier dans le devoir de votre cours en ligne.',
+    en: '{file} saved ({count} exercise(s)). Upload this file to your course’s online assignment.',
   },
   'state.export': { fr: 'Exporter (fichier)', en: 'Export (file)' },
   'state.import': { fr: 'Importer un fichier', en: 'Import a file' },

@@ -1,0 +1,131 @@
+// Issue 5 end to end: in Chromium a student gives their id, answers exercises (right, with a
+// misconception, wrong), exports their submission from the home page; the instructor's grader, run on
+// that very file with a roster, gives the expected scores and misconception codes, and a gradebook
+// CSV with the expected rows.
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { gotoLesson, launchBrowser, openPage, screenshot } from './browser.js';
+import { readyLessons } from './course.js';
+import { loadRotationCore } from '../../web/core/rotation-core.js';
+
+const baseUrl = inject('baseUrl');
+const COURSE = JSON.parse(readFileSync(new URL('../../course.json', import.meta.url), 'utf8'));
+const bin = fileURLToPath(new URL('../../bin/grade-submissions.js', import.meta.url));
+const STUDENT = 'e7654321';
+const lessons = Object.fromEntries(readyLessons().map(({ id, lesson }) => [id, lesson]));
+
+let browser;
+let core;
+let page;
+let errors;
+const dir = mkdtempSync(join(tmpdir(), 'submission-flow-'));
+beforeAll(async () => {
+  core = await loadRotationCore();
+  browser = await launchBrowser({ locale: 'en-GB' });
+  ({ page, errors } = await openPage(browser.context));
+});
+afterAll(() => browser?.close());
+
+function expectedOf(lessonId, exerciseId) {
+  const ex = lessons[lessonId].exercises.find((e) => e.id === exerciseId);
+  const seed = core.exercises.deriveSeed(COURSE.id, STUDENT, `${lessonId}/${exerciseId}`, 0);
+  return core.exercises.generate(ex.kind, ex.params ?? {}, seed).expected;
+}
+const panel = (id) => page.locator(`#exercise-${id}`);
+async function answer(id, fields) {
+  const boxes = panel(id).locator('input.ex-box');
+  for (let i = 0; i < fields.length; i++) await boxes.nth(i).fill(fields[i]);
+  const before = await panel(id).locator('.ex-feedback').innerHTML();
+  await panel(id).locator('.ex-check').click();
+  await page.waitForFunction(
+    ([selector, html]) => document.querySelector(selector)?.innerHTML !== html,
+    [`#exercise-${id} .ex-feedback`, before],
+  );
+  return panel(id).locator('.ex-feedback').getAttribute('data-verdict');
+}
+
+describe('from the student’s browser to the instructor’s gradebook', () => {
+  it('exports what the student answered, and the grader regrades it to the same scores and codes', async () => {
+    // Before an id is given, the export says so instead of handing in an anonymous file.
+    await page.goto(baseUrl);
+    await page.click('[data-action=submit]');
+    await page.waitForSelector('.state-message.error');
+    expect(await page.textContent('.state-message')).toMatch(/student id first/);
+
+    await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    const identity = page.locator('.ex-identity').first();
+    await identity.locator('input[name="studentId"]').fill(STUDENT);
+    await identity.locator('input[name="studentName"]').fill('Grace Hopper');
+    await identity.locator('.ex-identity-save').click();
+    await page.waitForFunction(() =>
+      document.querySelector('.ex-identity strong')?.textContent?.includes('Grace'),
+    );
+
+    const frame = expectedOf('frames-cosine', 'frame-matrix');
+    const transposed = [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => frame.fields[i]);
+    expect(await answer('frame-matrix', transposed)).toBe('wrong'); // the misconception first
+    expect(await answer('frame-matrix', frame.fields)).toBe('correct');
+    const inverse = expectedOf('frames-cosine', 'inverse-rotation');
+    expect(
+      await answer(
+        'inverse-rotation',
+        inverse.fields.map(() => '7'),
+      ),
+    ).toBe('wrong');
+
+    await page.goto(baseUrl);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-action=submit]')]);
+    expect(download.suggestedFilename()).toBe(`${COURSE.id}-${STUDENT}.json`);
+    const file = join(dir, download.suggestedFilename());
+    await download.saveAs(file);
+    await page.waitForSelector('.state-message.ok');
+    expect(await page.textContent('.state-message')).toMatch(/2 exercise\(s\)/);
+    await screenshot(page, 'home-after-submission');
+
+    const handedIn = JSON.parse(readFileSync(file, 'utf8'));
+    expect(handedIn).toMatchObject({
+      format: 'mouvements-3d/submission',
+      courseId: COURSE.id,
+      student: { id: STUDENT, name: 'Grace Hopper' },
+    });
+    // Answers, not scores: nothing the browser computed is trusted.
+    expect(JSON.stringify(handedIn)).not.toMatch(/"score"|"correct"/);
+
+    writeFileSync(
+      join(dir, 'roster.csv'),
+      `ID number,Full name,Email address\n${STUDENT},Grace Hopper,grace@example.org\ne0000001,Absent Student,absent@example.org\n`,
+    );
+    const out = join(dir, 'grades');
+    const r = spawnSync(
+      process.execPath,
+      [bin, '--roster', join(dir, 'roster.csv'), '--out', out, '--quiet', file],
+      { encoding: 'utf8' },
+    );
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/Graded: 1 student\(s\)/);
+
+    const frameEx = lessons['frames-cosine'].exercises.find((e) => e.id === 'frame-matrix');
+    const details = JSON.parse(readFileSync(join(out, 'details.json'), 'utf8'));
+    const results = Object.fromEntries(details.students[0].results.map((x) => [x.key, x]));
+    expect(results['frames-cosine/frame-matrix']).toMatchObject({
+      earned: frameEx.points,
+      correct: true,
+      attemptsGraded: 2,
+      misconceptions: ['transposed'],
+    });
+    expect(results['frames-cosine/inverse-rotation']).toMatchObject({
+      earned: 0,
+      correct: false,
+      attemptsGraded: 1,
+    });
+    const gradebook = readFileSync(join(out, 'gradebook.csv'), 'utf8').split('\r\n');
+    expect(gradebook[0]).toMatch(/^ID number,Full name,/);
+    expect(gradebook[1]).toBe(`${STUDENT},Grace Hopper,${frameEx.points}`);
+    expect(gradebook[2]).toBe('e0000001,Absent Student,0');
+    expect(errors).toEqual([]);
+  });
+});
