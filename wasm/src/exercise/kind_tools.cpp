@@ -142,7 +142,7 @@ Json eulerValue(const EulerSequence& s, EulerKind k, const Vec3& deg) {
   return {{"type", "euler"},
           {"sequence", s.name()},
           {"kind", kindName(k)},
-          {"value", {deg.x, deg.y, deg.z}},
+          {"value", {clean(deg.x), clean(deg.y), clean(deg.z)}},
           {"unit", "deg"}};
 }
 

@@ -28,7 +28,10 @@ class IsRotation : public Kind {
       M = R * shear;
       truth = "not-orthogonal";
     }
-    return {{{"M", matrixValue(M)}},
+    const RotationDefect d = rotationDefect(M, kUnitTolerance);
+    return {{{"M", matrixValue(M)},
+             {"det", numberValue(d.determinant)},
+             {"defect", numberValue(d.orthogonality)}},
             {{"type", "choice"}, {"options", {"rotation", "reflection", "not-orthogonal"}}},
             {{"choice", truth}},
             {{"truth", truth}}};

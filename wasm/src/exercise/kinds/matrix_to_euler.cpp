@@ -26,7 +26,10 @@ class MatrixToEuler : public Kind {
     const Mat3 R = eulerMatrixDeg(s, k, deg);
     const EulerAngles e = eulerFromMatrix(s, k, R);
     return {
-        {{"R", matrixValue(R)}, {"sequence", textValue(s.name())}, {"kind", textValue(kindName(k))}},
+        {{"R", matrixValue(R)},
+         {"sequence", textValue(s.name())},
+         {"kind", textValue(kindName(k))},
+         {"alternative", eulerValue(s, k, e.alternative / kDeg)}},
         {{"type", "euler"}, {"fields", 3}, {"unit", "deg"}, {"sequence", s.name()}, {"kind", kindName(k)}},
         fieldsOf(e.angles / kDeg),
         {{"R", toJson(R)}, {"sequence", s.name()}, {"kind", kindName(k)}, {"lock", e.gimbalLock}}};
