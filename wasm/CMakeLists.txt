@@ -7,6 +7,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 set(ROT_SOURCES
   src/axis_angle.cpp
+  src/batch.cpp
   src/checks.cpp
   src/dual_quaternion.cpp
   src/euler.cpp

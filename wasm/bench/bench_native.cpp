@@ -1,5 +1,5 @@
-// Native side of `npm run bench`: the same batches as the WebAssembly batch API (bindings/batch.cpp),
-// through the same core functions, over flat arrays of n items. Prints one JSON object per line:
+// Native side of `npm run bench`: the same batch functions as the WebAssembly batch API
+// (rot/batch.hpp), over flat arrays of n items. Prints one JSON object per line:
 // {"name": …, "nsPerOp": …}; scripts/bench.mjs puts it beside the wasm and three.js figures.
 #include <chrono>
 #include <cstdio>
@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "rot/batch.hpp"
 #include "rot/rot.hpp"
 
 using namespace rot;
@@ -26,9 +27,6 @@ double bestNsPerOp(size_t n, int repeats, const std::function<void()>& work) {
   return best;
 }
 
-Quat at(const std::vector<double>& v, size_t i) {
-  return quat(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,50 +46,19 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 3; ++k) angles[3 * i + k] = 3 * uni(), v[3 * i + k] = uni();
     t[i] = (uni() + 1) / 2;
   }
-  const EulerSequence zyx = parseEulerSequence("ZYX");
 
   auto report = [&](const char* name, const std::function<void()>& work) {
     std::printf("{\"name\": \"%s\", \"nsPerOp\": %.4f}\n", name, bestNsPerOp(n, repeats, work));
     sink = out[0];
   };
-  report("quatMultiply", [&] {
-    for (size_t i = 0; i < n; ++i) {
-      const Array4 r = toArray(quatMultiply(at(qa, i), at(qb, i)));
-      std::copy(r.begin(), r.end(), out.begin() + 4 * i);
-    }
-  });
-  report("matrixFromQuat", [&] {
-    for (size_t i = 0; i < n; ++i) {
-      const Array9 r = toRowMajor(matrixFromQuat(at(qa, i)));
-      std::copy(r.begin(), r.end(), out.begin() + 9 * i);
-    }
-  });
-  report("quatFromMatrix", [&] {
-    for (size_t i = 0; i < n; ++i) {
-      Array9 a;
-      std::copy(m.begin() + 9 * i, m.begin() + 9 * i + 9, a.begin());
-      const Array4 r = toArray(quatFromMatrix(fromRowMajor(a)));
-      std::copy(r.begin(), r.end(), out.begin() + 4 * i);
-    }
-  });
-  report("matrixFromEuler", [&] {
-    for (size_t i = 0; i < n; ++i) {
-      const Array9 r = toRowMajor(matrixFromEuler(zyx, EulerKind::Intrinsic,
-                                                  Vec3(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2])));
-      std::copy(r.begin(), r.end(), out.begin() + 9 * i);
-    }
-  });
-  report("slerp", [&] {
-    for (size_t i = 0; i < n; ++i) {
-      const Array4 r = toArray(slerp(at(qa, i), at(qb, i), t[i], Path::Short));
-      std::copy(r.begin(), r.end(), out.begin() + 4 * i);
-    }
-  });
-  report("quatRotate", [&] {
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3 r = quatRotate(at(qa, i), Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]));
-      out[3 * i] = r.x, out[3 * i + 1] = r.y, out[3 * i + 2] = r.z;
-    }
-  });
+  // The very functions the WebAssembly batch API runs (rot/batch.hpp), on the same kind of data.
+  const int count = static_cast<int>(n);
+  report("quatMultiply", [&] { batch::quatMultiply(qa.data(), qb.data(), out.data(), count); });
+  report("matrixFromQuat", [&] { batch::matrixFromQuat(qa.data(), out.data(), count); });
+  report("quatFromMatrix", [&] { batch::quatFromMatrix(m.data(), out.data(), count); });
+  report("matrixFromEuler",
+         [&] { batch::matrixFromEuler("ZYX", "intrinsic", angles.data(), out.data(), count); });
+  report("slerp", [&] { batch::slerp(qa.data(), qb.data(), t.data(), out.data(), count); });
+  report("quatRotate", [&] { batch::quatRotate(qa.data(), v.data(), out.data(), count); });
   return 0;
 }
