@@ -121,32 +121,42 @@ const three = {
   },
 };
 
-const native = Object.fromEntries(
-  execFileSync('build/native/rotcore_bench', [String(N), String(REPEATS)], { encoding: 'utf8' })
-    .trim()
-    .split('\n')
-    .map((line) => JSON.parse(line))
-    .map(({ name, nsPerOp }) => [name, nsPerOp]),
-);
+const figures = (command, args) =>
+  Object.fromEntries(
+    execFileSync(command, args, { encoding: 'utf8' })
+      .trim()
+      .split('\n')
+      .map((line) => JSON.parse(line))
+      .map(({ name, nsPerOp }) => [name, nsPerOp]),
+  );
+const native = figures('build/native/rotcore_bench', [String(N), String(REPEATS)]);
+// The same C++ compiled to wasm, run inside the module: the batches without the JS boundary's copies.
+const inside = figures(process.execPath, ['build/wasm/rotcore_bench_wasm.cjs', String(N), String(REPEATS)]);
 
 const rows = Object.keys(wasm).map((name) => {
   const w = bestNsPerOp(wasm[name]);
   const t = bestNsPerOp(three[name]);
-  return { name, native: native[name], wasm: w, three: t };
+  return { name, native: native[name], inside: inside[name], wasm: w, three: t };
 });
 
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
 console.log(
   `machine: ${cpu}, ${os.cpus().length} cores, node ${process.version}; n = ${N}, best of ${REPEATS}`,
 );
-console.log('batch              native ns/op   wasm ns/op   three.js ns/op   wasm/native   three/wasm');
+const columns = [
+  'batch',
+  'native',
+  'wasm inside',
+  'wasm API',
+  'three.js',
+  'inside/native',
+  'API/native',
+  'three/API',
+];
+console.log(`ns per item | ${columns.join(' | ')}`);
 for (const r of rows) {
-  console.log(
-    `${r.name.padEnd(18)} ${r.native.toFixed(2).padStart(12)} ${r.wasm.toFixed(2).padStart(12)} ${r.three
-      .toFixed(2)
-      .padStart(
-        16,
-      )} ${(r.wasm / r.native).toFixed(2).padStart(13)} ${(r.three / r.wasm).toFixed(2).padStart(12)}`,
-  );
+  const cells = [r.native, r.inside, r.wasm, r.three].map((x) => x.toFixed(2));
+  const ratios = [r.inside / r.native, r.wasm / r.native, r.three / r.wasm].map((x) => x.toFixed(2));
+  console.log(`| ${[r.name, ...cells, ...ratios].join(' | ')} |`);
 }
 if (sink === 0.123456789) console.log(out[0]); // keeps the results alive

@@ -6,5 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build-native.sh >/dev/null
 bash scripts/build-wasm.sh >/dev/null
+NODE_PATH=/usr/share/nodejs cmake --build build/wasm --target rotcore_bench_wasm >/dev/null
 node bench/core-bench.mjs "$@"
 node bench/grader-bench.mjs

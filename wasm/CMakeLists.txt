@@ -42,6 +42,15 @@ if(EMSCRIPTEN)
     -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
     -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0
     -sEXPORTED_FUNCTIONS=_malloc,_free)
+
+  # The native benchmark compiled to wasm and run by node: the batches without the JS boundary, so
+  # `npm run bench` can tell the compiled code's cost from the copies' (docs/benchmarks.md).
+  add_executable(rotcore_bench_wasm ${ROT_SOURCES} bench/bench_native.cpp)
+  target_include_directories(rotcore_bench_wasm PRIVATE include src/exercise ${GLM_LINK_DIR})
+  target_compile_options(rotcore_bench_wasm PRIVATE -O3 -fwasm-exceptions)
+  set_target_properties(rotcore_bench_wasm PROPERTIES SUFFIX ".cjs")
+  target_link_options(rotcore_bench_wasm PRIVATE -O3 -fwasm-exceptions -sENVIRONMENT=node
+    -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH -sSINGLE_FILE)
 else()
   find_package(glm REQUIRED)
   find_package(GTest REQUIRED)
