@@ -114,6 +114,14 @@ export function validAngles(value) {
     : null;
 }
 
+/**
+ * The angles a widget starts from: what it saved last time, else what lesson.json passes, else its own default.
+ * @param {{ angles?: unknown } | undefined} saved @param {{ angles?: unknown }} props @param {number[]} fallback
+ */
+export function startingAngles(saved, props, fallback) {
+  return validAngles(saved?.angles) ?? validAngles(props.angles) ?? [...fallback];
+}
+
 /** degrees folded into [-180, 180] */
 const wrap = (degrees) => tenth(((((degrees + 180) % 360) + 360) % 360) - 180);
 /** degrees kept in [-180, 180] (the middle angle is not wrapped, so a drag stops at its end) */

@@ -33,3 +33,12 @@ export function formatCombination(coefficients, names, lang, digits = 2) {
     })
     .join(' ');
 }
+
+/**
+ * The axis names of frames 0 and 1 in the letters a lesson uses: 'ijk' gives i₀ j₀ k₀ and i₁ j₁ k₁.
+ * @param {string} letters three letters, 'xyz' or 'ijk'
+ * @returns {{ names0: string[], names1: string[] }}
+ */
+export function frameAxisNames(letters) {
+  return { names0: [...letters].map((l) => `${l}₀`), names1: [...letters].map((l) => `${l}₁`) };
+}

@@ -6,11 +6,12 @@ import { makeAngleArc, disposeObject } from '../scene/angle-arc.js';
 import { angleBetween } from '../scene/angle-between.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { AXIS_COLORS } from '../scene/colors.js';
-import { EulerAnglesInput, EULER_ANGLE_TEX, validAngles } from '../ui/euler-input.js';
+import { EulerAnglesInput, EULER_ANGLE_TEX, startingAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { degToRad, radToDeg } from '../ui/units.js';
 import { formatNumber } from '../ui/format.js';
 import { t } from '../i18n/i18n.js';
+import { frameAxisNames } from '../ui/format-vector.js';
 import '../ui/lesson1-widgets.css';
 
 const AXES = ['x', 'y', 'z'];
@@ -34,9 +35,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const sequence = props.sequence ?? 'ZYX';
   const kind = props.kind ?? 'intrinsic';
   const letters = props.axisLetters ?? 'ijk';
-  const names0 = [...letters].map((l) => `${l}₀`);
-  const names1 = [...letters].map((l) => `${l}₁`);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 0, 0];
+  const { names0, names1 } = frameAxisNames(letters);
+  let angles = startingAngles(saved, props, [30, 0, 0]);
   let selected = validEntry(saved?.entry) ?? validEntry(props.entry?.map((n) => n - 1)) ?? [0, 0];
   let language = lang;
   let R = null;

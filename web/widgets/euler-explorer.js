@@ -3,7 +3,7 @@ import { makeFramePair } from '../scene/frame-pair.js';
 import { makeUnitSphere } from '../scene/unit-sphere.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { MatrixView } from '../ui/matrix-view.js';
-import { validAngles } from '../ui/euler-input.js';
+import { startingAngles } from '../ui/euler-input.js';
 import {
   AngleTriple,
   PHI_THETA_PSI,
@@ -27,7 +27,7 @@ import './euler-widgets.css';
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
   let kind = pickKind(saved?.kind, props.kind);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 45, 60];
+  let angles = startingAngles(saved, props, [30, 45, 60]);
   let language = lang;
 
   host.classList.add('widget-euler-explorer');

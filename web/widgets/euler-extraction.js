@@ -5,7 +5,7 @@ import { setObjectRotation } from '../scene/adapter.js';
 import { isProperSequence, lockFamilyMember } from '../scene/euler-steps.js';
 import { AngleInput } from '../ui/angle-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
-import { validAngles } from '../ui/euler-input.js';
+import { startingAngles } from '../ui/euler-input.js';
 import { formatError } from '../ui/format.js';
 import {
   AngleTriple,
@@ -34,7 +34,7 @@ const SOLUTION_COLORS = { angles: 0x1f77b4, alternative: 0xe08a00 };
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
   let kind = pickKind(saved?.kind, props.kind);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 45, 60];
+  let angles = startingAngles(saved, props, [30, 45, 60]);
   let free = Number.isFinite(saved?.free) && Math.abs(saved.free) <= 180 ? saved.free : 0;
   let language = lang;
 

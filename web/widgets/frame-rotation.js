@@ -2,7 +2,7 @@ import { SceneView } from '../scene/scene-view.js';
 import { makeFramePair } from '../scene/frame-pair.js';
 import { makeUnitSphere } from '../scene/unit-sphere.js';
 import { setObjectRotation } from '../scene/adapter.js';
-import { EulerAnglesInput, EULER_ANGLE_TEX, validAngles } from '../ui/euler-input.js';
+import { EulerAnglesInput, EULER_ANGLE_TEX, startingAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { degToRad } from '../ui/units.js';
 import { formatError, formatNumber } from '../ui/format.js';
@@ -22,7 +22,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const kind = props.kind ?? 'intrinsic';
   const letters = props.axisLetters ?? 'xyz';
   const axisNames = [...letters].map((letter) => `${letter}₁`);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 20, 10];
+  let angles = startingAngles(saved, props, [30, 20, 10]);
   let language = lang;
 
   host.classList.add('widget-frame-rotation');

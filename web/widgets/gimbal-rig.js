@@ -15,7 +15,7 @@ import {
   thirdAxis,
 } from '../scene/euler-steps.js';
 import { MatrixView } from '../ui/matrix-view.js';
-import { validAngles } from '../ui/euler-input.js';
+import { startingAngles } from '../ui/euler-input.js';
 import { formatError, formatNumber } from '../ui/format.js';
 import {
   AngleTriple,
@@ -52,7 +52,7 @@ const RADII = [1.32, 1.12, 0.92];
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 40, 40];
+  let angles = startingAngles(saved, props, [30, 40, 40]);
   let nudge = saved?.nudge === true;
   let language = lang;
 

@@ -6,7 +6,7 @@ import { setObjectRotation } from '../scene/adapter.js';
 import { ACCENT } from '../scene/colors.js';
 import { orientationAt, otherReading, stepAxis } from '../scene/euler-steps.js';
 import { MatrixView } from '../ui/matrix-view.js';
-import { validAngles } from '../ui/euler-input.js';
+import { startingAngles } from '../ui/euler-input.js';
 import { StepPlayer } from '../ui/step-player.js';
 import {
   ABC,
@@ -32,7 +32,7 @@ import './euler-widgets.css';
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
   let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYX');
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [50, 35, 60];
+  let angles = startingAngles(saved, props, [50, 35, 60]);
   let progress = 0;
   let language = lang;
 

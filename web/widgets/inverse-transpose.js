@@ -2,11 +2,12 @@ import { SceneView } from '../scene/scene-view.js';
 import { makeFramePair } from '../scene/frame-pair.js';
 import { makeUnitSphere } from '../scene/unit-sphere.js';
 import { setObjectRotation } from '../scene/adapter.js';
-import { EulerAnglesInput, validAngles } from '../ui/euler-input.js';
+import { EulerAnglesInput, startingAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { degToRad } from '../ui/units.js';
 import { formatError, formatNumber } from '../ui/format.js';
 import { t } from '../i18n/i18n.js';
+import { frameAxisNames } from '../ui/format-vector.js';
 import '../ui/lesson1-widgets.css';
 
 const AXES = ['x', 'y', 'z'];
@@ -29,9 +30,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const sequence = props.sequence ?? 'ZYX';
   const kind = props.kind ?? 'intrinsic';
   const letters = props.axisLetters ?? 'ijk';
-  const names0 = [...letters].map((l) => `${l}₀`);
-  const names1 = [...letters].map((l) => `${l}₁`);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 0, 0];
+  const { names0, names1 } = frameAxisNames(letters);
+  let angles = startingAngles(saved, props, [30, 0, 0]);
   let swapped = typeof saved?.swapped === 'boolean' ? saved.swapped : props.swapped === true;
   let language = lang;
 

@@ -5,10 +5,10 @@ import { makePoint, makeProjections, makeSegment } from '../scene/point-marker.j
 import { disposeObject } from '../scene/angle-arc.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { AXIS_COLORS } from '../scene/colors.js';
-import { EulerAnglesInput, EULER_ANGLE_TEX, validAngles } from '../ui/euler-input.js';
+import { EulerAnglesInput, EULER_ANGLE_TEX, startingAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { makeCoordinateInput } from '../ui/coordinate-input.js';
-import { formatCombination, formatVector } from '../ui/format-vector.js';
+import { formatCombination, formatVector, frameAxisNames } from '../ui/format-vector.js';
 import { degToRad, radToDeg } from '../ui/units.js';
 import { renderTex } from '../content/markdown.js';
 import { t } from '../i18n/i18n.js';
@@ -34,9 +34,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const sequence = props.sequence ?? 'ZYX';
   const kind = props.kind ?? 'intrinsic';
   const letters = props.axisLetters ?? 'ijk';
-  const names0 = [...letters].map((l) => `${l}₀`);
-  const names1 = [...letters].map((l) => `${l}₁`);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 20, 10];
+  const { names0, names1 } = frameAxisNames(letters);
+  let angles = startingAngles(saved, props, [30, 20, 10]);
   let R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
   let p0 = validPoint(saved?.point0) ?? core.matApply(R, validPoint(props.point1) ?? [1, 2, 3]);
   let language = lang;

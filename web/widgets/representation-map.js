@@ -4,7 +4,7 @@ import { makeArrow, pointArrow } from '../scene/arrow.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { ACCENT } from '../scene/colors.js';
 import { MatrixView } from '../ui/matrix-view.js';
-import { validAngles } from '../ui/euler-input.js';
+import { startingAngles } from '../ui/euler-input.js';
 import { formatError, formatNumber } from '../ui/format.js';
 import {
   AngleTriple,
@@ -50,7 +50,7 @@ const CARDS = [
 export function mount(host, { core, props = {}, lang, saved, save }) {
   const sequence = pickSequence(props.sequence, 'ZYZ');
   const kind = pickKind(props.kind);
-  let angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [30, 45, 60];
+  let angles = startingAngles(saved, props, [30, 45, 60]);
   let language = lang;
 
   host.classList.add('widget-representation-map');

@@ -3,7 +3,7 @@ import { makeFramePair } from '../scene/frame-pair.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { AngleInput } from '../ui/angle-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
-import { validAngles } from '../ui/euler-input.js';
+import { startingAngles } from '../ui/euler-input.js';
 import { formatError } from '../ui/format.js';
 import { degToRad } from '../ui/units.js';
 import { renderTex } from '../content/markdown.js';
@@ -26,7 +26,7 @@ const CONTROLS = [
  * Props: angles ([roll, pitch, yaw], degrees). Saved: { angles: [roll, pitch, yaw] }.
  */
 export function mount(host, { core, props = {}, lang, saved, save }) {
-  const angles = validAngles(saved?.angles) ?? validAngles(props.angles) ?? [20, 15, 30];
+  const angles = startingAngles(saved, props, [20, 15, 30]);
   let language = lang;
 
   host.classList.add('widget-roll-pitch-yaw');

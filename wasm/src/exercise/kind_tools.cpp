@@ -25,6 +25,11 @@ Mat3 niceRotation(Rng& rng, int stepDeg) {
   return rotationAboutPrincipalAxis(first, a * kDeg) * rotationAboutPrincipalAxis(second, b * kDeg);
 }
 
+Mat3 niceAsymmetricRotation(Rng& rng, int stepDeg) {
+  return generateDistinct<Mat3>([&] { return niceRotation(rng, stepDeg); },
+                                [](const Mat3& m) { return maxEntryDiff(m, glm::transpose(m)) > 0.1; });
+}
+
 double clean(double x) {
   const double r = std::round(x * 1e12) / 1e12;
   return r == 0 ? 0.0 : r;  // no −0 in statements

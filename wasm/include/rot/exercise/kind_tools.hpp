@@ -18,6 +18,9 @@ inline constexpr double kDeg = kPi / 180;
 /// A rotation whose entries a student can compute by hand: two elementary rotations about
 /// distinct axes, by non-zero multiples of `stepDeg` degrees.
 Mat3 niceRotation(Rng& rng, int stepDeg);
+/// A nice rotation that differs from its transpose (not a half turn), so that the transposed
+/// answer is a mistake the grader can name.
+Mat3 niceAsymmetricRotation(Rng& rng, int stepDeg);
 /// A non-zero multiple of `stepDeg` in (−180°, 180°], in degrees.
 int niceAngleDeg(Rng& rng, int stepDeg, bool allowZero = false);
 

@@ -11,9 +11,7 @@ class FrameMatrix : public Kind {
   Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
-    const Mat3 R =
-        generateDistinct<Mat3>([&] { return niceRotation(rng, step); },
-                               [](const Mat3& m) { return maxEntryDiff(m, glm::transpose(m)) > 0.1; });
+    const Mat3 R = niceAsymmetricRotation(rng, step);
     return {{{"i1", vectorValue(R[0])}, {"j1", vectorValue(R[1])}, {"k1", vectorValue(R[2])}},
             {{"type", "matrix"}, {"fields", 9}},
             fieldsOf(R),

@@ -10,9 +10,7 @@ class InverseRotation : public Kind {
   Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
-    const Mat3 R =
-        generateDistinct<Mat3>([&] { return niceRotation(rng, step); },
-                               [](const Mat3& m) { return maxEntryDiff(m, glm::transpose(m)) > 0.1; });
+    const Mat3 R = niceAsymmetricRotation(rng, step);
     return {{{"R", matrixValue(R)}},
             {{"type", "matrix"}, {"fields", 9}},
             fieldsOf(glm::transpose(R)),
