@@ -214,6 +214,11 @@ export function buildInputs(answer, { lang, onInput }) {
       if (answer.unit) numbersIn(ANGLE, unitText(answer.unit), 'exercises.angleBox');
       else numbersIn([named('x')], '', 'exercises.component');
       break;
+    case 'axis-angle':
+      // The axis (any length: the core judges the rotation it builds) and the angle in the statement's unit.
+      numbersIn(AXES, '', 'exercises.component');
+      numbersIn(ANGLE, unitText(answer.unit ?? 'deg'), 'exercises.angleBox');
+      break;
     case 'principal-rotation':
       group = radioGroup(answer.options, {
         lang,

@@ -23,6 +23,8 @@ std::unique_ptr<Kind> makeWhichSequence();
 std::unique_ptr<Kind> makeIntrinsicToExtrinsic();
 std::unique_ptr<Kind> makeAxisAfterSequence();
 std::unique_ptr<Kind> makeEulerProductOrder();
+// Rodrigues (for the later lessons)
+std::unique_ptr<Kind> makeAxisAngleFromMatrix();
 // Quaternions (for the later lessons)
 std::unique_ptr<Kind> makeQuatFromAxisAngle();
 std::unique_ptr<Kind> makeComposeQuaternions();
@@ -42,6 +44,7 @@ inline std::vector<std::unique_ptr<Kind>> makeAllKinds() {
   k.push_back(makeIntrinsicToExtrinsic());
   k.push_back(makeAxisAfterSequence());
   k.push_back(makeEulerProductOrder());
+  k.push_back(makeAxisAngleFromMatrix());
   k.push_back(makeQuatFromAxisAngle());
   k.push_back(makeComposeQuaternions());
   return k;
