@@ -6,5 +6,5 @@ bash scripts/setup.sh
 bash scripts/build-wasm.sh
 npx vite build --logLevel warn
 port="${PORT:-4173}"
-echo "The course is at http://localhost:${port}/"
+echo "The course is at http://127.0.0.1:${port}/ (Ctrl-C stops it)"
 exec npx vite preview --port "$port" --strictPort --host 127.0.0.1
