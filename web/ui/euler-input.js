@@ -115,6 +115,18 @@ export function validAngles(value) {
 }
 
 /**
+ * Builds a widget's three angle controls into `box` and returns them; `onChange(angles)` gets every new triple.
+ * @param {HTMLElement} box
+ * @param {{ sequence: string, kind: string, angles: number[], lang: 'fr'|'en' }} options
+ * @param {(angles: number[]) => void} onChange
+ */
+export function mountEulerAngles(box, { sequence, kind, angles, lang }, onChange) {
+  const input = new EulerAnglesInput({ sequence, kind, angles, lang, onChange });
+  box.append(input.element);
+  return input;
+}
+
+/**
  * The angles a widget starts from: what it saved last time, else what lesson.json passes, else its own default.
  * @param {{ angles?: unknown } | undefined} saved @param {{ angles?: unknown }} props @param {number[]} fallback
  */

@@ -6,7 +6,7 @@ import { makeAngleArc, disposeObject } from '../scene/angle-arc.js';
 import { angleBetween } from '../scene/angle-between.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { AXIS_COLORS } from '../scene/colors.js';
-import { EulerAnglesInput, EULER_ANGLE_TEX, startingAngles } from '../ui/euler-input.js';
+import { EULER_ANGLE_TEX, startingAngles, mountEulerAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { degToRad, radToDeg } from '../ui/units.js';
 import { formatNumber } from '../ui/format.js';
@@ -93,17 +93,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     });
   });
 
-  const euler = new EulerAnglesInput({
-    sequence,
-    kind,
-    angles,
-    lang,
-    onChange: (next) => {
+  const euler = mountEulerAngles(
+    host.querySelector('.angles-box'),
+    { sequence, kind, angles, lang },
+    (next) => {
       angles = next;
       update();
     },
-  });
-  host.querySelector('.angles-box').append(euler.element);
+  );
 
   function choose(entry) {
     if (entry[0] === selected[0] && entry[1] === selected[1]) return;

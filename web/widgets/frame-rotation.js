@@ -2,7 +2,7 @@ import { SceneView } from '../scene/scene-view.js';
 import { makeFramePair } from '../scene/frame-pair.js';
 import { makeUnitSphere } from '../scene/unit-sphere.js';
 import { setObjectRotation } from '../scene/adapter.js';
-import { EulerAnglesInput, EULER_ANGLE_TEX, startingAngles } from '../ui/euler-input.js';
+import { EULER_ANGLE_TEX, startingAngles, mountEulerAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { degToRad } from '../ui/units.js';
 import { formatError, formatNumber } from '../ui/format.js';
@@ -55,17 +55,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   });
   host.querySelector('.readout').append(matrix.element);
 
-  const euler = new EulerAnglesInput({
-    sequence,
-    kind,
-    angles,
-    lang,
-    onChange: (next) => {
+  const euler = mountEulerAngles(
+    host.querySelector('.angles-box'),
+    { sequence, kind, angles, lang },
+    (next) => {
       angles = next;
       update();
     },
-  });
-  host.querySelector('.angles-box').append(euler.element);
+  );
 
   if (props.draggable !== false) {
     // Sideways drags turn about the first axis of the sequence, up/down drags about the second: the body moves

@@ -2,7 +2,7 @@ import { SceneView } from '../scene/scene-view.js';
 import { makeFramePair } from '../scene/frame-pair.js';
 import { makeUnitSphere } from '../scene/unit-sphere.js';
 import { setObjectRotation } from '../scene/adapter.js';
-import { EulerAnglesInput, startingAngles } from '../ui/euler-input.js';
+import { startingAngles, mountEulerAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { degToRad } from '../ui/units.js';
 import { formatError, formatNumber } from '../ui/format.js';
@@ -87,17 +87,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   product.element.dataset.matrix = 'product';
   host.querySelector('[data-readout="product"]').append(product.element);
 
-  const euler = new EulerAnglesInput({
-    sequence,
-    kind,
-    angles,
-    lang,
-    onChange: (next) => {
+  const euler = mountEulerAngles(
+    host.querySelector('.angles-box'),
+    { sequence, kind, angles, lang },
+    (next) => {
       angles = next;
       update();
     },
-  });
-  host.querySelector('.angles-box').append(euler.element);
+  );
   view.enableObjectDrag([body], (dx, dy) => euler.dragBy(dx, dy));
 
   swap.addEventListener('click', () => {

@@ -5,7 +5,7 @@ import { makePoint, makeProjections, makeSegment } from '../scene/point-marker.j
 import { disposeObject } from '../scene/angle-arc.js';
 import { setObjectRotation } from '../scene/adapter.js';
 import { AXIS_COLORS } from '../scene/colors.js';
-import { EulerAnglesInput, EULER_ANGLE_TEX, startingAngles } from '../ui/euler-input.js';
+import { EULER_ANGLE_TEX, startingAngles, mountEulerAngles } from '../ui/euler-input.js';
 import { MatrixView } from '../ui/matrix-view.js';
 import { makeCoordinateInput } from '../ui/coordinate-input.js';
 import { formatCombination, formatVector, frameAxisNames } from '../ui/format-vector.js';
@@ -107,17 +107,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   });
   host.querySelector('.readout').append(matrix.element);
 
-  const euler = new EulerAnglesInput({
-    sequence,
-    kind,
-    angles,
-    lang,
-    onChange: (next) => {
+  const euler = mountEulerAngles(
+    host.querySelector('.angles-box'),
+    { sequence, kind, angles, lang },
+    (next) => {
       angles = next;
       update();
     },
-  });
-  host.querySelector('.angles-box').append(euler.element);
+  );
 
   // The frame of step 2 as three Euler angles, read back by the core from the matrix of its axes.
   preset.addEventListener('click', () => {
