@@ -42,7 +42,8 @@ describe('the language', () => {
     expect(await page.locator('.toc summary').textContent()).toBe('Contents');
     // the widgets follow: their labels, and the decimal point of their readouts
     const place = findWidget('frame-rotation');
-    if (place) {
+    expect(place, 'a ready lesson uses frame-rotation').not.toBeNull();
+    {
       const widget = page.locator(`#${place.stepId} .widget[data-widget="frame-rotation"]`);
       expect(await widget.locator('.widget-title').textContent()).toBe('Turn frame 1 against frame 0');
       expect(await widget.locator('td').first().textContent()).toMatch(/^−?\d\.\d{3}$/);
@@ -90,7 +91,9 @@ describe('the saved state', () => {
     await page.goto(baseUrl);
     await page.waitForSelector('#state-panel button[data-action="export"]');
     const saved = await page.evaluate(() => localStorage.getItem('mouvements-3d/state'));
-    expect(JSON.parse(saved).lessons[place.lessonId].widgets).toBeTruthy();
+    // what the previous test typed, written when its page was left
+    const widgetKey = `${place.stepId}/${place.index}`;
+    expect(JSON.stringify(JSON.parse(saved).lessons[place.lessonId].widgets[widgetKey])).toContain('55');
 
     const [download] = await Promise.all([
       page.waitForEvent('download'),
@@ -136,5 +139,62 @@ describe('the saved state', () => {
     ).toEqual({});
     expect(errors).toEqual([]);
     await page.close();
+  });
+});
+
+describe('two tabs and a busy page', () => {
+  const place = findWidget('frame-rotation');
+
+  it('writes a burst of key presses to storage a few times, not once per press', async () => {
+    const { page, errors } = await openPage(browser.context);
+    await page.addInitScript(() => {
+      window.__stateWrites = 0;
+      const setItem = Storage.prototype.setItem;
+      Storage.prototype.setItem = function (key, value) {
+        if (key === 'mouvements-3d/state') window.__stateWrites += 1;
+        return setItem.call(this, key, value);
+      };
+    });
+    await gotoLesson(page, lessonAddress(baseUrl, place.lessonId, place.stepId));
+    const slider = page
+      .locator(
+        `#${place.stepId} .widget[data-widget="frame-rotation"] [data-angle="angle-1"] input[type=range]`,
+      )
+      .first();
+    await slider.focus();
+    const before = await page.evaluate(() => window.__stateWrites);
+    for (let i = 0; i < 40; i++) await slider.press('ArrowRight');
+    const during = (await page.evaluate(() => window.__stateWrites)) - before;
+    expect(during).toBeLessThan(10);
+    // and nothing is lost: the last value is there after a reload
+    const value = await slider.inputValue();
+    await page.reload();
+    await page.waitForSelector('main[data-ready="true"]');
+    expect(await slider.inputValue()).toBe(value);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('loses nothing when two tabs of a lesson are open: each tab’s “understood” survives the other’s', async () => {
+    const { id, lesson } = readyLessons()[0];
+    const [first, second] = lesson.steps.map((s) => s.id);
+    const tabs = [await openPage(browser.context), await openPage(browser.context)];
+    await tabs[0].page.goto(baseUrl);
+    await tabs[0].page.evaluate(() => localStorage.clear());
+    for (const { page } of tabs) await gotoLesson(page, lessonAddress(baseUrl, id));
+    const tick = (page, stepId) => page.locator(`#${stepId} .understood input`).check();
+    await tick(tabs[0].page, first);
+    await tabs[0].page.evaluate(() => document.dispatchEvent(new Event('visibilitychange'))); // visible: no write
+    await tick(tabs[1].page, second);
+    // both tabs are left (each writes what it holds), then the lesson is opened afresh
+    for (const { page } of tabs) await page.goto(baseUrl);
+    const { page, errors } = await openPage(browser.context);
+    await gotoLesson(page, lessonAddress(baseUrl, id));
+    expect(await page.locator(`#${first} .understood input`).isChecked()).toBe(true);
+    expect(await page.locator(`#${second} .understood input`).isChecked()).toBe(true);
+    const saved = JSON.parse(await page.evaluate(() => localStorage.getItem('mouvements-3d/state')));
+    expect([...saved.lessons[id].understood].sort()).toEqual([first, second].sort());
+    expect([...errors, ...tabs.flatMap((t) => t.errors)]).toEqual([]);
+    for (const t of [...tabs, { page }]) await t.page.close();
   });
 });
