@@ -31,7 +31,7 @@ void requireUnitItems(const double* p, int n, const char* what) {
   requireFiniteItems(p, n, 4, what);
   for (int i = 0; i < n; ++i) {
     const Quat q = quatAt(p, i);
-    const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    const double norm = kernel::norm(q);
     if (std::abs(norm - 1) > kUnitTolerance)
       itemError(what, i, "must be a unit quaternion (its norm is " + formatNumber(norm) + ")");
   }
@@ -64,7 +64,7 @@ void matrixFromQuat(const double* q, double* out, int n) {
   requireUnitItems(q, n, "q");
   for (int i = 0; i < n; ++i) {
     const Quat u = quatAt(q, i);
-    const double norm = std::sqrt(u.w * u.w + u.x * u.x + u.y * u.y + u.z * u.z);
+    const double norm = kernel::norm(u);
     put(out, i, kernel::matrixFromUnitQuat(quat(u.w / norm, u.x / norm, u.y / norm, u.z / norm)));
   }
 }
@@ -92,11 +92,11 @@ void matrixFromEuler(const std::string& seqName, const std::string& kindName, co
   const double* a = angles;
   requireFiniteItems(a, n, 3, "angles");
   // Extrinsic ABC (a, b, c) is intrinsic CBA (c, b, a) (conventions.hpp, claim 8).
-  const int i0 = intrinsic ? seq.first : seq.third, i2 = intrinsic ? seq.third : seq.first;
+  const EulerSequence s = intrinsic ? seq : seq.reversed();
   for (int i = 0; i < n; ++i) {
     const Vec3 v =
         intrinsic ? Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]) : Vec3(a[3 * i + 2], a[3 * i + 1], a[3 * i]);
-    put(out, i, kernel::principalProduct(i0, seq.second, i2, v));
+    put(out, i, kernel::principalProduct(s.first, s.second, s.third, v));
   }
 }
 
@@ -109,7 +109,7 @@ void slerp(const double* q0, const double* q1, const double* t, double* out, int
     const Quat a = quatAt(q0, i);
     Quat b = quatAt(q1, i);
     // The short path: to whichever of ±q1 is nearer q0.
-    if (a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0) b = quat(-b.w, -b.x, -b.y, -b.z);
+    if (kernel::dot(a, b) < 0) b = kernel::scaled(b, -1);
     put(out, i, kernel::slerpArc(a, b, t[i]));
   }
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "rot/conventions.hpp"
+#include "rot/kernels.hpp"
 
 namespace rot {
 
@@ -56,7 +57,7 @@ Vec3 requireDirection(const Vec3& v, const char* what) {
 
 void requireUnit(const Quat& q, const char* what) {
   requireFinite(q, what);
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  const double n = kernel::norm(q);
   if (std::abs(n - 1.0) > kUnitTolerance)
     throw InvalidInput(std::string(what) + " must be a unit quaternion (its norm is " + formatNumber(n) +
                        "); normalize it first");

@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "rot/checks.hpp"
+#include "rot/kernels.hpp"
 #include "rot/quaternion.hpp"
 
 namespace rot {
 
 namespace {
-Quat scaled(const Quat& q, double s) { return quat(s * q.w, s * q.x, s * q.y, s * q.z); }
-double dot4(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+using kernel::dot;
+using kernel::scaled;
 void requireUnitDual(const DualQuat& dq) {
   requireUnit(dq.real, "dual quaternion's real part");
   requireFinite(dq.dual, "dual quaternion's dual part");
@@ -50,7 +51,7 @@ DualQuat dualQuatBlend(const std::vector<DualQuat>& dqs, const std::vector<doubl
     requireUnitDual(dqs[n]);
     requireFinite(weights[n], "weight");
     // Align with the first: −σ is the same motion, and blending it unaligned would cancel.
-    const double w = dot4(dqs[n].real, dqs[0].real) < 0 ? -weights[n] : weights[n];
+    const double w = dot(dqs[n].real, dqs[0].real) < 0 ? -weights[n] : weights[n];
     r = quatAdd(r, scaled(dqs[n].real, w));
     d = quatAdd(d, scaled(dqs[n].dual, w));
   }
@@ -59,7 +60,7 @@ DualQuat dualQuatBlend(const std::vector<DualQuat>& dqs, const std::vector<doubl
   r = scaled(r, 1 / n);
   d = scaled(d, 1 / n);
   // Remove the part of d along r so that r·d = 0, the second condition of a unit dual quaternion.
-  d = quatAdd(d, scaled(r, -dot4(r, d)));
+  d = quatAdd(d, scaled(r, -dot(r, d)));
   return {r, d};
 }
 

@@ -1,5 +1,6 @@
 #include "rot/euler.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -18,7 +19,7 @@ const char kAxisNames[3] = {'X', 'Y', 'Z'};
 int parity(int i, int j, int k) { return ((j - i + 3) % 3 == 1 && (k - j + 3) % 3 == 1) ? 1 : -1; }
 
 // Extrinsic ABC (a, b, c) is intrinsic CBA (c, b, a): everything below works on the intrinsic product.
-EulerSequence reversed(const EulerSequence& s) { return {s.third, s.second, s.first}; }
+EulerSequence reversed(const EulerSequence& s) { return s.reversed(); }
 Vec3 reversed(const Vec3& a) { return Vec3(a.z, a.y, a.x); }
 
 struct Intrinsic {
@@ -73,17 +74,17 @@ Intrinsic intrinsicFromMatrix(const EulerSequence& s, const Mat3& mm) {
 std::string EulerSequence::name() const { return {kAxisNames[first], kAxisNames[second], kAxisNames[third]}; }
 
 EulerSequence parseEulerSequence(const std::string& name) {
-  const std::string valid = "XYX XYZ XZX XZY YXY YXZ YZX YZY ZXY ZXZ ZYX ZYZ";
-  int axes[3];
-  bool ok = name.size() == 3;
-  for (int n = 0; ok && n < 3; ++n) {
-    const char ch = static_cast<char>(std::toupper(static_cast<unsigned char>(name[n])));
-    axes[n] = ch == 'X' ? 0 : ch == 'Y' ? 1 : ch == 'Z' ? 2 : -1;
-    ok = axes[n] >= 0;
-  }
-  ok = ok && axes[0] != axes[1] && axes[1] != axes[2];
-  if (!ok) throw InvalidInput("unknown Euler sequence \"" + name + "\": use one of " + valid);
-  return {axes[0], axes[1], axes[2]};
+  std::string upper;
+  for (const char ch : name) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  for (const EulerSequence& s : kEulerSequences)
+    if (s.name() == upper) return s;
+  // The message lists the 12 in alphabetical order (as it always has).
+  std::array<std::string, kEulerSequences.size()> names;
+  for (size_t n = 0; n < names.size(); ++n) names[n] = kEulerSequences[n].name();
+  std::sort(names.begin(), names.end());
+  std::string valid;
+  for (const std::string& n : names) valid += (valid.empty() ? "" : " ") + n;
+  throw InvalidInput("unknown Euler sequence \"" + name + "\": use one of " + valid);
 }
 
 EulerKind parseEulerKind(const std::string& name) {
@@ -118,6 +119,58 @@ EulerAngles eulerFromMatrix(const EulerSequence& seq, EulerKind kind, const Mat3
 
 EulerAngles eulerFromQuat(const EulerSequence& seq, EulerKind kind, const Quat& q) {
   return eulerFromMatrix(seq, kind, matrixFromQuat(q));
+}
+
+EulerReading otherReading(const EulerSequence& seq, EulerKind kind, const Vec3& angles) {
+  requireFinite(angles, "angles");
+  const EulerKind other = kind == EulerKind::Intrinsic ? EulerKind::Extrinsic : EulerKind::Intrinsic;
+  return {seq.reversed(), other, reversed(angles)};
+}
+
+Mat3 eulerPartialProduct(const EulerSequence& seq, EulerKind kind, const Vec3& angles, double progress) {
+  requireFinite(angles, "angles");
+  requireFinite(progress, "progress");
+  const double p = std::clamp(progress, 0.0, 3.0);
+  const int axes[3] = {seq.first, seq.second, seq.third};
+  Mat3 m(1.0);
+  for (int i = 0; i < 3 && i < p; ++i) {
+    const double fraction = std::min(1.0, p - i);
+    const Mat3 step = rotationAboutPrincipalAxis(axes[i], angles[i] * fraction);
+    m = kind == EulerKind::Intrinsic ? m * step : step * m;
+  }
+  return m;
+}
+
+Vec3 eulerStepAxis(const EulerSequence& seq, EulerKind kind, const Vec3& angles, int index) {
+  requireFinite(angles, "angles");
+  if (index < 0 || index > 2)
+    throw InvalidInput("index must be 0, 1 or 2 (the step), got " + std::to_string(index));
+  const int axes[3] = {seq.first, seq.second, seq.third};
+  Vec3 unit(0.0);
+  unit[axes[index]] = 1.0;
+  if (kind == EulerKind::Extrinsic) return unit;
+  return eulerPartialProduct(seq, kind, angles, index) * unit;
+}
+
+LockFamilyMember eulerLockFamilyMember(const EulerSequence& seq, EulerKind kind, const Mat3& m,
+                                       const Vec3& lockAngles, double free) {
+  requireRotation(m, "matrix");
+  requireFinite(lockAngles, "lockAngles");
+  requireFinite(free, "free");
+  // In the intrinsic reading i j l: s = e_i · R_j(b) e_l, ±1 at the lock.
+  const EulerSequence s = kind == EulerKind::Intrinsic ? seq : seq.reversed();
+  const Mat3 middle = rotationAboutPrincipalAxis(s.second, lockAngles.y);
+  const double sign = middle[s.third][s.first];  // row first, column third
+  LockFamilyMember out;
+  out.relation = sign >= 0 ? LockRelation::Sum : LockRelation::Difference;
+  const int freeSlot = kind == EulerKind::Intrinsic ? 2 : 0, otherSlot = 2 - freeSlot;
+  out.angles = lockAngles;
+  out.angles[freeSlot] = wrapAngle(free);
+  // sum: other + free stays what was read at the lock; difference: other − free does.
+  out.angles[otherSlot] =
+      wrapAngle(lockAngles[otherSlot] + (out.relation == LockRelation::Sum ? -free : free));
+  out.error = geodesicAngle(quatFromMatrix(matrixFromEuler(seq, kind, out.angles)), quatFromMatrix(m));
+  return out;
 }
 
 double wrapAngle(double a) {

@@ -9,10 +9,10 @@
 namespace rot {
 
 namespace {
-double dot4(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
-Quat scaled(const Quat& q, double s) { return quat(s * q.w, s * q.x, s * q.y, s * q.z); }
+using kernel::dot;
+using kernel::scaled;
 Quat sum(const Quat& a, const Quat& b) { return quat(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z); }
-Quat nearerTo(const Quat& q0, const Quat& q1) { return dot4(q0, q1) < 0 ? scaled(q1, -1) : q1; }
+Quat nearerTo(const Quat& q0, const Quat& q1) { return dot(q0, q1) < 0 ? scaled(q1, -1) : q1; }
 }  // namespace
 
 Quat lerp(const Quat& q0, const Quat& q1, double t) {
@@ -33,11 +33,11 @@ Quat slerp(const Quat& q0, const Quat& q1In, double t, Path path) {
   requireUnit(q0, "q0");
   requireUnit(q1In, "q1");
   requireFinite(t, "t");
-  const Quat q1 = path == Path::Short ? nearerTo(q0, q1In) : (dot4(q0, q1In) > 0 ? scaled(q1In, -1) : q1In);
+  const Quat q1 = path == Path::Short ? nearerTo(q0, q1In) : (dot(q0, q1In) > 0 ? scaled(q1In, -1) : q1In);
   // q1 = −q0 (a full turn the long way from a rotation to itself): every great circle through
   // q0 and −q0 is a geodesic, so no unique path exists.
   const Quat e = sum(q1, q0);
-  if (dot4(e, e) < 1e-18)
+  if (dot(e, e) < 1e-18)
     throw InvalidInput("slerp from q to −q (a full turn the long way) has no unique path");
   return kernel::slerpArc(q0, q1, t);
 }

@@ -4,6 +4,7 @@
 
 #include "rot/checks.hpp"
 #include "rot/conventions.hpp"
+#include "rot/kernels.hpp"
 
 namespace rot {
 
@@ -14,36 +15,17 @@ Mat3 fromRows(double a, double b, double c, double d, double e, double f, double
 }
 }  // namespace
 
-Mat3 rotationX(double angle) {
-  requireFinite(angle, "angle");
-  const double c = std::cos(angle), s = std::sin(angle);
-  return fromRows(1, 0, 0, 0, c, -s, 0, s, c);
-}
-
-Mat3 rotationY(double angle) {
-  requireFinite(angle, "angle");
-  const double c = std::cos(angle), s = std::sin(angle);
-  return fromRows(c, 0, s, 0, 1, 0, -s, 0, c);
-}
-
-Mat3 rotationZ(double angle) {
-  requireFinite(angle, "angle");
-  const double c = std::cos(angle), s = std::sin(angle);
-  return fromRows(c, -s, 0, s, c, 0, 0, 0, 1);
-}
-
+// The three elementary rotations are one formula, kernel::principal (the Euler products use it too).
 Mat3 rotationAboutPrincipalAxis(int axis, double angle) {
-  switch (axis) {
-    case 0:
-      return rotationX(angle);
-    case 1:
-      return rotationY(angle);
-    case 2:
-      return rotationZ(angle);
-    default:
-      throw InvalidInput("axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(axis));
-  }
+  if (axis < 0 || axis > 2)
+    throw InvalidInput("axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(axis));
+  requireFinite(angle, "angle");
+  return kernel::principal(axis, std::cos(angle), std::sin(angle));
 }
+
+Mat3 rotationX(double angle) { return rotationAboutPrincipalAxis(0, angle); }
+Mat3 rotationY(double angle) { return rotationAboutPrincipalAxis(1, angle); }
+Mat3 rotationZ(double angle) { return rotationAboutPrincipalAxis(2, angle); }
 
 Mat3 matrixFromFrameAxes(const Vec3& i1, const Vec3& j1, const Vec3& k1) {
   requireFinite(i1, "i1");
@@ -52,15 +34,19 @@ Mat3 matrixFromFrameAxes(const Vec3& i1, const Vec3& j1, const Vec3& k1) {
   return Mat3(i1, j1, k1);  // GLM's constructor takes columns: exactly claim 7.
 }
 
-RotationDefect rotationDefect(const Mat3& m, double tolerance) {
-  requireFinite(m, "matrix");
-  requireFinite(tolerance, "tolerance");
+double orthogonalityDefect(const Mat3& m) {
   const Mat3 e = glm::transpose(m) * m - Mat3(1.0);
   double sum = 0;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) sum += e[c][r] * e[c][r];
+  return std::sqrt(sum);
+}
+
+RotationDefect rotationDefect(const Mat3& m, double tolerance) {
+  requireFinite(m, "matrix");
+  requireFinite(tolerance, "tolerance");
   RotationDefect d;
-  d.orthogonality = std::sqrt(sum);
+  d.orthogonality = orthogonalityDefect(m);
   d.determinant = glm::determinant(m);
   d.isRotation = d.orthogonality <= tolerance && std::abs(d.determinant - 1.0) <= tolerance;
   return d;

@@ -5,6 +5,8 @@
 
 #include "rot/axis_angle.hpp"
 #include "rot/checks.hpp"
+#include "rot/kernels.hpp"
+#include "rot/matrix.hpp"
 #include "rot/quaternion.hpp"
 
 namespace rot {
@@ -38,20 +40,6 @@ void symmetricEigen(const Mat3& s, Mat3& V, Vec3& lambda) {
   lambda = Vec3(a[0][0], a[1][1], a[2][2]);
 }
 
-double frobeniusDefect(const Mat3& m) {
-  const Mat3 e = glm::transpose(m) * m - Mat3(1.0);
-  double sum = 0;
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) sum += e[c][r] * e[c][r];
-  return std::sqrt(sum);
-}
-
-template <typename T>
-glm::qua<T> multiplyT(const glm::qua<T>& a, const glm::qua<T>& b) {
-  const glm::vec<3, T> va(a.x, a.y, a.z), vb(b.x, b.y, b.z);
-  const glm::vec<3, T> v = a.w * vb + b.w * va + glm::cross(va, vb);
-  return glm::qua<T>(a.w * b.w - glm::dot(va, vb), v.x, v.y, v.z);
-}
 }  // namespace
 
 Mat3 symmetricPower(const Mat3& s, double p) {
@@ -111,15 +99,15 @@ DriftReport compositionDrift(const Vec3& axis, double stepAngle, int steps) {
   for (int n = 0; n < steps; ++n) {
     accD = stepD * accD;
     accF = stepF * accF;
-    qD = multiplyT(qStepD, qD);
-    qF = multiplyT(qStepF, qF);
+    qD = kernel::multiply(qStepD, qD);
+    qF = kernel::multiply(qStepF, qF);
   }
   const Quat exact = quatFromAxisAngle(u, stepAngle * steps);
   const Quat qFd = quat(qF.w, qF.x, qF.y, qF.z);
   const Mat3 accFd(accF);
   DriftReport r;
-  r.floatMatrixDefect = frobeniusDefect(accFd);
-  r.doubleMatrixDefect = frobeniusDefect(accD);
+  r.floatMatrixDefect = orthogonalityDefect(accFd);
+  r.doubleMatrixDefect = orthogonalityDefect(accD);
   r.floatQuatNormError = std::abs(quatNorm(qFd) - 1);
   r.doubleQuatNormError = std::abs(quatNorm(qD) - 1);
   r.floatMatrixAngleError = geodesicAngle(quatFromMatrix(nearestRotation(accFd)), exact);

@@ -39,12 +39,12 @@ Quat quatConjugate(const Quat& q) {
 
 double quatNorm(const Quat& q) {
   requireFinite(q, "q");
-  return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return kernel::norm(q);
 }
 
 Quat quatInverse(const Quat& q) {
   requireNonZero(q, "q");
-  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  const double n2 = kernel::norm2(q);
   return quat(q.w / n2, -q.x / n2, -q.y / n2, -q.z / n2);
 }
 
@@ -140,6 +140,21 @@ double geodesicAngle(const Quat& a, const Quat& b) {
   requireUnit(b, "b");
   const Quat d = quatMultiply(quatConjugate(a), b);
   return 2.0 * std::atan2(glm::length(vecPart(d)), std::abs(d.w));
+}
+
+Quat quatShortestArc(const Vec3& aIn, const Vec3& bIn, const Vec3& fallbackAxis) {
+  const Vec3 a = requireDirection(aIn, "a"), b = requireDirection(bIn, "b");
+  requireFinite(fallbackAxis, "fallbackAxis");
+  const Vec3 c = glm::cross(a, b);
+  const Quat arc = quat(1.0 + glm::dot(a, b), c.x, c.y, c.z);
+  // ‖[1 + a·b, a × b]‖ = sqrt(2 (1 + a·b)): zero only for b = −a, where no axis is singled out.
+  if (kernel::norm(arc) >= 1e-9) return kernel::scaled(arc, 1.0 / kernel::norm(arc));
+  const Vec3 f = fallbackAxis - glm::dot(fallbackAxis, a) * a;
+  if (!(glm::length(f) > 1e-9 * glm::length(fallbackAxis)))
+    throw InvalidInput(
+        "fallbackAxis must not be parallel to a (b = −a: the half-turn needs an axis orthogonal to a)");
+  const Vec3 u = glm::normalize(f);
+  return quat(0.0, u.x, u.y, u.z);
 }
 
 Quat quatAboutPrincipalAxis(int axis, double angle) {

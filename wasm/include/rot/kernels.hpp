@@ -11,10 +11,22 @@
 
 namespace rot::kernel {
 
+/// The dot product of two quaternions as 4-vectors: cos of the angle between them on S³.
+inline double dot(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+/// ‖q‖² = q q* = w² + x² + y² + z².
+inline double norm2(const Quat& q) { return dot(q, q); }
+/// ‖q‖, the one place the quaternion norm is written (the unit checks, Shepperd, SLERP use it).
+inline double norm(const Quat& q) { return std::sqrt(norm2(q)); }
+/// s q, componentwise.
+inline Quat scaled(const Quat& q, double s) { return quat(s * q.w, s * q.x, s * q.y, s * q.z); }
+
 /// Hamilton product a b (slide "Opérations sur Quaternions"), written out so the order is visible.
-inline Quat multiply(const Quat& a, const Quat& b) {
-  return quat(a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-              a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
+/// A template so that the drift demonstration (normalization.cpp) runs the same formula in float.
+template <typename T>
+inline glm::qua<T> multiply(const glm::qua<T>& a, const glm::qua<T>& b) {
+  return glm::qua<T>(
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
 }
 
 /// The rotation matrix of a unit quaternion.
@@ -54,7 +66,7 @@ inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
       q = quat((m(1, 0) - m(0, 1)) * f, (m(0, 2) + m(2, 0)) * f, (m(1, 2) + m(2, 1)) * f, 0.5 * s);
   }
   // Exact rotations give |q| = 1 to rounding; renormalising keeps near-rotations on S³.
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  const double n = norm(q);
   const double sign = q.w < 0 ? -1.0 : 1.0;
   q = quat(sign * q.w / n, sign * q.x / n, sign * q.y / n, sign * q.z / n);
   return true;
@@ -86,9 +98,9 @@ inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
 /// SLERP along the great arc from unit q0 to unit q1 as given (the caller picks the sign of q1).
 /// Where the arc is too short for sin Ω to divide by, normalized LERP is exact to rounding.
 inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
-  const double d = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
+  const double d = dot(q0, q1);
   const Quat e = quat(q1.w - d * q0.w, q1.x - d * q0.x, q1.y - d * q0.y, q1.z - d * q0.z);
-  const double omega = std::atan2(std::sqrt(e.w * e.w + e.x * e.x + e.y * e.y + e.z * e.z), d);
+  const double omega = std::atan2(norm(e), d);
   const double s = std::sin(omega);
   double a, b;
   if (s < 1e-9) {
@@ -99,7 +111,7 @@ inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
     b = std::sin(t * omega) / s;
   }
   const Quat r = quat(a * q0.w + b * q1.w, a * q0.x + b * q1.x, a * q0.y + b * q1.y, a * q0.z + b * q1.z);
-  const double n = std::sqrt(r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z);
+  const double n = norm(r);
   return quat(r.w / n, r.x / n, r.y / n, r.z / n);
 }
 

@@ -27,6 +27,9 @@ struct RotationDefect {
   bool isRotation;       ///< orthogonality and |det − 1| both within the tolerance
 };
 
+/// ‖mᵀm − I‖ (Frobenius), unchecked: the one formula behind rotationDefect and the drift report.
+double orthogonalityDefect(const Mat3& m);
+
 /// The defect of m; `tolerance` bounds both ‖mᵀm − I‖ and |det m − 1|.
 RotationDefect rotationDefect(const Mat3& m, double tolerance);
 
