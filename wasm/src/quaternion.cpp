@@ -148,7 +148,8 @@ Quat quatShortestArc(const Vec3& aIn, const Vec3& bIn, const Vec3& fallbackAxis)
   const Vec3 c = glm::cross(a, b);
   const Quat arc = quat(1.0 + glm::dot(a, b), c.x, c.y, c.z);
   // ‖[1 + a·b, a × b]‖ = sqrt(2 (1 + a·b)): zero only for b = −a, where no axis is singled out.
-  if (kernel::norm(arc) >= 1e-9) return kernel::scaled(arc, 1.0 / kernel::norm(arc));
+  const double n = kernel::norm(arc);
+  if (n >= 1e-9) return quat(arc.w / n, arc.x / n, arc.y / n, arc.z / n);
   const Vec3 f = fallbackAxis - glm::dot(fallbackAxis, a) * a;
   if (!(glm::length(f) > 1e-9 * glm::length(fallbackAxis)))
     throw InvalidInput(

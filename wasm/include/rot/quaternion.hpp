@@ -67,8 +67,9 @@ Quat quatCanonical(const Quat& q);
 double geodesicAngle(const Quat& a, const Quat& b);
 
 /// The unit quaternion of the shortest-arc rotation that takes the direction of a onto the direction
-/// of b: [1 + a·b, a × b] normalized (a, b normalized first), half the angle between them about
-/// a × b. Its angle 2 atan2(|a × b|, 1 + a·b) is precise at every angle, unlike acos(a·b). When
+/// of b (both normalized first): [1 + a·b, a × b] normalized, half the angle between them about
+/// a × b. Its angle 2 atan2(|a × b|, 1 + a·b) is precise near 0, where acos(a·b) is not; within ε of
+/// the half-turn the rounding of 1 + a·b limits it to about 1e-16/ε. When
 /// b = −a every half-turn about an axis orthogonal to a takes a to b: the one about `fallbackAxis`
 /// made orthogonal to a (it must not be parallel to a). No vector may be zero.
 Quat quatShortestArc(const Vec3& a, const Vec3& b, const Vec3& fallbackAxis);
