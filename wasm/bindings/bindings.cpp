@@ -52,6 +52,21 @@ EMSCRIPTEN_BINDINGS(rotcore) {
     a9.element(emscripten::index<3>()).element(emscripten::index<4>()).element(emscripten::index<5>());
     a9.element(emscripten::index<6>()).element(emscripten::index<7>()).element(emscripten::index<8>());
   }
+  {
+    auto names = value_array<glue::SequenceList>("EulerSequenceList");
+    names.element(emscripten::index<0>()).element(emscripten::index<1>()).element(emscripten::index<2>());
+    names.element(emscripten::index<3>()).element(emscripten::index<4>()).element(emscripten::index<5>());
+    names.element(emscripten::index<6>()).element(emscripten::index<7>()).element(emscripten::index<8>());
+    names.element(emscripten::index<9>()).element(emscripten::index<10>()).element(emscripten::index<11>());
+  }
+  value_object<glue::EulerReadingJS>("EulerReading")
+      .field("sequence", &glue::EulerReadingJS::sequence)
+      .field("kind", &glue::EulerReadingJS::kind)
+      .field("angles", &glue::EulerReadingJS::angles);
+  value_object<glue::LockFamilyMemberJS>("LockFamilyMember")
+      .field("angles", &glue::LockFamilyMemberJS::angles)
+      .field("relation", &glue::LockFamilyMemberJS::relation)
+      .field("error", &glue::LockFamilyMemberJS::error);
   value_object<glue::RotationDefectJS>("RotationDefect")
       .field("orthogonality", &glue::RotationDefectJS::orthogonality)
       .field("determinant", &glue::RotationDefectJS::determinant)
@@ -94,6 +109,11 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(quatFromEuler);
   BIND(eulerFromQuat);
   BIND(wrapAngle);
+  BIND(eulerSequences);
+  BIND(otherReading);
+  BIND(eulerPartialProduct);
+  BIND(eulerStepAxis);
+  BIND(eulerLockFamilyMember);
   BIND(matrixFromAxisAngle);
   BIND(axisAngleFromMatrix);
   BIND(matrixFromRotationVector);
@@ -122,6 +142,7 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(quatCanonical);
   BIND(geodesicAngle);
   BIND(geodesicAngleMatrices);
+  BIND(quatShortestArc);
   BIND(isUnitQuat);
   BIND(lerp);
   BIND(nlerp);

@@ -13,6 +13,7 @@ EulerJS E(const EulerAngles& e) { return {toArray(e.angles), toArray(e.alternati
 AxisAngleJS AA(const AxisAngle& a) { return {toArray(a.axis), a.angle}; }
 DualQuat D(const DualQuatJS& d) { return {Q(d.real), Q(d.dual)}; }
 DualQuatJS DJ(const DualQuat& d) { return {toArray(d.real), toArray(d.dual)}; }
+const char* kindName(EulerKind k) { return k == EulerKind::Intrinsic ? "intrinsic" : "extrinsic"; }
 }  // namespace
 
 std::string version() { return kCoreVersion; }
@@ -65,6 +66,28 @@ EulerJS eulerFromQuat(const std::string& seq, const std::string& kind, const Arr
   return E(rot::eulerFromQuat(parseEulerSequence(seq), parseEulerKind(kind), Q(q)));
 }
 double wrapAngle(double a) { return rot::wrapAngle(a); }
+SequenceList eulerSequences() {
+  SequenceList names;
+  for (size_t n = 0; n < names.size(); ++n) names[n] = kEulerSequences[n].name();
+  return names;
+}
+EulerReadingJS otherReading(const std::string& seq, const std::string& kind, const Array3& angles) {
+  const EulerReading r = rot::otherReading(parseEulerSequence(seq), parseEulerKind(kind), V(angles));
+  return {r.seq.name(), kindName(r.kind), toArray(r.angles)};
+}
+Array9 eulerPartialProduct(const std::string& seq, const std::string& kind, const Array3& angles,
+                           double progress) {
+  return A(rot::eulerPartialProduct(parseEulerSequence(seq), parseEulerKind(kind), V(angles), progress));
+}
+Array3 eulerStepAxis(const std::string& seq, const std::string& kind, const Array3& angles, int index) {
+  return toArray(rot::eulerStepAxis(parseEulerSequence(seq), parseEulerKind(kind), V(angles), index));
+}
+LockFamilyMemberJS eulerLockFamilyMember(const std::string& seq, const std::string& kind, const Array9& m,
+                                         const Array3& lockAngles, double free) {
+  const LockFamilyMember r =
+      rot::eulerLockFamilyMember(parseEulerSequence(seq), parseEulerKind(kind), M(m), V(lockAngles), free);
+  return {toArray(r.angles), r.relation == LockRelation::Sum ? "sum" : "difference", r.error};
+}
 
 Array9 matrixFromAxisAngle(const Array3& axis, double angle) {
   return A(rot::matrixFromAxisAngle(V(axis), angle));
@@ -100,6 +123,9 @@ Array3 rotateAboutPoint(const Array4& q, const Array3& c, const Array3& p) {
 }
 Array4 quatCanonical(const Array4& q) { return toArray(rot::quatCanonical(Q(q))); }
 double geodesicAngle(const Array4& a, const Array4& b) { return rot::geodesicAngle(Q(a), Q(b)); }
+Array4 quatShortestArc(const Array3& a, const Array3& b, const Array3& fallbackAxis) {
+  return toArray(rot::quatShortestArc(V(a), V(b), V(fallbackAxis)));
+}
 double geodesicAngleMatrices(const Array9& a, const Array9& b) {
   return rot::geodesicAngle(rot::quatFromMatrix(M(a)), rot::quatFromMatrix(M(b)));
 }

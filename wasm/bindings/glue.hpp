@@ -3,6 +3,7 @@
 // binding table (bindings.cpp) exposes them as they are.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "rot/rot.hpp"
@@ -27,6 +28,17 @@ struct EulerJS {
   Array3 alternative;
   bool gimbalLock;
 };
+struct EulerReadingJS {
+  std::string sequence;
+  std::string kind;
+  Array3 angles;
+};
+struct LockFamilyMemberJS {
+  Array3 angles;
+  std::string relation;  // "sum" or "difference"
+  double error;
+};
+using SequenceList = std::array<std::string, 12>;
 struct DualQuatJS {
   Array4 real;
   Array4 dual;
@@ -60,6 +72,13 @@ EulerJS eulerFromMatrix(const std::string& seq, const std::string& kind, const A
 Array4 quatFromEuler(const std::string& seq, const std::string& kind, const Array3& angles);
 EulerJS eulerFromQuat(const std::string& seq, const std::string& kind, const Array4& q);
 double wrapAngle(double a);
+SequenceList eulerSequences();
+EulerReadingJS otherReading(const std::string& seq, const std::string& kind, const Array3& angles);
+Array9 eulerPartialProduct(const std::string& seq, const std::string& kind, const Array3& angles,
+                           double progress);
+Array3 eulerStepAxis(const std::string& seq, const std::string& kind, const Array3& angles, int index);
+LockFamilyMemberJS eulerLockFamilyMember(const std::string& seq, const std::string& kind, const Array9& m,
+                                         const Array3& lockAngles, double free);
 
 // Axis–angle and vectors
 Array9 matrixFromAxisAngle(const Array3& axis, double angle);
@@ -91,6 +110,7 @@ Array3 quatRotate(const Array4& q, const Array3& p);
 Array3 rotateAboutPoint(const Array4& q, const Array3& c, const Array3& p);
 Array4 quatCanonical(const Array4& q);
 double geodesicAngle(const Array4& a, const Array4& b);
+Array4 quatShortestArc(const Array3& a, const Array3& b, const Array3& fallbackAxis);
 double geodesicAngleMatrices(const Array9& a, const Array9& b);
 bool isUnitQuat(const Array4& q, double tolerance);
 

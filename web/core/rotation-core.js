@@ -13,179 +13,15 @@
  */
 import createRotationCore from './gen/rotcore.mjs';
 
-/** @typedef {'v3' | 'q' | 'm' | 'num' | 'int' | 'str' | 'bool' | 'dq'} ArgKind */
+import { BATCH_API, CORE_FUNCTIONS } from './core-api-table.js';
+
+export { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from './euler-sequences.js';
 
 const LENGTH = { v3: 3, q: 4, m: 9 };
 const WHAT = {
   v3: 'a vector [x, y, z]',
   q: 'a quaternion [w, x, y, z]',
   m: 'a 3×3 matrix (9 numbers, row-major)',
-};
-
-/**
- * Each function of the core with the kinds of its arguments, by name: the facade checks shapes
- * against this table, and nothing else knows the binding's signatures.
- * @type {Record<string, [string, ArgKind][]>}
- */
-const SIGNATURES = {
-  rotationX: [['angle', 'num']],
-  rotationY: [['angle', 'num']],
-  rotationZ: [['angle', 'num']],
-  matrixFromFrameAxes: [
-    ['i1', 'v3'],
-    ['j1', 'v3'],
-    ['k1', 'v3'],
-  ],
-  matMul: [
-    ['a', 'm'],
-    ['b', 'm'],
-  ],
-  matApply: [
-    ['m', 'm'],
-    ['v', 'v3'],
-  ],
-  matTranspose: [['m', 'm']],
-  matDeterminant: [['m', 'm']],
-  rotationDefect: [
-    ['m', 'm'],
-    ['tolerance', 'num'],
-  ],
-  nearestRotation: [['m', 'm']],
-  slideNormalization: [['m', 'm']],
-  crossMatrix: [['u', 'v3']],
-  matrixFromEuler: [
-    ['seq', 'str'],
-    ['kind', 'str'],
-    ['angles', 'v3'],
-  ],
-  eulerFromMatrix: [
-    ['seq', 'str'],
-    ['kind', 'str'],
-    ['m', 'm'],
-  ],
-  quatFromEuler: [
-    ['seq', 'str'],
-    ['kind', 'str'],
-    ['angles', 'v3'],
-  ],
-  eulerFromQuat: [
-    ['seq', 'str'],
-    ['kind', 'str'],
-    ['q', 'q'],
-  ],
-  wrapAngle: [['angle', 'num']],
-  matrixFromAxisAngle: [
-    ['axis', 'v3'],
-    ['angle', 'num'],
-  ],
-  axisAngleFromMatrix: [['m', 'm']],
-  matrixFromRotationVector: [['v', 'v3']],
-  rotationVectorFromMatrix: [['m', 'm']],
-  quatFromRotationVector: [['v', 'v3']],
-  rotationVectorFromQuat: [['q', 'q']],
-  gibbsVectorFromQuat: [['q', 'q']],
-  quatFromGibbsVector: [['g', 'v3']],
-  mrpFromQuat: [['q', 'q']],
-  quatFromMrp: [['p', 'v3']],
-  quatAdd: [
-    ['a', 'q'],
-    ['b', 'q'],
-  ],
-  quatMultiply: [
-    ['a', 'q'],
-    ['b', 'q'],
-  ],
-  quatConjugate: [['q', 'q']],
-  quatNorm: [['q', 'q']],
-  quatInverse: [['q', 'q']],
-  quatNormalize: [['q', 'q']],
-  quatExp: [['q', 'q']],
-  quatLog: [['q', 'q']],
-  quatPow: [
-    ['q', 'q'],
-    ['t', 'num'],
-  ],
-  quatFromAxisAngle: [
-    ['axis', 'v3'],
-    ['angle', 'num'],
-  ],
-  axisAngleFromQuat: [['q', 'q']],
-  matrixFromQuat: [['q', 'q']],
-  quatFromMatrix: [['m', 'm']],
-  quatRotate: [
-    ['q', 'q'],
-    ['p', 'v3'],
-  ],
-  rotateAboutPoint: [
-    ['q', 'q'],
-    ['c', 'v3'],
-    ['p', 'v3'],
-  ],
-  quatCanonical: [['q', 'q']],
-  geodesicAngle: [
-    ['a', 'q'],
-    ['b', 'q'],
-  ],
-  geodesicAngleMatrices: [
-    ['a', 'm'],
-    ['b', 'm'],
-  ],
-  isUnitQuat: [
-    ['q', 'q'],
-    ['tolerance', 'num'],
-  ],
-  lerp: [
-    ['q0', 'q'],
-    ['q1', 'q'],
-    ['t', 'num'],
-  ],
-  nlerp: [
-    ['q0', 'q'],
-    ['q1', 'q'],
-    ['t', 'num'],
-  ],
-  slerp: [
-    ['q0', 'q'],
-    ['q1', 'q'],
-    ['t', 'num'],
-    ['longWay', 'bool'],
-  ],
-  slerpByPower: [
-    ['q0', 'q'],
-    ['q1', 'q'],
-    ['t', 'num'],
-  ],
-  interpolate: [
-    ['method', 'str'],
-    ['q0', 'q'],
-    ['q1', 'q'],
-    ['t', 'num'],
-  ],
-  compositionDrift: [
-    ['axis', 'v3'],
-    ['stepAngle', 'num'],
-    ['steps', 'int'],
-  ],
-  dualQuatFromRotationTranslation: [
-    ['q', 'q'],
-    ['t', 'v3'],
-  ],
-  dualQuatTranslation: [['dq', 'dq']],
-  dualQuatMultiply: [
-    ['a', 'dq'],
-    ['b', 'dq'],
-  ],
-  dualQuatTransformPoint: [
-    ['dq', 'dq'],
-    ['p', 'v3'],
-  ],
-};
-
-/** Optional arguments and their defaults, applied before the shape check. */
-const DEFAULTS = {
-  rotationDefect: { 1: 1e-6 },
-  isUnitQuat: { 1: 1e-6 },
-  slerp: { 3: false },
 };
 
 function describe(value) {
@@ -204,7 +40,15 @@ function checkArray(fn, name, value, n, what) {
   return Array.from(value);
 }
 
-/** Checks one argument's shape and returns it in the form embind takes. */
+/**
+ * Checks one argument's shape against its kind in the table (core-api-table.js) and returns it in the form embind
+ * takes. The values of seq, kind and method are the core's to check: its message lists the valid ones.
+ * @param {string} fn
+ * @param {string} name
+ * @param {import('./core-api-table.js').ArgKind} kind
+ * @param {unknown} value
+ * @returns {any}
+ */
 function checkArg(fn, name, kind, value) {
   switch (kind) {
     case 'v3':
@@ -212,6 +56,7 @@ function checkArg(fn, name, kind, value) {
     case 'm':
       return checkArray(fn, name, value, LENGTH[kind], WHAT[kind]);
     case 'num':
+    case 'rad':
       if (typeof value !== 'number')
         throw new Error(`${fn}: ${name} must be a number, got ${describe(value)}`);
       return value;
@@ -220,6 +65,9 @@ function checkArg(fn, name, kind, value) {
         throw new Error(`${fn}: ${name} must be an integer, got ${describe(value)}`);
       return value;
     case 'str':
+    case 'seq':
+    case 'kind':
+    case 'method':
       if (typeof value !== 'string')
         throw new Error(`${fn}: ${name} must be a string, got ${describe(value)}`);
       return value;
@@ -245,15 +93,21 @@ function rethrow(fn, err) {
   throw new Error(`${fn}: ${message}`);
 }
 
+/**
+ * The function `fn` of the module behind the checks of its table entry: the argument count, defaults for the
+ * omitted optional ones, each argument's shape.
+ * @param {any} module
+ * @param {string} fn
+ * @param {import('./core-api-table.js').ArgSpec[]} signature
+ */
 function wrap(module, fn, signature) {
   const raw = module[fn];
   if (typeof raw !== 'function') throw new Error(`the WebAssembly core has no function ${fn}: rebuild it`);
-  const defaults = DEFAULTS[fn] ?? {};
-  return (...args) => {
+  return (/** @type {unknown[]} */ ...args) => {
     if (args.length > signature.length)
       throw new Error(`${fn} takes ${signature.length} arguments, got ${args.length}`);
-    const checked = signature.map(([name, kind], i) => {
-      const value = args[i] === undefined && i in defaults ? defaults[i] : args[i];
+    const checked = signature.map(([name, kind, options], i) => {
+      const value = args[i] === undefined && options ? options.default : args[i];
       if (value === undefined) throw new Error(`${fn}: missing argument ${name}`);
       return checkArg(fn, name, kind, value);
     });
@@ -321,55 +175,17 @@ function makeBatch(module) {
     return into;
   }
 
-  return {
-    quatMultiply: (a, b, out) =>
-      run(
-        'quatMultiply',
-        [
-          ['a', a, 4],
-          ['b', b, 4],
-        ],
-        4,
-        [],
-        out,
-      ),
-    matrixFromQuat: (q, out) => run('matrixFromQuat', [['q', q, 4]], 9, [], out),
-    quatFromMatrix: (m, out) => run('quatFromMatrix', [['m', m, 9]], 4, [], out),
-    matrixFromEuler: (seq, kind, angles, out) =>
-      run(
-        'matrixFromEuler',
-        [['angles', angles, 3]],
-        9,
-        [
-          checkArg('batch.matrixFromEuler', 'seq', 'str', seq),
-          checkArg('batch.matrixFromEuler', 'kind', 'str', kind),
-        ],
-        out,
-      ),
-    slerp: (q0, q1, t, out) =>
-      run(
-        'slerp',
-        [
-          ['q0', q0, 4],
-          ['q1', q1, 4],
-          ['t', t, 1],
-        ],
-        4,
-        [],
-        out,
-      ),
-    quatRotate: (q, v, out) =>
-      run(
-        'quatRotate',
-        [
-          ['q', q, 4],
-          ['v', v, 3],
-        ],
-        3,
-        [],
-        out,
-      ),
-  };
+  // One function per entry of BATCH_API: leading plain arguments, then the arrays, then an optional `out`.
+  /** @type {Record<string, (...args: any[]) => Float64Array>} */
+  const batch = {};
+  for (const { name, leading, inputs, out } of BATCH_API) {
+    batch[name] = (...args) => {
+      const first = leading.map(([argName, kind], i) => checkArg(`batch.${name}`, argName, kind, args[i]));
+      const arrays = inputs.map(([argName, stride], i) => [argName, args[leading.length + i], stride]);
+      return run(name, arrays, out, first, args[leading.length + inputs.length]);
+    };
+  }
+  return batch;
 }
 
 /**
@@ -455,7 +271,7 @@ export async function loadRotationCore(options = {}) {
   }
   const module = await createRotationCore(wasmBinary ? { wasmBinary } : {});
   const core = { version: module.version(), batch: makeBatch(module) };
-  for (const [fn, signature] of Object.entries(SIGNATURES)) core[fn] = wrap(module, fn, signature);
+  for (const { name, args, custom } of CORE_FUNCTIONS) if (!custom) core[name] = wrap(module, name, args);
 
   /**
    * The angular speed of an interpolation path at `samples` evenly spaced t in [0, 1].
@@ -497,19 +313,3 @@ export async function loadRotationCore(options = {}) {
   core.exercises = makeExercises(module);
   return Object.freeze(core);
 }
-
-/** The 12 Euler sequences, proper Euler (ABA) first. */
-export const EULER_SEQUENCES = Object.freeze([
-  'XYX',
-  'XZX',
-  'YXY',
-  'YZY',
-  'ZXZ',
-  'ZYZ',
-  'XYZ',
-  'XZY',
-  'YXZ',
-  'YZX',
-  'ZXY',
-  'ZYX',
-]);

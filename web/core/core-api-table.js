@@ -1,0 +1,595 @@
+/**
+ * The one table of the rotation core's JS API. Each function appears here once, with its arguments (name, kind,
+ * default), its return type and a one-line reference. Everything else is derived from it:
+ *  - the facade (rotation-core.js) checks every call's arguments against `args` at run time;
+ *  - scripts/generate-core-api.js writes rotation-core.d.ts and the reference tables of docs/core-api.md from it
+ *    (`--check` fails when the committed files differ: `npm run lint`, tests/core/api-table.test.js);
+ *  - tests/core/api-table.test.js checks that the WebAssembly module binds exactly these functions and that every
+ *    result has the shape `returns` declares.
+ * The C++ side (wasm/bindings/glue.*, bindings.cpp) is written by hand; that test keeps it and this table in step.
+ *
+ * Argument kinds: v3 [x, y, z]; q [w, x, y, z]; m 9 numbers row-major; rad a number in radians; num a number; int an
+ * integer; bool; str; seq an Euler sequence name; kind 'intrinsic' | 'extrinsic'; method an interpolation method;
+ * dq a dual quaternion { real, dual }. An optional third element gives the default: { default: value }.
+ */
+
+/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]'} ArgKind */
+/** @typedef {[string, ArgKind] | [string, ArgKind, { default: unknown }]} ArgSpec */
+/**
+ * @typedef {object} CoreFunction
+ * @property {string} name
+ * @property {ArgSpec[]} args
+ * @property {string} returns a type of TYPE_FIELDS, Vec3, Quat, Mat3, number, boolean, number[] or EulerSequence[]
+ * @property {string} doc Markdown with KaTeX, one line
+ * @property {boolean} [custom] bound under another name (batch_…) and wrapped by hand in the facade
+ */
+
+/** The TypeScript type of each argument kind (the .d.ts uses these). */
+export const KIND_TYPES = Object.freeze({
+  v3: 'Vec3',
+  q: 'Quat',
+  m: 'Mat3',
+  rad: 'number',
+  num: 'number',
+  int: 'number',
+  str: 'string',
+  bool: 'boolean',
+  dq: 'DualQuat',
+  seq: 'EulerSequence',
+  kind: 'EulerKind',
+  method: 'InterpolationMethod',
+  'dq[]': 'DualQuat[]',
+  'num[]': 'number[]',
+});
+
+/** The fields of the objects the core returns (value objects in bindings.cpp). */
+export const TYPE_FIELDS = Object.freeze({
+  RotationDefect: { orthogonality: 'number', determinant: 'number', isRotation: 'boolean' },
+  AxisAngle: { axis: 'Vec3', angle: 'number' },
+  EulerAngles: { angles: 'Vec3', alternative: 'Vec3', gimbalLock: 'boolean' },
+  EulerReading: { sequence: 'EulerSequence', kind: 'EulerKind', angles: 'Vec3' },
+  LockFamilyMember: { angles: 'Vec3', relation: "'sum' | 'difference'", error: 'number' },
+  DualQuat: { real: 'Quat', dual: 'Quat' },
+  DriftReport: {
+    floatMatrixDefect: 'number',
+    doubleMatrixDefect: 'number',
+    floatQuatNormError: 'number',
+    doubleQuatNormError: 'number',
+    floatMatrixAngleError: 'number',
+    doubleMatrixAngleError: 'number',
+    floatQuatAngleError: 'number',
+    doubleQuatAngleError: 'number',
+  },
+});
+
+/** @type {readonly { title: string, functions: CoreFunction[] }[]} */
+export const CORE_API = [
+  {
+    title: 'Matrices',
+    functions: [
+      {
+        name: 'rotationX',
+        args: [['angle', 'rad']],
+        returns: 'Mat3',
+        doc: 'the elementary rotation $R_x$ of the slide "Rotation autour des axes"',
+      },
+      { name: 'rotationY', args: [['angle', 'rad']], returns: 'Mat3', doc: '$R_y$' },
+      { name: 'rotationZ', args: [['angle', 'rad']], returns: 'Mat3', doc: '$R_z$' },
+      {
+        name: 'matrixFromFrameAxes',
+        args: [
+          ['i1', 'v3'],
+          ['j1', 'v3'],
+          ['k1', 'v3'],
+        ],
+        returns: 'Mat3',
+        doc: "${}^0R_1$, **columns** $i_1, j_1, k_1$ (frame 1's axes in frame 0); $p^0 = {}^0R_1 p^1$. Not orthonormalised: check with `rotationDefect`.",
+      },
+      {
+        name: 'matMul',
+        args: [
+          ['a', 'm'],
+          ['b', 'm'],
+        ],
+        returns: 'Mat3',
+        doc: 'the product $ab$ (plain linear algebra, so that no page computes a number itself)',
+      },
+      {
+        name: 'matApply',
+        args: [
+          ['m', 'm'],
+          ['v', 'v3'],
+        ],
+        returns: 'Vec3',
+        doc: '$m\\,v$',
+      },
+      { name: 'matTranspose', args: [['m', 'm']], returns: 'Mat3', doc: '$m^T$' },
+      { name: 'matDeterminant', args: [['m', 'm']], returns: 'number', doc: '$\\det m$' },
+      {
+        name: 'rotationDefect',
+        args: [
+          ['m', 'm'],
+          ['tolerance', 'num', { default: 1e-6 }],
+        ],
+        returns: 'RotationDefect',
+        doc: '$\\lVert m^Tm - I\\rVert_F$, $\\det m$, and whether both are within `tolerance` of a rotation',
+      },
+      {
+        name: 'nearestRotation',
+        args: [['m', 'm']],
+        returns: 'Mat3',
+        doc: '$m(m^Tm)^{-1/2}$, the nearest rotation in the Frobenius norm (for $\\det m<0$ the nearest rotation, not the reflection); throws for a singular `m`',
+      },
+      {
+        name: 'slideNormalization',
+        args: [['m', 'm']],
+        returns: 'Mat3',
+        doc: "the slide's $m(m^Tm)^{1/2}$, kept to show that it is **not** orthogonal",
+      },
+      {
+        name: 'crossMatrix',
+        args: [['u', 'v3']],
+        returns: 'Mat3',
+        doc: '$U$ with $Uv = u\\times v$ (Rodrigues)',
+      },
+    ],
+  },
+  {
+    title: 'Euler angles',
+    functions: [
+      {
+        name: 'eulerSequences',
+        args: [],
+        returns: 'EulerSequence[]',
+        doc: 'the 12 sequences as the core defines them, proper Euler first (the list `EULER_SEQUENCES` is checked against)',
+      },
+      {
+        name: 'matrixFromEuler',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['angles', 'v3'],
+        ],
+        returns: 'Mat3',
+        doc: 'intrinsic: $R_A(a)R_B(b)R_C(c)$; extrinsic: $R_C(c)R_B(b)R_A(a)$ (angles in radians)',
+      },
+      {
+        name: 'quatFromEuler',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['angles', 'v3'],
+        ],
+        returns: 'Quat',
+        doc: 'the same rotation, $q_A q_B q_C$ for intrinsic',
+      },
+      {
+        name: 'eulerFromMatrix',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['m', 'm'],
+        ],
+        returns: 'EulerAngles',
+        doc: 'ranges and the lock convention: conventions.md claim 9; `alternative` is the other triple (equal to `angles` at the lock); `m` must be a rotation',
+      },
+      {
+        name: 'eulerFromQuat',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['q', 'q'],
+        ],
+        returns: 'EulerAngles',
+        doc: 'the same, through the matrix of `q`',
+      },
+      { name: 'wrapAngle', args: [['angle', 'rad']], returns: 'number', doc: 'into $(-\\pi, \\pi]$' },
+      {
+        name: 'otherReading',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['angles', 'v3'],
+        ],
+        returns: 'EulerReading',
+        doc: 'the same matrix read the other way (claim 8): intrinsic ABC $(a,b,c)$ = extrinsic CBA $(c,b,a)$, and back',
+      },
+      {
+        name: 'eulerPartialProduct',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['angles', 'v3'],
+          ['progress', 'num'],
+        ],
+        returns: 'Mat3',
+        doc: 'the orientation after `progress` steps, clamped to $[0, 3]$ (a fraction turns the current step that part of its angle); intrinsic: each factor on the right, extrinsic: on the left',
+      },
+      {
+        name: 'eulerStepAxis',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['angles', 'v3'],
+          ['index', 'int'],
+        ],
+        returns: 'Vec3',
+        doc: 'the axis step `index` (0, 1, 2) turns about, in frame 0: the moving axis (intrinsic) or the fixed unit axis (extrinsic)',
+      },
+      {
+        name: 'eulerLockFamilyMember',
+        args: [
+          ['seq', 'seq'],
+          ['kind', 'kind'],
+          ['m', 'm'],
+          ['lockAngles', 'v3'],
+          ['free', 'rad'],
+        ],
+        returns: 'LockFamilyMember',
+        doc: 'at gimbal lock, the triple of the family of `m` whose free angle (the one `eulerFromMatrix` sets to 0) is `free`, the other outer angle compensating by `relation`; `error` is the geodesic angle to `m`',
+      },
+    ],
+  },
+  {
+    title: 'Axis–angle and the three "Rodrigues" vectors',
+    functions: [
+      {
+        name: 'matrixFromAxisAngle',
+        args: [
+          ['axis', 'v3'],
+          ['angle', 'rad'],
+        ],
+        returns: 'Mat3',
+        doc: 'Rodrigues: $I + \\sin\\theta\\,U + (1-\\cos\\theta)U^2$; `axis` any non-zero vector (normalized here)',
+      },
+      {
+        name: 'axisAngleFromMatrix',
+        args: [['m', 'm']],
+        returns: 'AxisAngle',
+        doc: '`angle` in $[0,\\pi]$, precise near 0 and π; axis `[1, 0, 0]` for the identity',
+      },
+      {
+        name: 'matrixFromRotationVector',
+        args: [['v', 'v3']],
+        returns: 'Mat3',
+        doc: 'the rotation of angle $\\lVert v\\rVert$ about $v$; Taylor terms near 0',
+      },
+      {
+        name: 'rotationVectorFromMatrix',
+        args: [['m', 'm']],
+        returns: 'Vec3',
+        doc: 'the rotation vector $\\theta u$, $\\theta\\in[0,\\pi]$',
+      },
+      { name: 'quatFromRotationVector', args: [['v', 'v3']], returns: 'Quat', doc: '$\\exp([0, v/2])$' },
+      { name: 'rotationVectorFromQuat', args: [['q', 'q']], returns: 'Vec3', doc: '$\\theta u$ of `q`' },
+      {
+        name: 'gibbsVectorFromQuat',
+        args: [['q', 'q']],
+        returns: 'Vec3',
+        doc: '$\\tan(\\theta/2)u = v/w$; infinite at 180° (throws)',
+      },
+      {
+        name: 'quatFromGibbsVector',
+        args: [['g', 'v3']],
+        returns: 'Quat',
+        doc: '$[1, g]/\\sqrt{1+\\lVert g\\rVert^2}$',
+      },
+      {
+        name: 'mrpFromQuat',
+        args: [['q', 'q']],
+        returns: 'Vec3',
+        doc: 'modified Rodrigues parameters $\\tan(\\theta/4)u = v/(1+w)$',
+      },
+      { name: 'quatFromMrp', args: [['p', 'v3']], returns: 'Quat', doc: 'and back' },
+    ],
+  },
+  {
+    title: 'Quaternions',
+    functions: [
+      {
+        name: 'quatAdd',
+        args: [
+          ['a', 'q'],
+          ['b', 'q'],
+        ],
+        returns: 'Quat',
+        doc: '$a + b$',
+      },
+      {
+        name: 'quatMultiply',
+        args: [
+          ['a', 'q'],
+          ['b', 'q'],
+        ],
+        returns: 'Quat',
+        doc: 'Hamilton product: `quatMultiply(q2, q1)` is $q_1$ then $q_2$',
+      },
+      { name: 'quatConjugate', args: [['q', 'q']], returns: 'Quat', doc: '$q^*$' },
+      { name: 'quatNorm', args: [['q', 'q']], returns: 'number', doc: '$\\lVert q\\rVert$' },
+      {
+        name: 'quatInverse',
+        args: [['q', 'q']],
+        returns: 'Quat',
+        doc: '$q^*/\\lVert q\\rVert^2$ (non-zero `q`)',
+      },
+      {
+        name: 'quatNormalize',
+        args: [['q', 'q']],
+        returns: 'Quat',
+        doc: '$q/\\lVert q\\rVert$ (non-zero `q`)',
+      },
+      { name: 'quatExp', args: [['q', 'q']], returns: 'Quat', doc: 'the quaternion exponential' },
+      { name: 'quatLog', args: [['q', 'q']], returns: 'Quat', doc: 'the principal logarithm (non-zero `q`)' },
+      {
+        name: 'quatPow',
+        args: [
+          ['q', 'q'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: '$q^t = \\exp(t\\log q)$',
+      },
+      {
+        name: 'quatFromAxisAngle',
+        args: [
+          ['axis', 'v3'],
+          ['angle', 'rad'],
+        ],
+        returns: 'Quat',
+        doc: '$[\\cos\\frac\\theta2, \\sin\\frac\\theta2 u]$, axis normalized (unlike `glm::angleAxis`)',
+      },
+      {
+        name: 'axisAngleFromQuat',
+        args: [['q', 'q']],
+        returns: 'AxisAngle',
+        doc: "$\\theta = 2\\,\\mathrm{atan2}(\\lVert v\\rVert, \\lvert w\\rvert)$: right for $w<0$ (the slide's $\\cos^{-1}(w^2-\\lVert v\\rVert^2)$ is not)",
+      },
+      {
+        name: 'matrixFromQuat',
+        args: [['q', 'q']],
+        returns: 'Mat3',
+        doc: '`q` unit (within 1e-6; normalized before use)',
+      },
+      {
+        name: 'quatFromMatrix',
+        args: [['m', 'm']],
+        returns: 'Quat',
+        doc: "Shepperd's method, $w\\ge0$: exact at every trace including 180° rotations; `m` must be a rotation",
+      },
+      {
+        name: 'quatRotate',
+        args: [
+          ['q', 'q'],
+          ['p', 'v3'],
+        ],
+        returns: 'Vec3',
+        doc: "$q\\,p\\,q^*$ for a unit `q`, via $t = 2v\\times p$, $p' = p + wt + v\\times t$ (15M 15A)",
+      },
+      {
+        name: 'rotateAboutPoint',
+        args: [
+          ['q', 'q'],
+          ['c', 'v3'],
+          ['p', 'v3'],
+        ],
+        returns: 'Vec3',
+        doc: '$c + q(p-c)q^*$: the rotation about the axis through `c`',
+      },
+      {
+        name: 'quatCanonical',
+        args: [['q', 'q']],
+        returns: 'Quat',
+        doc: 'the sign with $w > 0$ (first non-zero component positive): one of $\\pm q$',
+      },
+      {
+        name: 'geodesicAngle',
+        args: [
+          ['a', 'q'],
+          ['b', 'q'],
+        ],
+        returns: 'number',
+        doc: 'angle in $[0,\\pi]$ of the rotation from `a` to `b`; the same for `b` and `-b`',
+      },
+      {
+        name: 'geodesicAngleMatrices',
+        args: [
+          ['a', 'm'],
+          ['b', 'm'],
+        ],
+        returns: 'number',
+        doc: 'the same for two rotation matrices',
+      },
+      {
+        name: 'quatShortestArc',
+        args: [
+          ['a', 'v3'],
+          ['b', 'v3'],
+          ['fallbackAxis', 'v3'],
+        ],
+        returns: 'Quat',
+        doc: 'the shortest-arc rotation taking the direction of `a` onto that of `b`: $[1 + a\\cdot b, a\\times b]$ normalized; for $b = -a$ the half-turn about `fallbackAxis` made orthogonal to `a`',
+      },
+      {
+        name: 'isUnitQuat',
+        args: [
+          ['q', 'q'],
+          ['tolerance', 'num', { default: 1e-6 }],
+        ],
+        returns: 'boolean',
+        doc: '$\\lvert\\lVert q\\rVert - 1\\rvert \\le$ tolerance',
+      },
+    ],
+  },
+  {
+    title: 'Interpolation',
+    functions: [
+      {
+        name: 'lerp',
+        args: [
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: '$(1-t)q_0 + tq_1$, **not** normalized',
+      },
+      {
+        name: 'nlerp',
+        args: [
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: 'LERP normalized, short path',
+      },
+      {
+        name: 'slerp',
+        args: [
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['t', 'num'],
+          ['longWay', 'bool', { default: false }],
+        ],
+        returns: 'Quat',
+        doc: 'constant angular speed; short path unless `longWay`',
+      },
+      {
+        name: 'slerpByPower',
+        args: [
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: "the lecture's $q_0(q_0^{-1}q_1)^t$: follows `q1` as given (the long way when $q_0\\cdot q_1<0$)",
+      },
+      {
+        name: 'interpolate',
+        args: [
+          ['method', 'method'],
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: "`method`: `'lerp'` (normalized) `'nlerp'` `'slerp'` `'slerp-long'`",
+      },
+      {
+        name: 'angularSpeedAlong',
+        args: [
+          ['method', 'method'],
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['samples', 'int'],
+        ],
+        returns: 'number[]',
+        doc: 'angular speed (rad per unit t) at `samples` evenly spaced t in [0, 1]',
+        custom: true,
+      },
+    ],
+  },
+  {
+    title: 'Drift, rigid motions',
+    functions: [
+      {
+        name: 'compositionDrift',
+        args: [
+          ['axis', 'v3'],
+          ['stepAngle', 'rad'],
+          ['steps', 'int'],
+        ],
+        returns: 'DriftReport',
+        doc: 'composes one small rotation `steps` times in float and double, as matrices and quaternions',
+      },
+      {
+        name: 'dualQuatFromRotationTranslation',
+        args: [
+          ['q', 'q'],
+          ['t', 'v3'],
+        ],
+        returns: 'DualQuat',
+        doc: 'rotate by `q`, then translate by `t`: $\\sigma = q + \\varepsilon\\frac12 t q$',
+      },
+      { name: 'dualQuatTranslation', args: [['dq', 'dq']], returns: 'Vec3', doc: '$t = 2\\,d\\,r^*$' },
+      {
+        name: 'dualQuatMultiply',
+        args: [
+          ['a', 'dq'],
+          ['b', 'dq'],
+        ],
+        returns: 'DualQuat',
+        doc: '`b` first, then `a`',
+      },
+      {
+        name: 'dualQuatTransformPoint',
+        args: [
+          ['dq', 'dq'],
+          ['p', 'v3'],
+        ],
+        returns: 'Vec3',
+        doc: '$r p r^* + t$',
+      },
+      {
+        name: 'dualQuatBlend',
+        args: [
+          ['dqs', 'dq[]'],
+          ['weights', 'num[]'],
+        ],
+        returns: 'DualQuat',
+        doc: "Kavan et al.'s linear blending, signs aligned with `dqs[0]`, normalized",
+        custom: true,
+      },
+    ],
+  },
+];
+
+/**
+ * The batch entry points (`core.batch`): n items over flat Float64Arrays. `leading` are plain arguments before the
+ * arrays; `inputs` name each array with its numbers per item; `out` is the result's numbers per item.
+ * @type {readonly { name: string, leading: ArgSpec[], inputs: [string, number][], out: number }[]}
+ */
+export const BATCH_API = [
+  {
+    name: 'quatMultiply',
+    leading: [],
+    inputs: [
+      ['a', 4],
+      ['b', 4],
+    ],
+    out: 4,
+  },
+  { name: 'matrixFromQuat', leading: [], inputs: [['q', 4]], out: 9 },
+  { name: 'quatFromMatrix', leading: [], inputs: [['m', 9]], out: 4 },
+  {
+    name: 'matrixFromEuler',
+    leading: [
+      ['seq', 'seq'],
+      ['kind', 'kind'],
+    ],
+    inputs: [['angles', 3]],
+    out: 9,
+  },
+  {
+    name: 'slerp',
+    leading: [],
+    inputs: [
+      ['q0', 4],
+      ['q1', 4],
+      ['t', 1],
+    ],
+    out: 4,
+  },
+  {
+    name: 'quatRotate',
+    leading: [],
+    inputs: [
+      ['q', 4],
+      ['v', 3],
+    ],
+    out: 3,
+  },
+];
+
+/** Every function of the table, in order. */
+export const CORE_FUNCTIONS = CORE_API.flatMap((group) => group.functions);
