@@ -72,6 +72,12 @@ describe('orientationAt', () => {
         orientationAt(core, other.sequence, other.kind, other.angles, 3),
       );
     }
+    // The JS bookkeeping (no core needed) follows the core's rule, for every sequence and kind.
+    for (const sequence of EULER_SEQUENCES)
+      for (const kind of KINDS)
+        expect(otherReading(sequence, kind, [0.1, 0.2, 0.3])).toEqual(
+          core.otherReading(sequence, kind, [0.1, 0.2, 0.3]),
+        );
     expect(otherReading('ZYX', 'intrinsic', [1, 2, 3])).toEqual({
       sequence: 'XYZ',
       kind: 'extrinsic',
