@@ -9,6 +9,7 @@ echo "== lint"
 npx eslint .
 npx prettier --check . >/dev/null || { npx prettier --check .; exit 1; }
 bash scripts/clang-format-check.sh
+node scripts/generate-core-api.js --check && npx tsc -p tsconfig.core.json
 
 echo "== native C++ tests"
 bash scripts/build-native.sh

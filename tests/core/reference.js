@@ -46,7 +46,13 @@ export function matrixOfQuat(q) {
   return [0, 1, 2].flatMap((r) => cols.map((c) => c[r]));
 }
 
-export function eulerMatrix(seq, kind, [a, b, c]) {
+/**
+ * @param {string} seq
+ * @param {string} kind
+ * @param {number[]} angles
+ */
+export function eulerMatrix(seq, kind, angles) {
+  const [a, b, c] = angles;
   const [A, B, C] = seq;
   return kind === 'intrinsic' ? mul(mul(R[A](a), R[B](b)), R[C](c)) : mul(mul(R[C](c), R[B](b)), R[A](a));
 }
@@ -85,7 +91,10 @@ export function random(seed) {
 }
 
 const s3 = 1 / Math.sqrt(3);
-/** The tricky rotations, as unit quaternions. */
+/**
+ * The tricky rotations, as unit quaternions.
+ * @type {[string, number[]][]}
+ */
 export const TRICKY = [
   ['identity', [1, 0, 0, 0]],
   ['pi about x', qaxis([1, 0, 0], PI)],
@@ -97,4 +106,5 @@ export const TRICKY = [
   ['w < 0', qaxis([0, 0, 1], 1.5 * PI)],
 ];
 
+/** @type {import('../../web/core/rotation-core.js').EulerSequence[]} */
 export const SEQUENCES = ['XYX', 'XYZ', 'XZX', 'XZY', 'YXY', 'YXZ', 'YZX', 'YZY', 'ZXY', 'ZXZ', 'ZYX', 'ZYZ'];

@@ -1,0 +1,126 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { CORE_FUNCTIONS } from '../../web/core/core-api-table.js';
+import { loadRotationCore } from '../../web/core/rotation-core.js';
+
+// One typed call of every function of the facade. `npm run lint` type-checks this file against the generated
+// rotation-core.d.ts (tsconfig.core.json), so a signature that drifts in the table breaks the lint; vitest runs the
+// same calls on the WebAssembly build, so a type that does not match what the module does breaks the test.
+
+/** @typedef {import('../../web/core/rotation-core.js').RotationCore} RotationCore */
+/** @typedef {import('../../web/core/rotation-core.js').Vec3} Vec3 */
+/** @typedef {import('../../web/core/rotation-core.js').Quat} Quat */
+/** @typedef {import('../../web/core/rotation-core.js').Mat3} Mat3 */
+/** @typedef {import('../../web/core/rotation-core.js').DualQuat} DualQuat */
+
+/** @type {RotationCore} */
+let core;
+beforeAll(async () => {
+  core = await loadRotationCore();
+});
+
+/** @type {Vec3} */
+const v = [0, 0.6, 0.8];
+/** @type {Quat} */
+const q = [0.5, 0.5, 0.5, 0.5];
+/** @type {Mat3} */
+const m = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+/** @type {DualQuat} */
+const dq = { real: [1, 0, 0, 0], dual: [0, 0.5, 0, 0] };
+
+/**
+ * Every function, called as the d.ts says, with the property the result must have.
+ * @type {Record<string, () => boolean>}
+ */
+const CALLS = {
+  rotationX: () => core.rotationX(Math.PI / 2)[7] === 1,
+  rotationY: () => core.rotationY(Math.PI / 2)[2] === 1,
+  rotationZ: () => core.rotationZ(Math.PI / 2)[3] === 1,
+  matrixFromFrameAxes: () => core.matrixFromFrameAxes([0, 1, 0], [-1, 0, 0], [0, 0, 1]).join() === m.join(),
+  matMul: () => core.matMul(m, core.matTranspose(m)).join() === '1,0,0,0,1,0,0,0,1',
+  matApply: () => core.matApply(m, [1, 0, 0]).join() === '0,1,0',
+  matTranspose: () => core.matTranspose(m)[1] === 1,
+  matDeterminant: () => core.matDeterminant(m) === 1,
+  rotationDefect: () =>
+    core.rotationDefect(m).isRotation && !core.rotationDefect([2, 0, 0, 0, 1, 0, 0, 0, 1], 1e-6).isRotation,
+  nearestRotation: () => core.nearestRotation(m).join() === m.join(),
+  slideNormalization: () => core.slideNormalization(m).length === 9,
+  crossMatrix: () => core.crossMatrix([0, 0, 1])[1] === -1,
+  eulerSequences: () => core.eulerSequences().length === 12,
+  matrixFromEuler: () =>
+    core.matrixFromEuler('ZYZ', 'intrinsic', [Math.PI / 2, 0, 0]).join() ===
+    core.rotationZ(Math.PI / 2).join(),
+  quatFromEuler: () => core.quatFromEuler('XYZ', 'extrinsic', [0, 0, 0])[0] === 1,
+  eulerFromMatrix: () => core.eulerFromMatrix('ZYX', 'intrinsic', m).angles[0] === Math.PI / 2,
+  eulerFromQuat: () => core.eulerFromQuat('ZYZ', 'intrinsic', [1, 0, 0, 0]).gimbalLock,
+  wrapAngle: () => core.wrapAngle(3 * Math.PI) === Math.PI,
+  otherReading: () => core.otherReading('ZYX', 'intrinsic', [1, 2, 3]).sequence === 'XYZ',
+  eulerPartialProduct: () =>
+    core.eulerPartialProduct('ZYX', 'extrinsic', [Math.PI / 2, 0, 0], 1).join() ===
+    core.rotationZ(Math.PI / 2).join(),
+  eulerStepAxis: () => core.eulerStepAxis('ZYX', 'extrinsic', [1, 2, 3], 2).join() === '1,0,0',
+  eulerLockFamilyMember: () => {
+    const locked = core.matrixFromEuler('ZYZ', 'intrinsic', [0.5, 0, 0.25]);
+    const lock = core.eulerFromMatrix('ZYZ', 'intrinsic', locked).angles;
+    return core.eulerLockFamilyMember('ZYZ', 'intrinsic', locked, lock, 0.5).relation === 'sum';
+  },
+  matrixFromAxisAngle: () => core.matrixFromAxisAngle([0, 0, 2], Math.PI / 2)[3] > 0.999,
+  axisAngleFromMatrix: () => core.axisAngleFromMatrix(m).axis[2] === 1,
+  matrixFromRotationVector: () => core.matrixFromRotationVector([0, 0, 0])[0] === 1,
+  rotationVectorFromMatrix: () => core.rotationVectorFromMatrix(m)[2] > 1.57,
+  quatFromRotationVector: () => core.quatFromRotationVector([0, 0, 0])[0] === 1,
+  rotationVectorFromQuat: () => core.rotationVectorFromQuat(q).length === 3,
+  gibbsVectorFromQuat: () => core.gibbsVectorFromQuat(q).join() === '1,1,1',
+  quatFromGibbsVector: () => core.quatFromGibbsVector([0, 0, 0])[0] === 1,
+  mrpFromQuat: () => core.mrpFromQuat([1, 0, 0, 0]).join() === '0,0,0',
+  quatFromMrp: () => core.quatFromMrp([0, 0, 0])[0] === 1,
+  quatAdd: () => core.quatAdd(q, q)[0] === 1,
+  quatMultiply: () => core.quatMultiply([1, 0, 0, 0], q).join() === q.join(),
+  quatConjugate: () => core.quatConjugate(q)[1] === -0.5,
+  quatNorm: () => core.quatNorm(q) === 1,
+  quatInverse: () => core.quatInverse([2, 0, 0, 0])[0] === 0.5,
+  quatNormalize: () => core.quatNormalize([2, 0, 0, 0])[0] === 1,
+  quatExp: () => core.quatExp([0, 0, 0, 0])[0] === 1,
+  quatLog: () => core.quatLog([1, 0, 0, 0])[0] === 0,
+  quatPow: () => core.quatPow([1, 0, 0, 0], 0.5)[0] === 1,
+  quatFromAxisAngle: () => core.quatFromAxisAngle(v, 0)[0] === 1,
+  axisAngleFromQuat: () => core.axisAngleFromQuat([1, 0, 0, 0]).angle === 0,
+  matrixFromQuat: () => core.matrixFromQuat([1, 0, 0, 0])[4] === 1,
+  quatFromMatrix: () => core.quatFromMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1])[0] === 1,
+  quatRotate: () => core.quatRotate([1, 0, 0, 0], v).join() === v.join(),
+  rotateAboutPoint: () =>
+    core.rotateAboutPoint([1, 0, 0, 0], [1, 2, 3], v).every((x, i) => Math.abs(x - v[i]) < 1e-15),
+  quatCanonical: () => core.quatCanonical([-1, 0, 0, 0])[0] === 1,
+  geodesicAngle: () => core.geodesicAngle(q, q) === 0,
+  geodesicAngleMatrices: () => core.geodesicAngleMatrices(m, m) === 0,
+  quatShortestArc: () => core.quatShortestArc([1, 0, 0], [-1, 0, 0], [0, 0, 1]).join() === '0,0,0,1',
+  isUnitQuat: () => core.isUnitQuat(q) && !core.isUnitQuat([2, 0, 0, 0], 0.5),
+  lerp: () => core.lerp([1, 0, 0, 0], [0, 1, 0, 0], 0.5).join() === '0.5,0.5,0,0',
+  nlerp: () => core.nlerp([1, 0, 0, 0], [0, 1, 0, 0], 0)[0] === 1,
+  slerp: () => core.slerp([1, 0, 0, 0], q, 1, false).join() === q.join(),
+  slerpByPower: () => core.slerpByPower([1, 0, 0, 0], q, 0)[0] === 1,
+  interpolate: () => core.interpolate('nlerp', [1, 0, 0, 0], q, 1).length === 4,
+  angularSpeedAlong: () => core.angularSpeedAlong('slerp', [1, 0, 0, 0], q, 3).length === 3,
+  compositionDrift: () => core.compositionDrift([0, 0, 1], 0.01, 10).doubleQuatNormError < 1e-12,
+  dualQuatFromRotationTranslation: () =>
+    core.dualQuatFromRotationTranslation([1, 0, 0, 0], [1, 0, 0]).dual[1] === 0.5,
+  dualQuatTranslation: () => core.dualQuatTranslation(dq).join() === '1,0,0',
+  dualQuatMultiply: () => core.dualQuatMultiply(dq, dq).dual[1] === 1,
+  dualQuatTransformPoint: () => core.dualQuatTransformPoint(dq, [0, 0, 0]).join() === '1,0,0',
+  dualQuatBlend: () => core.dualQuatBlend([dq], [1]).real[0] === 1,
+};
+
+describe('one typed call of every facade function', () => {
+  it('covers the whole table', () => {
+    expect(Object.keys(CALLS).sort()).toEqual(CORE_FUNCTIONS.map((f) => f.name).sort());
+  });
+
+  it.each(Object.entries(CALLS))('%s', (_name, call) => {
+    expect(call()).toBe(true);
+  });
+
+  it('types the batch too', () => {
+    const out = new Float64Array(4);
+    expect(core.batch.quatMultiply(new Float64Array(q), new Float64Array([1, 0, 0, 0]), out)).toBe(out);
+    expect(core.batch.matrixFromEuler('ZYZ', 'intrinsic', new Float64Array(3))[0]).toBe(1);
+  });
+});
