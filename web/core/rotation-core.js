@@ -9,7 +9,9 @@
  * matrix…) are checked by the core. Either way a bad argument throws an Error whose message says
  * what was wrong, and the module keeps working.
  *
- * The reference of every function is docs/core-api.md; the types are in rotation-core.d.ts.
+ * Every function is an entry of core-api-table.js, the one table of the API: the checks below read it,
+ * and scripts/generate-core-api.js writes rotation-core.d.ts and the reference of docs/core-api.md
+ * from it.
  */
 import createRotationCore from './gen/rotcore.mjs';
 
