@@ -97,9 +97,15 @@ export function generateDts() {
   return lines.join('\n');
 }
 
+/** A default as a reader writes it: 1e-6, not 0.000001. */
+const literal = (value) =>
+  typeof value === 'number' && value !== 0 && Math.abs(value) < 1e-3
+    ? value.toExponential()
+    : JSON.stringify(value);
+
 function docArgs(args) {
   return args
-    .map(([name, , options]) => (options ? `${name} = ${JSON.stringify(options.default)}` : name))
+    .map(([name, , options]) => (options ? `${name} = ${literal(options.default)}` : name))
     .join(', ');
 }
 const argTypes = (args) =>
