@@ -122,6 +122,7 @@ describe('the store with exercises', () => {
     const before = new Store(storage);
     before.setStudent({ id: '21901234', name: 'Ada' });
     before.setExerciseRecord('frames-cosine', 'frame-matrix', record());
+    before.flush(); // what the page does when it is left
     const after = new Store(storage);
     expect(after.student()).toEqual({ id: '21901234', name: 'Ada', localId: null });
     expect(after.exerciseRecord('frames-cosine', 'frame-matrix')).toEqual(record());
@@ -176,6 +177,13 @@ describe('the student identity', () => {
     const first = currentStudent(store);
     expect(first.anonymous).toBe(true);
     expect(first.id).toMatch(/^anonymous-[0-9a-f]{12}$/);
+    const otherTab = new Store(storage); // opened before the first tab wrote its id
+    const proposed = currentStudent(otherTab).id;
+    expect(proposed).not.toBe(first.id);
+    store.flush();
+    otherTab.flush();
+    // the first id written stays: both tabs' work is under one id from then on
+    expect(otherTab.student().localId).toBe(first.id);
     expect(currentStudent(new Store(storage)).id).toBe(first.id);
     expect(currentStudent(new Store(new MemoryStorage())).id).not.toBe(first.id);
     store.setStudent({ id: '21901234', name: 'Ada' });

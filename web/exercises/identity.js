@@ -29,7 +29,7 @@ function anonymousId() {
 export function currentStudent(store) {
   const student = store.student();
   if (student.id) return { id: student.id, name: student.name, anonymous: false };
-  if (!student.localId) store.setStudent({ localId: anonymousId() });
+  if (!student.localId) store.proposeLocalId(anonymousId());
   return { id: store.student().localId, name: null, anonymous: true };
 }
 

@@ -213,6 +213,15 @@ export class Store {
   }
 
   /**
+   * Gives this browser its anonymous id, unless it has one: two tabs opened together both propose one, and the first
+   * written stays (the other tab adopts it), so the work of both is under one id.
+   * @param {string} localId
+   */
+  proposeLocalId(localId) {
+    this.change((state) => (state.student = { ...state.student, localId: state.student.localId ?? localId }));
+  }
+
+  /**
    * @param {string} lessonId @param {string} exerciseId
    * @returns {object|undefined} the exercise's record (schema.js, ExerciseRecord), read only
    */
