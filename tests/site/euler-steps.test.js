@@ -18,7 +18,7 @@ import {
   pickSequence,
   productTex,
   stepAxisName,
-} from '../../web/ui/euler-controls.js';
+} from '../../web/controls/euler-angles/euler-angles.js';
 
 // The step-by-step orientations the Euler widgets draw, checked against the core's own matrixFromEuler.
 

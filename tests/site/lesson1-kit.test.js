@@ -1,10 +1,10 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Object3D, Vector3 } from 'three';
 import { loadRotationCore } from '../../web/core/rotation-core.js';
-import { parseDecimal, parseDegrees } from '../../web/ui/parse-angle.js';
-import { formatCombination, formatVector } from '../../web/ui/format-vector.js';
-import { snapCoordinate } from '../../web/ui/coordinate-input.js';
-import { validAngles } from '../../web/ui/euler-input.js';
+import { parseDecimal, parseDegrees } from '../../web/controls/format/parse-angle.js';
+import { formatCombination, formatVector } from '../../web/controls/format/format-vector.js';
+import { snapCoordinate } from '../../web/controls/coordinate-input/coordinate-input.js';
+import { validAngles } from '../../web/controls/euler-angles/euler-angles-input.js';
 import { angleBetween } from '../../web/scene/angle-between.js';
 import { setObjectLinearMap } from '../../web/scene/adapter.js';
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { parseDegrees } from '../../web/ui/parse-angle.js';
-import { formatNumber } from '../../web/ui/format.js';
-import { degToRad, radToDeg } from '../../web/ui/units.js';
+import { parseDegrees } from '../../web/controls/format/parse-angle.js';
+import { formatNumber } from '../../web/controls/format/format.js';
+import { degToRad, radToDeg } from '../../web/controls/format/units.js';
 
 const range = { min: -180, max: 180 };
 

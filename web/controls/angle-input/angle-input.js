@@ -1,0 +1,151 @@
+import { t } from '../../i18n/i18n.js';
+import { parseDecimal, parseDegrees } from '../format/parse-angle.js';
+import { formatNumber } from '../format/format.js';
+
+let nextId = 0;
+
+/** The messages of an angle field (keys of the UI strings); a field of another quantity passes its own. */
+const ANGLE_MESSAGES = {
+  empty: 'angle.empty',
+  invalid: 'angle.invalid',
+  range: 'angle.range',
+  unit: 'angle.degrees',
+};
+
+/**
+ * A labelled angle control: a slider and a numeric field bound together, in degrees. Keyboard: the slider moves by
+ * 1° with the arrow keys (10° with Page Up/Down); the field takes any value in range, applied as it is typed. A value
+ * that is not a number shows a message under the field and changes nothing.
+ */
+export class AngleInput {
+  /**
+   * @param {{ labelHtml: string, labelText?: string, lang: 'fr'|'en', value?: number, min?: number, max?: number,
+   *   onChange: (degrees: number) => void, name?: string, step?: number, digits?: number, unit?: string,
+   *   messages?: { empty: string, invalid: string, range: string, unit: string } }} options labelHtml may hold
+   *   KaTeX, labelText is the same label as plain text (for the numeric field's accessible name); value, min, max in
+   *   degrees. The last four make the same control serve another quantity (a coordinate): the slider's step, the
+   *   decimals shown for a non-integer value, the unit after the field ('' for none, which also reads the field as a
+   *   plain number) and the keys of its messages.
+   */
+  constructor({
+    labelHtml,
+    labelText = '',
+    lang,
+    value = 0,
+    min = -180,
+    max = 180,
+    onChange,
+    name = '',
+    step = 1,
+    digits = 1,
+    unit = '°',
+    messages = ANGLE_MESSAGES,
+  }) {
+    const id = `angle-${++nextId}`;
+    this.digits = digits;
+    this.messages = messages;
+    this.parse = unit === '°' ? parseDegrees : (text, range) => renameValue(parseDecimal(text, range));
+    this.lang = lang;
+    this.min = min;
+    this.max = max;
+    this.onChange = onChange;
+    this.value = value;
+
+    this.element = document.createElement('div');
+    this.element.className = 'angle-input';
+    if (name) this.element.dataset.angle = name;
+    this.element.innerHTML = `
+      <label class="angle-label" for="${id}-range" id="${id}-label"></label>
+      <div class="angle-controls">
+        <input type="range" id="${id}-range" min="${min}" max="${max}" step="${step}">
+        <span class="angle-number">
+          <input type="text" inputmode="decimal" id="${id}-number" autocomplete="off" spellcheck="false"
+            aria-describedby="${id}-error">
+          <span class="angle-unit" aria-hidden="true">${unit}</span>
+        </span>
+      </div>
+      <p class="angle-error" id="${id}-error" aria-live="polite"></p>`;
+    this.label = this.element.querySelector('label');
+    this.range = this.element.querySelector('input[type=range]');
+    this.number = this.element.querySelector('input[type=text]');
+    this.error = this.element.querySelector('.angle-error');
+    this.setLabel(labelHtml, labelText);
+    this.setLanguage(lang);
+    this.show(value);
+
+    this.range.addEventListener('input', () => this.commit(Number(this.range.value), 'range'));
+    this.number.addEventListener('input', () => this.readNumber());
+    this.number.addEventListener('change', () => {
+      if (this.readNumber()) this.number.value = this.format(this.value);
+    });
+  }
+
+  /** @param {string} labelHtml @param {string} labelText */
+  setLabel(labelHtml, labelText) {
+    this.label.innerHTML = labelHtml;
+    this.labelText = labelText;
+  }
+
+  /** @param {'fr'|'en'} lang */
+  setLanguage(lang) {
+    this.lang = lang;
+    this.number.setAttribute('aria-label', `${this.labelText} (${t(this.messages.unit, lang)})`);
+    if (!this.error.hidden && this.error.dataset.reason) this.showError(this.error.dataset.reason);
+    this.number.value = this.format(this.value);
+  }
+
+  format(degrees) {
+    return formatNumber(degrees, this.lang, Number.isInteger(degrees) ? 0 : this.digits).replace('−', '-');
+  }
+
+  /** @returns {boolean} whether the field held a valid angle (then applied) */
+  readNumber() {
+    const result = this.parse(this.number.value, this);
+    if (!result.ok) {
+      this.showError(result.reason);
+      return false;
+    }
+    this.clearError();
+    this.commit(result.degrees, 'number');
+    return true;
+  }
+
+  showError(reason) {
+    const text = this.number.value.trim();
+    const key = this.messages[reason];
+    this.error.dataset.reason = reason;
+    this.error.textContent = t(key, this.lang, { text, min: this.min, max: this.max });
+    this.error.hidden = false;
+    this.number.setAttribute('aria-invalid', 'true');
+  }
+
+  clearError() {
+    this.error.textContent = '';
+    this.error.hidden = true;
+    delete this.error.dataset.reason;
+    this.number.removeAttribute('aria-invalid');
+  }
+
+  /** Shows `degrees` in both fields without calling back. @param {number} degrees */
+  show(degrees) {
+    this.value = degrees;
+    this.range.value = String(degrees);
+    this.range.setAttribute('aria-valuetext', `${this.format(degrees)}°`);
+    if (document.activeElement !== this.number) this.number.value = this.format(degrees);
+    this.clearError();
+  }
+
+  commit(degrees, from) {
+    this.value = degrees;
+    if (from !== 'range') this.range.value = String(degrees);
+    if (from !== 'number') this.number.value = this.format(degrees);
+    this.range.setAttribute('aria-valuetext', `${this.format(degrees)}°`);
+    if (from !== 'number') this.clearError();
+    this.onChange(degrees);
+  }
+}
+
+/** parseDecimal's result with its value under the name the control reads. */
+function renameValue(result) {
+  return result.ok ? { ok: true, degrees: result.value } : result;
+}

@@ -1,0 +1,191 @@
+import { Group } from 'three';
+import { SceneView } from '../../scene/scene-view.js';
+import { makeFramePair } from '../../scene/frame-pair.js';
+import { makeArrow } from '../../scene/arrow.js';
+import { makeAngleArc, disposeObject } from '../../scene/angle-arc.js';
+import { angleBetween } from '../../scene/angle-between.js';
+import { setObjectRotation } from '../../scene/adapter.js';
+import { AXIS_COLORS } from '../../scene/colors.js';
+import {
+  EULER_ANGLE_TEX,
+  startingAngles,
+  mountEulerAngles,
+} from '../../controls/euler-angles/euler-angles-input.js';
+import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
+import { degToRad, radToDeg } from '../../controls/format/units.js';
+import { formatNumber } from '../../controls/format/format.js';
+import { t } from '../../i18n/i18n.js';
+import { frameAxisNames } from '../../controls/format/format-vector.js';
+import './cosine-matrix.css';
+
+const AXES = ['x', 'y', 'z'];
+const UNIT = [
+  [1, 0, 0],
+  [0, 1, 0],
+  [0, 0, 1],
+];
+
+/**
+ * The cosine form of ⁰R₁: entry (r, c) = e⁰_r · e¹_c = cos(e⁰_r, e¹_c) (conventions claim 7: the COLUMNS are frame
+ * 1's axes in frame 0, so row r pairs with axis r of frame 0, column c with axis c of frame 1). The student sets the
+ * rotation with three Euler angles; hovering, clicking or focusing an entry (Tab, then the arrow keys) lights up
+ * the two axes and draws the angle between them, read by the core (angleBetween), next to the entry.
+ *
+ * Props: sequence ('ZYX'), kind ('intrinsic'), angles ([30, 0, 0]: 30° about k₀, the lesson's example),
+ * axisLetters ('ijk'), entry ([1, 1]: row and column selected first, from 1).
+ * Saved: { angles, entry: [r, c] } (entry from 0).
+ */
+export function mount(host, { core, props = {}, lang, saved, save }) {
+  const sequence = props.sequence ?? 'ZYX';
+  const kind = props.kind ?? 'intrinsic';
+  const letters = props.axisLetters ?? 'ijk';
+  const { names0, names1 } = frameAxisNames(letters);
+  let angles = startingAngles(saved, props, [30, 0, 0]);
+  let selected = validEntry(saved?.entry) ?? validEntry(props.entry?.map((n) => n - 1)) ?? [0, 0];
+  let language = lang;
+  let R = null;
+
+  host.classList.add('widget-cosine-matrix');
+  host.innerHTML = `
+    <h3 class="widget-title"></h3>
+    <div class="scene-box"></div>
+    <p class="scene-hint"></p>
+    <div class="controls-readout">
+      <div class="angles-box"></div>
+      <div class="readout-column">
+        <div class="readout"></div>
+        <p class="readout-note" data-readout="how"></p>
+        <p class="cosine-readout" data-readout="cosine" aria-live="polite"></p>
+        <p class="readout-note" data-readout="rows"></p>
+      </div>
+    </div>`;
+  const title = host.querySelector('.widget-title');
+  const hint = host.querySelector('.scene-hint');
+  const how = host.querySelector('[data-readout="how"]');
+  const cosine = host.querySelector('[data-readout="cosine"]');
+  const rowsNote = host.querySelector('[data-readout="rows"]');
+
+  const view = new SceneView(host.querySelector('.scene-box'), {
+    label: '',
+    cameraPosition: [2.5, 1.2, 2.9],
+  });
+  const { frame0, frame1 } = makeFramePair({ letters, body: false });
+  const highlight = new Group(); // the two chosen axes and their angle
+  view.scene.add(frame0, frame1, highlight);
+
+  const matrix = new MatrixView({
+    nameTex: `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
+    name: '⁰R₁',
+    lang,
+    columns: AXES.map((axis, i) => ({ text: names1[i], axis })),
+  });
+  host.querySelector('.readout').append(matrix.element);
+  matrix.element.classList.add('cosine-entries');
+  matrix.cells.forEach((cell, i) => {
+    const entry = [Math.floor(i / 3), i % 3];
+    cell.tabIndex = i === 3 * selected[0] + selected[1] ? 0 : -1; // one Tab stop; arrows move inside
+    cell.addEventListener('mouseenter', () => choose(entry));
+    cell.addEventListener('focus', () => choose(entry));
+    cell.addEventListener('click', () => choose(entry));
+    cell.addEventListener('keydown', (event) => {
+      const step = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] }[event.key];
+      if (!step) return;
+      event.preventDefault();
+      const r = (entry[0] + step[0] + 3) % 3;
+      const c = (entry[1] + step[1] + 3) % 3;
+      matrix.cells[3 * r + c].focus();
+    });
+  });
+
+  const euler = mountEulerAngles(
+    host.querySelector('.angles-box'),
+    { sequence, kind, angles, lang },
+    (next) => {
+      angles = next;
+      update();
+    },
+  );
+
+  function choose(entry) {
+    if (entry[0] === selected[0] && entry[1] === selected[1]) return;
+    selected = entry;
+    showEntry();
+    save({ angles: [...angles], entry: [...selected] });
+  }
+
+  function update() {
+    R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    setObjectRotation(frame1, R);
+    matrix.update(R);
+    showEntry();
+    save({ angles: [...angles], entry: [...selected] });
+  }
+
+  /** Lights up axis r of frame 0 and axis c of frame 1 and draws their angle, whose cosine is the entry. */
+  function showEntry() {
+    const [r, c] = selected;
+    matrix.cells.forEach((cell, i) => {
+      const on = i === 3 * r + c;
+      cell.classList.toggle('selected', on);
+      cell.tabIndex = on ? 0 : -1;
+    });
+    const a = UNIT[r]; // e⁰_r in frame 0
+    const b = core.matApply(R, UNIT[c]); // e¹_c in frame 0: column c of ⁰R₁
+    const entry = R[3 * r + c];
+    const { angle, axis } = angleBetween(core, a, b, entry, UNIT[(r + 1) % 3]);
+    const degrees = radToDeg(angle);
+
+    for (const child of [...highlight.children]) {
+      highlight.remove(child);
+      disposeObject(child);
+    }
+    const arrow0 = makeArrow(a, { length: 1.25, radius: 0.04, color: AXIS_COLORS[AXES[r]] });
+    const arrow1 = makeArrow(b, { length: 1, radius: 0.05, color: AXIS_COLORS[AXES[c]] });
+    const arc = makeAngleArc((theta) => core.matrixFromAxisAngle(axis, theta), core.matApply, {
+      from: a,
+      angle,
+      radius: 0.8,
+      label: `${formatNumber(degrees, language, 1)}°`,
+    });
+    highlight.add(arrow0, arrow1, arc);
+
+    cosine.dataset.entry = JSON.stringify({ r, c, value: entry, degrees });
+    cosine.textContent = t('cosine.entry', language, {
+      r: r + 1,
+      c: c + 1,
+      a: names0[r],
+      b: names1[c],
+      angle: formatNumber(degrees, language, 1),
+      value: formatNumber(entry, language),
+    });
+    rowsNote.textContent = t('cosine.rows', language, {
+      r: r + 1,
+      a: names0[r],
+      c: c + 1,
+      b: names1[c],
+    });
+    view.requestRender();
+  }
+
+  function setLanguage(next) {
+    language = next;
+    title.textContent = t('cosine.title', next);
+    hint.textContent = t('scene.hint', next);
+    how.textContent = t('cosine.how', next);
+    view.setLabel(t('scene.label', next, { what: t('cosine.scene', next) }));
+    euler.setLanguage(next);
+    matrix.setLanguage(next);
+    update();
+  }
+
+  setLanguage(language);
+  return { setLanguage, destroy: () => view.dispose() };
+}
+
+function validEntry(value) {
+  return Array.isArray(value) &&
+    value.length === 2 &&
+    value.every((n) => Number.isInteger(n) && n >= 0 && n < 3)
+    ? [...value]
+    : null;
+}

@@ -1,0 +1,136 @@
+import { Group } from 'three';
+import { SceneView } from '../../scene/scene-view.js';
+import { makeFrameAxes } from '../../scene/frame-axes.js';
+import { makeAsymmetricBody } from '../../scene/body.js';
+import { makeArrow } from '../../scene/arrow.js';
+import { makeAngleArc, disposeObject } from '../../scene/angle-arc.js';
+import { setObjectRotation } from '../../scene/adapter.js';
+import { ACCENT } from '../../scene/colors.js';
+import { AngleInput } from '../../controls/angle-input/angle-input.js';
+import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
+import { degToRad } from '../../controls/format/units.js';
+import { renderTex } from '../../content/markdown.js';
+import { t } from '../../i18n/i18n.js';
+
+const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+/** The axis whose tip the arc follows: the next one in the cycle x → y → z → x, which the rotation turns. */
+const ARC_FROM = { x: UNIT.y, y: UNIT.z, z: UNIT.x };
+const CORE_FUNCTION = { x: 'rotationX', y: 'rotationY', z: 'rotationZ' };
+
+/**
+ * The elementary rotations Rx(θ), Ry(θ), Rz(θ): a slider and the core's matrix for each, and one scene showing the
+ * rotation last moved (or chosen): the turned frame and body, the rotation axis, and the angle as an arc.
+ *
+ * Props: axes (['x','y','z']), angles ({x, y, z} initial, degrees), show (the axis drawn first).
+ * Saved: { angles: {x, y, z}, show }.
+ */
+export function mount(host, { core, props = {}, lang, saved, save }) {
+  const axes = props.axes ?? ['x', 'y', 'z'];
+  const angles = Object.fromEntries(
+    axes.map((a) => [a, pickAngle(saved?.angles?.[a], props.angles?.[a], 30)]),
+  );
+  let shown = axes.includes(saved?.show) ? saved.show : axes.includes(props.show) ? props.show : axes[0];
+  let language = lang;
+  const radioName = `elementary-${Math.random().toString(36).slice(2)}`;
+
+  host.classList.add('widget-elementary-rotations');
+  host.innerHTML = `
+    <h3 class="widget-title"></h3>
+    <div class="scene-box"></div>
+    <p class="scene-hint"></p>
+    <div class="elementary-panels"></div>`;
+  const title = host.querySelector('.widget-title');
+  const hint = host.querySelector('.scene-hint');
+
+  const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
+  const turned = new Group();
+  turned.add(makeFrameAxes({ index: 1 }), makeAsymmetricBody());
+  const decorations = new Group(); // the axis arrow and the arc of the rotation shown
+  view.scene.add(
+    makeFrameAxes({ index: 0, length: 1.25, radius: 0.012, opacity: 0.55 }),
+    turned,
+    decorations,
+  );
+
+  const panels = axes.map((axis) => {
+    const panel = document.createElement('section');
+    panel.className = 'elementary-panel';
+    panel.dataset.axis = axis;
+    panel.innerHTML = `
+      <div class="panel-head">
+        <h4 class="axis-${axis}"></h4>
+        <label class="show-choice"><input type="radio" name="${radioName}" value="${axis}"> <span></span></label>
+      </div>
+      <div class="panel-body"></div>`;
+    const input = new AngleInput({
+      labelHtml: renderTex(`\\theta_${axis}`),
+      labelText: `θ${axis}`,
+      lang,
+      value: angles[axis],
+      name: axis,
+      onChange: (degrees) => {
+        angles[axis] = degrees;
+        shown = axis;
+        update();
+      },
+    });
+    const matrix = new MatrixView({
+      nameTex: `R_${axis}(\\theta_${axis})`,
+      name: `R${axis}(θ${axis})`,
+      lang,
+    });
+    panel.querySelector('.panel-body').append(input.element, matrix.element);
+    const radio = panel.querySelector('input[type=radio]');
+    radio.addEventListener('change', () => {
+      shown = axis;
+      update();
+    });
+    host.querySelector('.elementary-panels').append(panel);
+    return { axis, panel, input, matrix, radio };
+  });
+
+  function update() {
+    for (const { axis, matrix, radio, panel } of panels) {
+      matrix.update(core[CORE_FUNCTION[axis]](degToRad(angles[axis])));
+      radio.checked = axis === shown;
+      panel.classList.toggle('shown', axis === shown);
+    }
+    const rotationBy = (angle) => core[CORE_FUNCTION[shown]](angle);
+    setObjectRotation(turned, rotationBy(degToRad(angles[shown])));
+    for (const child of [...decorations.children]) {
+      decorations.remove(child);
+      disposeObject(child);
+    }
+    decorations.add(
+      makeArrow(UNIT[shown], { length: 1.5, radius: 0.03, color: ACCENT, opacity: 0.5 }),
+      makeAngleArc(rotationBy, core.matApply, {
+        from: ARC_FROM[shown],
+        angle: degToRad(angles[shown]),
+        label: `θ${shown}`,
+      }),
+    );
+    view.requestRender();
+    save({ angles: { ...angles }, show: shown });
+  }
+
+  function setLanguage(next) {
+    language = next;
+    title.textContent = t('elementary.title', next);
+    hint.textContent = t('scene.hint', next);
+    view.setLabel(t('scene.label', next, { what: t('elementary.scene', next) }));
+    for (const { axis, panel, input, matrix } of panels) {
+      panel.querySelector('h4').textContent = t('elementary.about', next, { axis });
+      panel.querySelector('.show-choice span').textContent = t('elementary.show', next);
+      input.setLanguage(next);
+      matrix.setLanguage(next);
+    }
+    update();
+  }
+
+  setLanguage(language);
+  return { setLanguage, destroy: () => view.dispose() };
+}
+
+function pickAngle(...candidates) {
+  return candidates.find((a) => Number.isFinite(a) && Math.abs(a) <= 180);
+}

@@ -1,7 +1,0 @@
-import { degreeTriple, eulerKind, eulerSequence } from './prop-types.js';
-
-export const props = {
-  type: 'object',
-  additionalProperties: false,
-  properties: { sequence: eulerSequence, kind: eulerKind, angles: degreeTriple },
-};

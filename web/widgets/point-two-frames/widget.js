@@ -1,0 +1,237 @@
+import { Group } from 'three';
+import { SceneView } from '../../scene/scene-view.js';
+import { makeFramePair } from '../../scene/frame-pair.js';
+import { makePoint, makeProjections, makeSegment } from '../../scene/point-marker.js';
+import { disposeObject } from '../../scene/angle-arc.js';
+import { setObjectRotation } from '../../scene/adapter.js';
+import { AXIS_COLORS } from '../../scene/colors.js';
+import {
+  EULER_ANGLE_TEX,
+  startingAngles,
+  mountEulerAngles,
+} from '../../controls/euler-angles/euler-angles-input.js';
+import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
+import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
+import { formatCombination, formatVector, frameAxisNames } from '../../controls/format/format-vector.js';
+import { degToRad, radToDeg } from '../../controls/format/units.js';
+import { renderTex } from '../../content/markdown.js';
+import { t } from '../../i18n/i18n.js';
+import './point-two-frames.css';
+
+const AXES = ['x', 'y', 'z'];
+const RANGE = 4;
+/** how far the faint lines along each axis reach: the coordinates are read on them */
+const AXIS_LINE = 4.2;
+
+/**
+ * One point, two frames: its coordinates p¹ in frame 1 and p⁰ in frame 0, with p⁰ = ⁰R₁ p¹ and back
+ * p¹ = ⁰R₁ᵀ p⁰ (core.matApply, core.matTranspose). The student edits either set of coordinates (the other follows)
+ * or turns frame 1 (Euler angles, or the preset of step 2: i₁ = j₀, j₁ = k₀, k₁ = i₀); turning the frame leaves the
+ * point where it is in space, so p⁰ stays and p¹ changes. The scene draws the point once with its projections on
+ * both frames' axes.
+ *
+ * Props: point1 ([1, 2, 3]: p¹ at first), angles ([30, 20, 10]), sequence ('ZYX'), kind ('intrinsic'),
+ * axisLetters ('ijk').
+ * Saved: { angles, point0 } (the point in space, frame 0).
+ */
+export function mount(host, { core, props = {}, lang, saved, save }) {
+  const sequence = props.sequence ?? 'ZYX';
+  const kind = props.kind ?? 'intrinsic';
+  const letters = props.axisLetters ?? 'ijk';
+  const { names0, names1 } = frameAxisNames(letters);
+  let angles = startingAngles(saved, props, [30, 20, 10]);
+  let R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+  let p0 = validPoint(saved?.point0) ?? core.matApply(R, validPoint(props.point1) ?? [1, 2, 3]);
+  let language = lang;
+  let show = 'both';
+
+  host.classList.add('widget-point-two-frames');
+  host.innerHTML = `
+    <h3 class="widget-title"></h3>
+    <div class="scene-box"></div>
+    <p class="scene-hint"></p>
+    <div class="show-projections" role="radiogroup"></div>
+    <div class="controls-readout">
+      <div class="controls-column">
+        <div class="angles-box"></div>
+        <button type="button" class="preset" data-preset="step2"></button>
+      </div>
+      <div class="readout-column">
+        <div class="readout"></div>
+      </div>
+    </div>
+    <div class="two-points">
+      <fieldset class="coordinates" data-frame="1"><legend></legend></fieldset>
+      <fieldset class="coordinates" data-frame="0"><legend></legend></fieldset>
+    </div>
+    <div class="point-readout" aria-live="polite">
+      <p class="readout-formula" data-readout="p0"></p>
+      <p class="readout-formula" data-readout="p1"></p>
+    </div>`;
+  const title = host.querySelector('.widget-title');
+  const hint = host.querySelector('.scene-hint');
+  const preset = host.querySelector('.preset');
+  const legends = [...host.querySelectorAll('.two-points legend')];
+  const readP0 = host.querySelector('[data-readout="p0"]');
+  const readP1 = host.querySelector('[data-readout="p1"]');
+  const radios = host.querySelector('.show-projections');
+  const radioName = `projections-${Math.random().toString(36).slice(2)}`;
+  radios.innerHTML = ['both', 'frame1', 'frame0']
+    .map((value) => `<label><input type="radio" name="${radioName}" value="${value}"> <span></span></label>`)
+    .join('');
+  radios.querySelectorAll('input').forEach((radio) => {
+    radio.checked = radio.value === show;
+    radio.addEventListener('change', () => {
+      show = radio.value;
+      update();
+    });
+  });
+
+  const view = new SceneView(host.querySelector('.scene-box'), {
+    label: '',
+    cameraPosition: [5.7, 3.8, 3.3],
+  });
+  const { frame0, frame1 } = makeFramePair({ letters, body: false, labelHeight: 0.42 });
+  // the lines of the axes, on which the coordinates are read (frame 1's turn with it)
+  for (const [i, axis] of AXES.entries()) {
+    const end = [0, 1, 2].map((j) => (j === i ? AXIS_LINE : 0));
+    const start = end.map((c) => -c);
+    frame0.add(makeSegment(start, end, { color: AXIS_COLORS[axis], radius: 0.008, opacity: 0.35 }));
+    frame1.add(makeSegment(start, end, { color: AXIS_COLORS[axis], radius: 0.01, opacity: 0.5 }));
+  }
+  const point = makePoint({ label: 'P', radius: 0.1 });
+  const drawn = new Group();
+  view.scene.add(frame0, frame1, point, drawn);
+
+  const matrix = new MatrixView({
+    nameTex: `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
+    name: '⁰R₁',
+    lang,
+    columns: AXES.map((axis, i) => ({ text: names1[i], axis })),
+  });
+  host.querySelector('.readout').append(matrix.element);
+
+  const euler = mountEulerAngles(
+    host.querySelector('.angles-box'),
+    { sequence, kind, angles, lang },
+    (next) => {
+      angles = next;
+      update();
+    },
+  );
+
+  // The frame of step 2 as three Euler angles, read back by the core from the matrix of its axes.
+  preset.addEventListener('click', () => {
+    const step2 = core.matrixFromFrameAxes([0, 1, 0], [0, 0, 1], [1, 0, 0]);
+    euler.set(core.eulerFromMatrix(sequence, kind, step2).angles.map(radToDeg));
+  });
+
+  const coordinateInputs = (frame, names) =>
+    AXES.map((axis, i) => {
+      const input = makeCoordinateInput({
+        labelHtml: renderTex(`p^{${frame}}_{${i + 1}}`) + ` <span class="along">(${names[i]})</span>`,
+        labelText: `p${frame === 0 ? '⁰' : '¹'}${'₁₂₃'[i]}`,
+        lang,
+        value: 0,
+        min: -RANGE,
+        max: RANGE,
+        name: `p${frame}-${i + 1}`,
+        onChange: (value) => {
+          if (frame === 0) p0 = p0.map((old, j) => (j === i ? value : old));
+          else {
+            const p1 = core.matApply(core.matTranspose(R), p0).map((old, j) => (j === i ? value : old));
+            p0 = core.matApply(R, p1);
+          }
+          update(frame);
+        },
+      });
+      input.element.classList.add(`axis-${axis}`);
+      return input;
+    });
+  const inputs1 = coordinateInputs(1, names1);
+  const inputs0 = coordinateInputs(0, names0);
+  host.querySelector('[data-frame="1"]').append(...inputs1.map((input) => input.element));
+  host.querySelector('[data-frame="0"]').append(...inputs0.map((input) => input.element));
+
+  /** @param {0|1} [editing] the frame whose fields the student is typing in (left as typed) */
+  function update(editing) {
+    R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    const p1 = core.matApply(core.matTranspose(R), p0);
+    setObjectRotation(frame1, R);
+    matrix.update(R);
+    if (editing !== 1) inputs1.forEach((input, i) => input.show(round(p1[i])));
+    if (editing !== 0) inputs0.forEach((input, i) => input.show(round(p0[i])));
+
+    point.position.set(...p0);
+    for (const child of [...drawn.children]) {
+      drawn.remove(child);
+      disposeObject(child);
+    }
+    const along = (frameMatrix, coordinates, i) =>
+      core.matApply(
+        frameMatrix,
+        [0, 1, 2].map((j) => (j === i ? coordinates[i] : 0)),
+      );
+    const identity = core.matrixFromFrameAxes([1, 0, 0], [0, 1, 0], [0, 0, 1]);
+    if (show !== 'frame1')
+      drawn.add(
+        makeProjections(
+          p0,
+          [0, 1, 2].map((i) => along(identity, p0, i)),
+          { radius: 0.03, opacity: 0.6, dashColor: 0xb4b8bf },
+        ),
+      );
+    if (show !== 'frame0')
+      drawn.add(
+        makeProjections(
+          p0,
+          [0, 1, 2].map((i) => along(R, p1, i)),
+          { radius: 0.05 },
+        ),
+      );
+
+    readP1.dataset.values = JSON.stringify(p1);
+    readP0.dataset.values = JSON.stringify(p0);
+    readP0.textContent = `p⁰ = ⁰R₁ p¹ = ${formatVector(p0, language)}   (P = ${formatCombination(p0, names0, language)})`;
+    readP1.textContent = `p¹ = ⁰R₁ᵀ p⁰ = ${formatVector(p1, language)}   (P = ${formatCombination(p1, names1, language)})`;
+    view.requestRender();
+    save({ angles: [...angles], point0: [...p0] });
+  }
+
+  function setLanguage(next) {
+    language = next;
+    title.textContent = t('twoFrames.title', next);
+    hint.textContent = t('scene.hint', next);
+    preset.textContent = t('twoFrames.preset', next);
+    legends[0].textContent = t('twoFrames.in1', next);
+    legends[1].textContent = t('twoFrames.in0', next);
+    radios.setAttribute('aria-label', t('twoFrames.projections', next));
+    const radioText = {
+      both: t('twoFrames.showBoth', next),
+      frame1: t('twoFrames.show1', next),
+      frame0: t('twoFrames.show0', next),
+    };
+    radios.querySelectorAll('label').forEach((label) => {
+      label.querySelector('span').textContent = radioText[label.querySelector('input').value];
+    });
+    view.setLabel(t('scene.label', next, { what: t('twoFrames.scene', next) }));
+    euler.setLanguage(next);
+    matrix.setLanguage(next);
+    [...inputs0, ...inputs1].forEach((input) => input.setLanguage(next));
+    update();
+  }
+
+  setLanguage(language);
+  return { setLanguage, destroy: () => view.dispose() };
+}
+
+/** A coordinate as its field shows it (the readouts keep the core's full value). */
+const round = (value) => Math.round(value * 100) / 100;
+
+function validPoint(value) {
+  return Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((c) => Number.isFinite(c) && Math.abs(c) <= RANGE)
+    ? [...value]
+    : null;
+}

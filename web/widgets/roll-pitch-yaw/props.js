@@ -1,0 +1,10 @@
+import { degreeTriple } from '../prop-types.js';
+
+export const props = {
+  type: 'object',
+  additionalProperties: false,
+  properties: {
+    /** [roll Ψ, pitch Θ, yaw Φ] in degrees */
+    angles: degreeTriple,
+  },
+};
