@@ -1,10 +1,12 @@
 import { WIDGETS, hasWidget } from '../widgets/registry.js';
 import { getCore } from './core.js';
+import { propsFor } from './widget-props.js';
 import { t } from '../i18n/i18n.js';
 
 /**
  * Mounts the widgets a step names in lesson.json, each in its own host element, looked up by name in the registry.
- * Every widget gets the core, its props, the language, and its saved state under `<step-id>/<index>`.
+ * Every widget gets the core, its props (lesson.json's, with the schema's defaults and the student's saved changes
+ * applied: web/app/widget-props.js), the language, and its saved state under `<step-id>/<index>`.
  * A widget that is unknown or fails shows a message in its place; the rest of the page keeps working.
  */
 export class WidgetHost {
@@ -36,13 +38,14 @@ export class WidgetHost {
         const key = `${step.id}/${index}`;
         try {
           const [module, core] = await Promise.all([WIDGETS[widget].load(), getCore()]);
+          const { props: schema, saved: savedNames } = WIDGETS[widget];
+          const saved = this.store.widgetState(this.lessonId, key);
           const instance = module.mount(host, {
             core,
-            props: props ?? {},
+            props: propsFor(schema, props, saved, savedNames),
             lang: this.lang,
-            saved: this.store.widgetState(this.lessonId, key),
+            saved,
             save: (value) => this.store.setWidgetState(this.lessonId, key, value),
-            lessonId: this.lessonId,
             stepId: step.id,
           });
           this.mounted.push(instance);

@@ -1,6 +1,6 @@
 import { AngleInput } from '../angle-input/angle-input.js';
 
-/** The messages of a coordinate field (keys of the UI strings, web/i18n/strings/lesson1.js). */
+/** The messages of a coordinate field (keys of this control's strings.js). */
 const COORDINATE_MESSAGES = {
   empty: 'coordinate.empty',
   invalid: 'coordinate.invalid',

@@ -1,31 +1,44 @@
 import { t } from '../../i18n/i18n.js';
 import { renderTex } from '../../content/markdown.js';
-import { EulerAnglesInput } from './euler-angles-input.js';
+import { EULER_SEQUENCES } from '../../core/rotation-core.js';
+import { AngleInput } from '../angle-input/angle-input.js';
 import { formatNumber } from '../format/format.js';
 import { radToDeg } from '../format/units.js';
 import './euler-angles.css';
 
 /**
- * Controls shared by the Euler-angle widgets: a sequence picker (the 12 sequences, intrinsic or extrinsic), three
- * labelled angle inputs whose labels follow the sequence and the kind, and the formatting of angle triples.
- * Angles here are degrees (the UI's unit); widgets convert with units.js before calling the core.
+ * The one Euler-angle control of the course: a sequence picker (the 12 sequences, intrinsic or extrinsic) and three
+ * labelled angle inputs named as in the lecture and the exercises, φ, θ, ψ, whose labels follow the sequence and the
+ * kind ("φ — angle 1 about z", "θ — angle 2 about y′"…). Angles here are degrees (the UI's unit); widgets convert with
+ * units.js before calling the core.
  */
 
-export const PROPER_SEQUENCES = ['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
-export const TAIT_BRYAN_SEQUENCES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
-export const ALL_SEQUENCES = [...PROPER_SEQUENCES, ...TAIT_BRYAN_SEQUENCES];
+// The two families of the core's 12 sequences. Until web/core/rotation-core.js exports PROPER_EULER_SEQUENCES and
+// TAIT_BRYAN_SEQUENCES, they are derived here, and only here: a proper Euler sequence repeats its first axis (ABA).
+export const PROPER_SEQUENCES = Object.freeze(EULER_SEQUENCES.filter((s) => s[0] === s[2]));
+export const TAIT_BRYAN_SEQUENCES = Object.freeze(EULER_SEQUENCES.filter((s) => s[0] !== s[2]));
+export const ALL_SEQUENCES = Object.freeze([...PROPER_SEQUENCES, ...TAIT_BRYAN_SEQUENCES]);
 
 /** The lecture's names of the three angles, as TeX and as plain text. */
-export const PHI_THETA_PSI = [
+export const PHI_THETA_PSI = Object.freeze([
   { tex: '\\varphi', text: 'φ' },
   { tex: '\\theta', text: 'θ' },
   { tex: '\\psi', text: 'ψ' },
-];
-export const ABC = [
+]);
+/** Generic names, for a step whose prose states a rule for any angles (intrinsic ABC (a, b, c) = extrinsic CBA). */
+export const ABC = Object.freeze([
   { tex: 'a', text: 'a' },
   { tex: 'b', text: 'b' },
   { tex: 'c', text: 'c' },
-];
+]);
+/** The names a widget's `angleNames` prop may ask for. */
+export const ANGLE_NAMES = Object.freeze({ 'phi-theta-psi': PHI_THETA_PSI, abc: ABC });
+
+/** The TeX of the three angles' names, for a caption such as R_ZYX(φ, θ, ψ). */
+export const EULER_ANGLE_TEX = PHI_THETA_PSI.map((name) => name.tex).join(',');
+
+/** Degrees of turn per pixel dragged on an object. */
+const DEGREES_PER_PIXEL = 0.5;
 
 /**
  * The axis the i-th angle turns about: intrinsic angles turn about the moving axes, marked with primes (z, y′, x″);
@@ -127,27 +140,74 @@ export class SequencePicker {
 }
 
 /**
- * The Euler-angle fieldset of the kit (euler-input.js: three AngleInputs, data-angle angle-1 … angle-3) made to
- * follow a sequence and a kind that the student can change, and to name the angles as the lesson does (φ, θ, ψ;
- * a, b, c): "φ — angle 1 about z", "θ — angle 2 about y′"…
+ * Three Euler angles of one sequence and kind, in degrees: a fieldset with a legend and one AngleInput per angle
+ * (data-angle="angle-1" … "angle-3"). The widget turns them into a matrix with core.matrixFromEuler. Dragging an
+ * object can move the same angles (dragBy), so a drag and the sliders always describe one rotation.
  */
-export class AngleTriple extends EulerAnglesInput {
+export class EulerAnglesInput {
   /**
-   * @param {{ lang: 'fr'|'en', values: number[], names?: {tex: string, text: string}[], sequence?: string,
-   *   kind?: 'intrinsic'|'extrinsic', onChange: (values: number[]) => void }} options values in degrees
+   * @param {{ sequence: string, kind: 'intrinsic'|'extrinsic', angles: number[], lang: 'fr'|'en',
+   *   names?: readonly {tex: string, text: string}[], onChange: (angles: number[]) => void }} options angles in
+   *   degrees; names φ, θ, ψ unless a step's prose names them otherwise
    */
-  constructor({ lang, values, names = PHI_THETA_PSI, sequence = 'ZYZ', kind = 'intrinsic', onChange }) {
-    super({ sequence, kind, angles: values, lang, onChange });
+  constructor({ sequence, kind, angles, lang, names = PHI_THETA_PSI, onChange }) {
+    this.sequence = sequence;
+    this.kind = kind;
     this.names = names;
+    this.angles = [...angles];
+    this.onChange = onChange;
+    this.lang = lang;
+    this.element = document.createElement('fieldset');
+    this.element.className = 'angles';
+    this.legend = document.createElement('legend');
+    this.element.append(this.legend);
+    this.inputs = this.angles.map(
+      (value, i) =>
+        new AngleInput({
+          labelHtml: '',
+          lang,
+          value,
+          name: `angle-${i + 1}`,
+          onChange: (degrees) => {
+            this.angles[i] = degrees;
+            this.onChange([...this.angles]);
+          },
+        }),
+    );
+    this.element.append(...this.inputs.map((input) => input.element));
     this.setLanguage(lang);
   }
 
-  /** @returns {number[]} degrees */
-  get values() {
-    return this.value;
+  /** @returns {number[]} the three angles, degrees */
+  get value() {
+    return [...this.angles];
   }
 
-  /** Relabels the inputs for a sequence and kind. */
+  /** Shows `angles` (degrees) without calling back. @param {number[]} angles */
+  show(angles) {
+    this.angles = [...angles];
+    this.angles.forEach((value, i) => this.inputs[i].show(value));
+  }
+
+  /** Sets `angles` (degrees) and calls back, as if the student had moved the sliders. @param {number[]} angles */
+  set(angles) {
+    this.show(angles.map(tenth));
+    this.onChange([...this.angles]);
+  }
+
+  /**
+   * A drag on the object: sideways turns about the first axis of the sequence, up/down about the second.
+   * @param {number} dx pixels @param {number} dy pixels
+   */
+  dragBy(dx, dy) {
+    this.set([
+      wrap(this.angles[0] + dx * DEGREES_PER_PIXEL),
+      clamp(this.angles[1] + dy * DEGREES_PER_PIXEL),
+      this.angles[2],
+    ]);
+  }
+
+  /** Relabels the inputs for a sequence and kind (the angles stay). */
   setSequence(sequence, kind) {
     this.sequence = sequence;
     this.kind = kind;
@@ -157,20 +217,46 @@ export class AngleTriple extends EulerAnglesInput {
   /** @param {'fr'|'en'} lang */
   setLanguage(lang) {
     this.lang = lang;
-    const names = this.names ?? PHI_THETA_PSI; // the base constructor calls this before `names` is set
     this.legend.textContent = t('euler.angles', lang, {
       seq: this.sequence,
       kind: t(this.kind === 'intrinsic' ? 'euler.intrinsic' : 'euler.extrinsic', lang),
     });
     this.inputs.forEach((input, i) => {
       const axis = stepAxisName(this.sequence, this.kind, i);
+      const name = this.names[i];
       input.setLabel(
-        `${renderTex(names[i].tex)} — ${t('euler.angle', lang, { n: i + 1, axis: renderTex(axis.tex) })}`,
-        `${names[i].text} — ${t('euler.angle', lang, { n: i + 1, axis: axis.text })}`,
+        `${renderTex(name.tex)} — ${t('euler.angle', lang, { n: i + 1, axis: renderTex(axis.tex) })}`,
+        `${name.text} — ${t('euler.angle', lang, { n: i + 1, axis: axis.text })}`,
       );
       input.setLanguage(lang);
     });
   }
+}
+
+/**
+ * Builds a widget's three angle controls into `box` and returns them; `onChange(angles)` gets every new triple.
+ * @param {HTMLElement} box
+ * @param {{ sequence: string, kind: 'intrinsic'|'extrinsic', angles: number[], lang: 'fr'|'en',
+ *   names?: readonly {tex: string, text: string}[] }} options
+ * @param {(angles: number[]) => void} onChange
+ */
+export function mountEulerAngles(box, options, onChange) {
+  const input = new EulerAnglesInput({ ...options, onChange });
+  box.append(input.element);
+  return input;
+}
+
+/**
+ * Three angles in degrees, or null when `value` is not that (saved state is checked before it is trusted).
+ * @param {unknown} value
+ * @returns {number[] | null}
+ */
+export function validAngles(value) {
+  return Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((a) => Number.isFinite(a) && Math.abs(a) <= 180)
+    ? [...value]
+    : null;
 }
 
 /** The first candidate that is one of the 12 sequences. */
@@ -182,3 +268,9 @@ export function pickSequence(...candidates) {
 export function pickKind(...candidates) {
   return candidates.find((k) => k === 'intrinsic' || k === 'extrinsic') ?? 'intrinsic';
 }
+
+/** degrees folded into [-180, 180] */
+const wrap = (degrees) => tenth(((((degrees + 180) % 360) + 360) % 360) - 180);
+/** degrees kept in [-180, 180] (the middle angle is not wrapped, so a drag stops at its end) */
+const clamp = (degrees) => tenth(Math.max(-180, Math.min(180, degrees)));
+const tenth = (degrees) => Math.round(degrees * 10) / 10;

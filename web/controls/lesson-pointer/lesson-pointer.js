@@ -40,3 +40,29 @@ export function stepPointer(stepId, text) {
   link.className = 'lesson-pointer';
   return link;
 }
+
+/**
+ * The element of one pointer as lesson.json gives it (web/widgets/prop-types.js, `pointer`): `{ lesson, step? }` to
+ * another lesson (or a step of it), `{ step, text }` to a step of this page.
+ * @param {{ lesson?: string, step?: string, text?: { fr: string, en: string } }} target
+ * @param {'fr'|'en'} lang
+ * @returns {HTMLElement}
+ */
+export function pointerTo(target, lang) {
+  if (target.lesson) return lessonPointer(target.lesson, lang, target.step);
+  return stepPointer(target.step ?? '', pick(target.text, lang) || target.step || '');
+}
+
+/**
+ * Fills `element` with `lead`, then the pointers separated by commas; empties it when there are none.
+ * @param {HTMLElement} element
+ * @param {string} lead text before the pointers (already in `lang`)
+ * @param {readonly object[]} targets pointers, as pointerTo takes them
+ * @param {'fr'|'en'} lang
+ */
+export function showPointers(element, lead, targets, lang) {
+  element.textContent = '';
+  if (!targets?.length) return;
+  element.append(`${lead} `);
+  targets.forEach((target, i) => element.append(...(i ? [', '] : []), pointerTo(target, lang)));
+}

@@ -1,19 +1,15 @@
 import { Group } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeArrow } from '../../scene/arrow.js';
 import { makeAngleArc, disposeObject } from '../../scene/angle-arc.js';
 import { angleBetween } from '../../scene/angle-between.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
-import {
-  EULER_ANGLE_TEX,
-  startingAngles,
-  mountEulerAngles,
-} from '../../controls/euler-angles/euler-angles-input.js';
+import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import { frameAxisNames } from '../../controls/format/format-vector.js';
 import './cosine-matrix.css';
@@ -31,23 +27,22 @@ const UNIT = [
  * rotation with three Euler angles; hovering, clicking or focusing an entry (Tab, then the arrow keys) lights up
  * the two axes and draws the angle between them, read by the core (angleBetween), next to the entry.
  *
- * Props: sequence ('ZYX'), kind ('intrinsic'), angles ([30, 0, 0]: 30° about k₀, the lesson's example),
- * axisLetters ('ijk'), entry ([1, 1]: row and column selected first, from 1).
- * Saved: { angles, entry: [r, c] } (entry from 0).
+ * Props and their defaults: props.js. Saved: { angles, entry: [r, c] } (entry from 0).
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const sequence = props.sequence ?? 'ZYX';
-  const kind = props.kind ?? 'intrinsic';
-  const letters = props.axisLetters ?? 'ijk';
+export function mount(host, { core, props, lang, saved, save }) {
+  const { sequence, kind, axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
-  let angles = startingAngles(saved, props, [30, 0, 0]);
-  let selected = validEntry(saved?.entry) ?? validEntry(props.entry?.map((n) => n - 1)) ?? [0, 0];
+  let angles = props.angles;
+  let selected = validEntry(saved?.entry) ?? props.entry.map((n) => n - 1);
   let language = lang;
   let R = null;
 
-  host.classList.add('widget-cosine-matrix');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'cosine-matrix',
+    title: 'cosine.title',
+    sceneLabel: 'cosine.scene',
+    camera: [2.5, 1.2, 2.9],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -58,17 +53,13 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p class="cosine-readout" data-readout="cosine" aria-live="polite"></p>
         <p class="readout-note" data-readout="rows"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const how = host.querySelector('[data-readout="how"]');
   const cosine = host.querySelector('[data-readout="cosine"]');
   const rowsNote = host.querySelector('[data-readout="rows"]');
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [2.5, 1.2, 2.9],
-  });
+  const { view } = shell;
   const { frame0, frame1 } = makeFramePair({ letters, body: false });
   const highlight = new Group(); // the two chosen axes and their angle
   view.scene.add(frame0, frame1, highlight);
@@ -169,17 +160,15 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('cosine.title', next);
-    hint.textContent = t('scene.hint', next);
+    shell.setLanguage(next);
     how.textContent = t('cosine.how', next);
-    view.setLabel(t('scene.label', next, { what: t('cosine.scene', next) }));
     euler.setLanguage(next);
     matrix.setLanguage(next);
     update();
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }
 
 function validEntry(value) {

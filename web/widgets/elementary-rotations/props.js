@@ -4,12 +4,25 @@ export const props = {
   type: 'object',
   additionalProperties: false,
   properties: {
-    axes: { type: 'array', minItems: 1, maxItems: 3, items: { enum: ['x', 'y', 'z'] } },
+    /** the elementary rotations shown, one panel each */
+    axes: {
+      type: 'array',
+      minItems: 1,
+      maxItems: 3,
+      items: { enum: ['x', 'y', 'z'] },
+      default: ['x', 'y', 'z'],
+    },
+    /** the starting angle of each, degrees */
     angles: {
       type: 'object',
       additionalProperties: false,
       properties: { x: degrees, y: degrees, z: degrees },
+      default: { x: 30, y: 30, z: 30 },
     },
-    show: { enum: ['x', 'y', 'z'] },
+    /** the rotation drawn first (the first of `axes` when it is not one of them) */
+    show: { enum: ['x', 'y', 'z'], default: 'x' },
   },
 };
+
+/** Saved: { angles: {x, y, z}, show }. */
+export const saved = ['angles', 'show'];

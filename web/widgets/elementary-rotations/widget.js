@@ -1,5 +1,4 @@
 import { Group } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeArrow } from '../../scene/arrow.js';
@@ -8,6 +7,7 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { ACCENT } from '../../scene/colors.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
 import { t } from '../../i18n/i18n.js';
@@ -21,28 +21,25 @@ const CORE_FUNCTION = { x: 'rotationX', y: 'rotationY', z: 'rotationZ' };
  * The elementary rotations Rx(θ), Ry(θ), Rz(θ): a slider and the core's matrix for each, and one scene showing the
  * rotation last moved (or chosen): the turned frame and body, the rotation axis, and the angle as an arc.
  *
- * Props: axes (['x','y','z']), angles ({x, y, z} initial, degrees), show (the axis drawn first).
- * Saved: { angles: {x, y, z}, show }.
+ * Props and their defaults: props.js. Saved: { angles: {x, y, z}, show }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const axes = props.axes ?? ['x', 'y', 'z'];
-  const angles = Object.fromEntries(
-    axes.map((a) => [a, pickAngle(saved?.angles?.[a], props.angles?.[a], 30)]),
-  );
-  let shown = axes.includes(saved?.show) ? saved.show : axes.includes(props.show) ? props.show : axes[0];
+export function mount(host, { core, props, lang, save }) {
+  const { axes } = props;
+  const angles = Object.fromEntries(axes.map((a) => [a, props.angles[a]]));
+  let shown = axes.includes(props.show) ? props.show : axes[0];
   let language = lang;
   const radioName = `elementary-${Math.random().toString(36).slice(2)}`;
 
-  host.classList.add('widget-elementary-rotations');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'elementary-rotations',
+    title: 'elementary.title',
+    sceneLabel: 'elementary.scene',
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
-    <div class="elementary-panels"></div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
-
-  const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
+    <div class="elementary-panels"></div>`,
+  });
+  const { view } = shell;
   const turned = new Group();
   turned.add(makeFrameAxes({ index: 1 }), makeAsymmetricBody());
   const decorations = new Group(); // the axis arrow and the arc of the rotation shown
@@ -115,9 +112,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('elementary.title', next);
-    hint.textContent = t('scene.hint', next);
-    view.setLabel(t('scene.label', next, { what: t('elementary.scene', next) }));
+    shell.setLanguage(next);
     for (const { axis, panel, input, matrix } of panels) {
       panel.querySelector('h4').textContent = t('elementary.about', next, { axis });
       panel.querySelector('.show-choice span').textContent = t('elementary.show', next);
@@ -128,9 +123,5 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
-}
-
-function pickAngle(...candidates) {
-  return candidates.find((a) => Number.isFinite(a) && Math.abs(a) <= 180);
+  return { setLanguage, destroy: shell.destroy };
 }

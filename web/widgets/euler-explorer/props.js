@@ -3,5 +3,12 @@ import { degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
 export const props = {
   type: 'object',
   additionalProperties: false,
-  properties: { sequence: eulerSequence, kind: eulerKind, angles: degreeTriple },
+  properties: {
+    sequence: { ...eulerSequence, default: 'ZYZ' },
+    kind: { ...eulerKind, default: 'intrinsic' },
+    angles: { ...degreeTriple, default: [30, 45, 60] },
+  },
 };
+
+/** Saved: { sequence, kind, angles } (the student may pick any sequence and kind). */
+export const saved = ['sequence', 'kind', 'angles'];

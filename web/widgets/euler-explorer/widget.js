@@ -1,18 +1,15 @@
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { startingAngles } from '../../controls/euler-angles/euler-angles-input.js';
 import {
-  AngleTriple,
+  EulerAnglesInput,
   PHI_THETA_PSI,
   SequencePicker,
-  pickKind,
-  pickSequence,
   productTex,
 } from '../../controls/euler-angles/euler-angles.js';
 import { degToRad } from '../../controls/format/units.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 
 /**
@@ -21,17 +18,17 @@ import { t } from '../../i18n/i18n.js';
  * depend on an angle are marked (intrinsic ABC: column C does not move with c, row A not with a), as the lesson's
  * prose asks the student to notice.
  *
- * Props: sequence ('ZYZ'), kind ('intrinsic'), angles (initial, degrees). Saved: { sequence, kind, angles }.
+ * Props and their defaults: props.js. Saved: { sequence, kind, angles }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
-  let kind = pickKind(saved?.kind, props.kind);
-  let angles = startingAngles(saved, props, [30, 45, 60]);
+export function mount(host, { core, props, lang, save }) {
+  let { sequence, kind, angles } = props;
   let language = lang;
 
-  host.classList.add('widget-euler-explorer');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'euler-explorer',
+    title: 'explorer.title',
+    sceneLabel: 'explorer.scene',
+    layout: `
     <div class="picker-slot"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
@@ -41,12 +38,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <div class="readout"></div>
         <p class="readout-note" data-readout="independent"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const note = host.querySelector('[data-readout=independent]');
 
-  const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
+  const { view } = shell;
   const { frame0, frame1: turned } = makeFramePair();
   view.scene.add(makeUnitSphere(), frame0, turned);
 
@@ -62,9 +58,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     },
   });
   host.querySelector('.picker-slot').append(picker.element);
-  const triple = new AngleTriple({
+  const triple = new EulerAnglesInput({
     lang,
-    values: angles,
+    sequence,
+    kind: 'intrinsic',
+    angles,
     names: PHI_THETA_PSI,
     onChange: (values) => {
       angles = values;
@@ -107,9 +105,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('explorer.title', next);
-    hint.textContent = t('scene.hint', next);
-    view.setLabel(t('scene.label', next, { what: t('explorer.scene', next) }));
+    shell.setLanguage(next);
     picker.setLanguage(next);
     triple.setLanguage(next);
     matrix.setLanguage(next);
@@ -117,5 +113,5 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   }
 
   setLanguage(lang);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }

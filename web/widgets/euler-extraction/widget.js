@@ -1,22 +1,19 @@
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeGhostBody } from '../../scene/ghost.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { isProperSequence, lockFamilyMember } from '../../scene/euler-steps.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { startingAngles } from '../../controls/euler-angles/euler-angles-input.js';
 import { formatError } from '../../controls/format/format.js';
 import {
-  AngleTriple,
+  EulerAnglesInput,
   PHI_THETA_PSI,
   SequencePicker,
   formatDegrees,
   formatTriple,
-  pickKind,
-  pickSequence,
 } from '../../controls/euler-angles/euler-angles.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './euler-extraction.css';
 
@@ -28,19 +25,19 @@ const SOLUTION_COLORS = { angles: 0x1f77b4, alternative: 0xe08a00 };
  * each poses a ghost (a see-through body and a wireframe): they coincide with frame 1. At the lock, a slider moves
  * along the one-parameter family of triples, and the core checks that each rebuilds the same matrix.
  *
- * Props: sequence ('ZYZ'), kind ('intrinsic'), angles (initial, degrees).
- * Saved: { sequence, kind, angles, free }.
+ * Props and their defaults: props.js. Saved: { sequence, kind, angles, free }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
-  let kind = pickKind(saved?.kind, props.kind);
-  let angles = startingAngles(saved, props, [30, 45, 60]);
+export function mount(host, { core, props, lang, saved, save }) {
+  let { sequence, kind, angles } = props;
   let free = Number.isFinite(saved?.free) && Math.abs(saved.free) <= 180 ? saved.free : 0;
   let language = lang;
 
-  host.classList.add('widget-euler-extraction');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'euler-extraction',
+    title: 'extract.title',
+    hint: 'extract.hint',
+    sceneLabel: 'extract.scene',
+    layout: `
     <div class="picker-slot"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
@@ -63,11 +60,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p><span class="family-name"></span> <strong data-readout="family"></strong>
           <span class="readout-check" data-check="family"></span></p>
       </div>
-    </section>`;
-  const $ = (selector) => host.querySelector(selector);
+    </section>`,
+  });
+  const { $ } = shell;
   const familyBox = $('.family');
 
-  const view = new SceneView($('.scene-box'), { label: '' });
+  const { view } = shell;
   const { frame0, frame1 } = makeFramePair({ body: false });
   const ghosts = {
     angles: makeGhostBody({ color: SOLUTION_COLORS.angles, opacity: 0.55 }),
@@ -87,9 +85,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     },
   });
   $('.picker-slot').append(picker.element);
-  const triple = new AngleTriple({
+  const triple = new EulerAnglesInput({
     lang,
-    values: angles,
+    sequence,
+    kind: 'intrinsic',
+    angles,
     names: PHI_THETA_PSI,
     onChange: (values) => {
       angles = values;
@@ -172,9 +172,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    $('.widget-title').textContent = t('extract.title', next);
-    $('.scene-hint').textContent = t('extract.hint', next);
-    view.setLabel(t('scene.label', next, { what: t('extract.scene', next) }));
+    shell.setLanguage(next);
     $('button.random').textContent = t('extract.random', next);
     $('.readback-title').textContent = t('extract.readback', next);
     $('[data-readout=ranges]').textContent = t(
@@ -197,5 +195,5 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   }
 
   setLanguage(lang);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }

@@ -1,8 +1,20 @@
+import { axisLetters } from '../prop-types.js';
+
 export const props = {
   type: 'object',
   additionalProperties: false,
   properties: {
-    flipped: { type: 'array', minItems: 3, maxItems: 3, items: { type: 'boolean' } },
-    axisLetters: { enum: ['xyz', 'ijk'] },
+    /** the axes flipped at first */
+    flipped: {
+      type: 'array',
+      minItems: 3,
+      maxItems: 3,
+      items: { type: 'boolean' },
+      default: [false, false, false],
+    },
+    axisLetters: { ...axisLetters, default: 'xyz' },
   },
 };
+
+/** Saved: { flipped: [bool, bool, bool] }. */
+export const saved = ['flipped'];

@@ -1,5 +1,4 @@
 import { Group } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeArrow } from '../../scene/arrow.js';
 import { makeTextSprite } from '../../scene/text-sprite.js';
@@ -7,6 +6,7 @@ import { disposeObject } from '../../scene/angle-arc.js';
 import { CROSS_COLOR, CROSS_CSS } from '../../scene/colors.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './frame-handedness.css';
 
@@ -23,18 +23,20 @@ const UNIT = [
  * as the yellow arrow, and det[x y z] = (x × y) · z, whose sign says whether x × y is z (right-handed, the course's
  * frames) or −z (left-handed, a mirror image).
  *
- * Props: flipped ([false, false, false]: the axes flipped at first), axisLetters ('xyz').
- * Saved: { flipped: [bool, bool, bool] }.
+ * Props and their defaults: props.js. Saved: { flipped: [bool, bool, bool] }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const letters = props.axisLetters ?? 'xyz';
+export function mount(host, { core, props, lang, save }) {
+  const letters = props.axisLetters;
   const names = [...letters];
-  const flipped = validFlips(saved?.flipped) ?? validFlips(props.flipped) ?? [false, false, false];
+  const { flipped } = props;
   let language = lang;
 
-  host.classList.add('widget-frame-handedness');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'frame-handedness',
+    title: 'handedness.title',
+    sceneLabel: 'handedness.scene',
+    camera: [3.5, 2.5, 1.7],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -51,19 +53,15 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p class="handedness" data-readout="handedness"></p>
         <p class="readout-note" data-readout="flips"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const legend = host.querySelector('legend');
   const boxes = [...host.querySelectorAll('.flip input')];
   const out = Object.fromEntries(
     [...host.querySelectorAll('[data-readout]')].map((el) => [el.dataset.readout, el]),
   );
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [3.5, 2.5, 1.7],
-  });
+  const { view } = shell;
   const drawn = new Group(); // the frame and the cross product, rebuilt on each flip
   view.scene.add(drawn);
 
@@ -111,22 +109,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('handedness.title', next);
-    hint.textContent = t('scene.hint', next);
+    shell.setLanguage(next);
     legend.textContent = t('handedness.flipLegend', next);
     boxes.forEach((box, i) => {
       box.nextElementSibling.textContent = t('handedness.flip', next, { axis: names[i] });
     });
-    view.setLabel(t('scene.label', next, { what: t('handedness.scene', next) }));
     update();
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
-}
-
-function validFlips(value) {
-  return Array.isArray(value) && value.length === 3 && value.every((f) => typeof f === 'boolean')
-    ? [...value]
-    : null;
+  return { setLanguage, destroy: shell.destroy };
 }

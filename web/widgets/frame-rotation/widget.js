@@ -1,13 +1,9 @@
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import {
-  EULER_ANGLE_TEX,
-  startingAngles,
-  mountEulerAngles,
-} from '../../controls/euler-angles/euler-angles-input.js';
+import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import { t } from '../../i18n/i18n.js';
@@ -16,22 +12,20 @@ import { t } from '../../i18n/i18n.js';
  * The frame-rotation widget: the student turns frame 1 against frame 0 (three Euler-angle sliders, or dragging the
  * body) and reads ^0R_1 live from the core. Convention (NOTES.md, "Forme en Cosinus"): the COLUMNS of ^0R_1 are
  * frame 1's axes x₁, y₁, z₁ expressed in frame 0, so ^0R_1 maps frame-1 coordinates to frame-0 coordinates.
- *
- * Props: sequence ('ZYX'), kind ('intrinsic'), angles (initial, degrees), draggable (true), axisLetters ('xyz', or
- * 'ijk' as in the lecture's i₁, j₁, k₁).
- * Saved: { angles: [deg, deg, deg] }.
+ * Props and their defaults: props.js. Saved: { angles: [deg, deg, deg] }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const sequence = props.sequence ?? 'ZYX';
-  const kind = props.kind ?? 'intrinsic';
-  const letters = props.axisLetters ?? 'xyz';
+export function mount(host, { core, props, lang, save }) {
+  const { sequence, kind, axisLetters: letters, draggable } = props;
   const axisNames = [...letters].map((letter) => `${letter}₁`);
-  let angles = startingAngles(saved, props, [30, 20, 10]);
+  let angles = props.angles;
   let language = lang;
 
-  host.classList.add('widget-frame-rotation');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'frame-rotation',
+    title: 'frameRotation.title',
+    hint: draggable ? 'scene.hintDragBody' : 'scene.hint',
+    sceneLabel: 'frameRotation.scene',
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -41,13 +35,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p class="readout-note"></p>
         <p class="readout-check" data-readout="defect"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
-  const note = host.querySelector('.readout-note');
-  const check = host.querySelector('.readout-check');
+    </div>`,
+  });
+  const note = shell.$('.readout-note');
+  const check = shell.$('.readout-check');
 
-  const view = new SceneView(host.querySelector('.scene-box'), { label: '' });
+  const { view } = shell;
   const { frame0, frame1, body } = makeFramePair({ letters });
   view.scene.add(makeUnitSphere(), frame0, frame1);
 
@@ -57,18 +50,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     lang,
     columns: ['x', 'y', 'z'].map((axis, i) => ({ text: axisNames[i], axis })),
   });
-  host.querySelector('.readout').append(matrix.element);
+  shell.$('.readout').append(matrix.element);
 
-  const euler = mountEulerAngles(
-    host.querySelector('.angles-box'),
-    { sequence, kind, angles, lang },
-    (next) => {
-      angles = next;
-      update();
-    },
-  );
+  const euler = mountEulerAngles(shell.$('.angles-box'), { sequence, kind, angles, lang }, (next) => {
+    angles = next;
+    update();
+  });
 
-  if (props.draggable !== false) {
+  if (draggable) {
     // Sideways drags turn about the first axis of the sequence, up/down drags about the second: the body moves
     // through the same three angles as the sliders, so the readout stays the core's matrix of those angles.
     view.enableObjectDrag([body], (dx, dy) => euler.dragBy(dx, dy));
@@ -89,15 +78,13 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('frameRotation.title', next);
-    hint.textContent = t(props.draggable === false ? 'scene.hint' : 'scene.hintDragBody', next);
+    shell.setLanguage(next);
     note.textContent = t('frameRotation.matrix', next, { axes: axisNames.join(', ') });
-    view.setLabel(t('scene.label', next, { what: t('frameRotation.scene', next) }));
     euler.setLanguage(next);
     matrix.setLanguage(next);
     update();
   }
 
   setLanguage(lang);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }

@@ -48,8 +48,4 @@ export const STRINGS = {
     fr: 'Ajouter d’abord une rotation de {angle} autour de x₀',
     en: 'First add a rotation of {angle} about x₀',
   },
-  'gimbal.quaternions': {
-    fr: 'La singularité est celle des angles, pas de l’orientation : les quaternions n’en ont pas. Voir',
-    en: 'The singularity belongs to the angles, not to the orientation: quaternions have none. See',
-  },
 };

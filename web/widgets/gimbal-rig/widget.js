@@ -1,5 +1,4 @@
 import { Group } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeArrow, pointArrow } from '../../scene/arrow.js';
@@ -15,23 +14,22 @@ import {
   thirdAxis,
 } from '../../scene/euler-steps.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { startingAngles } from '../../controls/euler-angles/euler-angles-input.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import {
-  AngleTriple,
+  EulerAnglesInput,
   PHI_THETA_PSI,
   SequencePicker,
   degreesTex,
   formatDegrees,
   formatTriple,
-  pickSequence,
   productTex,
   stepAxisName,
 } from '../../controls/euler-angles/euler-angles.js';
-import { lessonPointer } from '../../controls/lesson-pointer/lesson-pointer.js';
+import { showPointers } from '../../controls/lesson-pointer/lesson-pointer.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
-import { t } from '../../i18n/i18n.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
+import { pick, t } from '../../i18n/i18n.js';
 import './gimbal-rig.css';
 
 /** The extra turn about x₀ of the prose ("an extra rotation of 0.2° about i₀"), to show the read-back jump. */
@@ -48,17 +46,20 @@ const RADII = [1.32, 1.12, 0.92];
  * θ = 0: Rz(φ + ψ)) and checked by the core, and the angles the core reads back (angles, alternative, gimbalLock) are
  * shown, optionally after a 0.2° turn about x₀.
  *
- * Props: sequence ('ZYZ'), angles (initial, degrees). Saved: { sequence, angles, nudge }.
+ * Props and their defaults: props.js. Saved: { sequence, angles, nudge }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYZ');
-  let angles = startingAngles(saved, props, [30, 40, 40]);
+export function mount(host, { core, props, lang, saved, save }) {
+  let { sequence, angles } = props;
   let nudge = saved?.nudge === true;
   let language = lang;
 
-  host.classList.add('widget-gimbal-rig');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'gimbal-rig',
+    title: 'gimbal.title',
+    hint: 'gimbal.hint',
+    sceneLabel: 'gimbal.scene',
+    camera: [3.3, 2.3, 2.2],
+    layout: `
     <div class="picker-slot"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
@@ -80,16 +81,16 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <dt>gimbalLock</dt><dd data-readout="gimbalLock"></dd>
       </dl>
     </section>
-    <p class="pointer" data-readout="pointer"></p>`;
-  const $ = (selector) => host.querySelector(selector);
-  const title = $('.widget-title');
+    <p class="pointer" data-readout="pointer"></p>`,
+  });
+  const { $ } = shell;
   const lockStatus = $('[data-readout=lock]');
   const collapsed = $('[data-readout=collapsed]');
   const detLine = $('[data-readout=det]');
   const nudgeBox = $('input[name=nudge]');
   nudgeBox.checked = nudge;
 
-  const view = new SceneView($('.scene-box'), { label: '', cameraPosition: [3.3, 2.3, 2.2] });
+  const { view } = shell;
   const rig = new Group();
   const wheel = makeAsymmetricBody();
   wheel.scale.setScalar(0.85);
@@ -119,9 +120,11 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     },
   });
   $('.picker-slot').append(picker.element);
-  const triple = new AngleTriple({
+  const triple = new EulerAnglesInput({
     lang,
-    values: angles,
+    sequence,
+    kind: 'intrinsic',
+    angles,
     names: PHI_THETA_PSI,
     onChange: (values) => {
       angles = values;
@@ -242,16 +245,13 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('gimbal.title', next);
-    $('.scene-hint').textContent = t('gimbal.hint', next);
-    view.setLabel(t('scene.label', next, { what: t('gimbal.scene', next) }));
+    shell.setLanguage(next);
     $('.readback-title').textContent = t('gimbal.readback', next);
     $('.nudge span').textContent = t('gimbal.nudge', next, { angle: formatDegrees(NUDGE_DEGREES, next) });
     $('[data-term=angles]').textContent = t('euler.readAngles', next);
     $('[data-term=alternative]').textContent = t('euler.readAlternative', next);
-    const pointer = $('[data-readout=pointer]');
-    pointer.textContent = `${t('gimbal.quaternions', next)} `;
-    pointer.append(lessonPointer('quaternions', next));
+    const { seeAlso } = props;
+    showPointers($('[data-readout=pointer]'), pick(seeAlso?.text, next), seeAlso?.pointers ?? [], next);
     picker.setLanguage(next);
     triple.setLanguage(next);
     matrix.setLanguage(next);
@@ -260,5 +260,5 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   buildRings();
   setLanguage(lang);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }

@@ -6,18 +6,17 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { ACCENT } from '../../scene/colors.js';
 import { orientationAt, otherReading, stepAxis } from '../../scene/euler-steps.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { startingAngles } from '../../controls/euler-angles/euler-angles-input.js';
 import { StepPlayer } from '../../controls/step-player/step-player.js';
 import {
-  ABC,
-  AngleTriple,
+  ANGLE_NAMES,
+  EulerAnglesInput,
   SequencePicker,
   formatDegrees,
-  pickSequence,
   stepAxisName,
 } from '../../controls/euler-angles/euler-angles.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './intrinsic-extrinsic.css';
 
@@ -28,17 +27,19 @@ import './intrinsic-extrinsic.css';
  * the core's product of elementary rotations (scene/euler-steps.js), and the readout gives the core's angle
  * between the two orientations: different after one step, zero at the end.
  *
- * Props: sequence (the intrinsic one, 'ZYX'), angles ([a, b, c] degrees). Saved: { sequence, angles }.
+ * Props and their defaults: props.js. Saved: { sequence, angles }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let sequence = pickSequence(saved?.sequence, props.sequence, 'ZYX');
-  let angles = startingAngles(saved, props, [50, 35, 60]);
+export function mount(host, { core, props, lang, save }) {
+  let { sequence, angles } = props;
+  const angleNames = ANGLE_NAMES[props.angleNames];
   let progress = 0;
   let language = lang;
 
-  host.classList.add('widget-intrinsic-extrinsic');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'intrinsic-extrinsic',
+    title: 'ie.title',
+    hint: 'ie.hint',
+    layout: `
     <div class="picker-slot"></div>
     <div class="player-slot"></div>
     <div class="side-by-side">
@@ -57,9 +58,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     </div>
     <p class="readout-check" data-readout="between"></p>
     <p class="scene-hint"></p>
-    <div class="angles-slot"></div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    <div class="angles-slot"></div>`,
+  });
   const between = host.querySelector('[data-readout=between]');
 
   const sides = ['intrinsic', 'extrinsic'].map((kind) => {
@@ -98,10 +98,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     },
   });
   host.querySelector('.picker-slot').append(picker.element);
-  const triple = new AngleTriple({
+  const triple = new EulerAnglesInput({
     lang,
-    values: angles,
-    names: ABC,
+    sequence,
+    kind: 'intrinsic',
+    angles,
+    names: angleNames,
     onChange: (values) => {
       angles = values;
       refreshText();
@@ -125,8 +127,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     const radians = angles.map(degToRad);
     const other = otherReading(sequence, 'intrinsic', radians);
     return [
-      { sequence, kind: 'intrinsic', angles: radians, names: ABC },
-      { sequence: other.sequence, kind: 'extrinsic', angles: other.angles, names: [...ABC].reverse() },
+      { sequence, kind: 'intrinsic', angles: radians, names: angleNames },
+      { sequence: other.sequence, kind: 'extrinsic', angles: other.angles, names: [...angleNames].reverse() },
     ];
   }
 
@@ -190,8 +192,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('ie.title', next);
-    hint.textContent = t('ie.hint', next);
+    shell.setLanguage(next);
     picker.setLanguage(next);
     triple.setLanguage(next);
     player.setLanguage(next);

@@ -1,13 +1,17 @@
-import { degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
+import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
   additionalProperties: false,
   properties: {
-    sequence: eulerSequence,
-    kind: eulerKind,
-    angles: degreeTriple,
-    axisLetters: { enum: ['xyz', 'ijk'] },
-    swapped: { type: 'boolean' },
+    sequence: { ...eulerSequence, default: 'ZYX' },
+    kind: { ...eulerKind, default: 'intrinsic' },
+    angles: { ...degreeTriple, default: [30, 0, 0] },
+    axisLetters: { ...axisLetters, default: 'ijk' },
+    /** whether frame 1 is seen as the reference at first (¹R₀ rather than ⁰R₁) */
+    swapped: { type: 'boolean', default: false },
   },
 };
+
+/** Saved: { angles, swapped }. */
+export const saved = ['angles', 'swapped'];

@@ -1,11 +1,11 @@
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import { startingAngles, mountEulerAngles } from '../../controls/euler-angles/euler-angles-input.js';
+import { mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { degToRad } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import { frameAxisNames } from '../../controls/format/format-vector.js';
 
@@ -22,21 +22,21 @@ const IDENTITY_AXES = [
  * frame 0's axes written in frame 1, and the scene is then drawn from frame 1 (frame 1 still, frame 0 posed by
  * ¹R₀). Below, ⁰R₁ᵀ ⁰R₁ (core.matMul) stays the identity, and the core's rotationDefect says how close.
  *
- * Props: sequence ('ZYX'), kind ('intrinsic'), angles ([30, 0, 0]), axisLetters ('ijk'), swapped (false).
- * Saved: { angles, swapped }.
+ * Props and their defaults: props.js. Saved: { angles, swapped }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const sequence = props.sequence ?? 'ZYX';
-  const kind = props.kind ?? 'intrinsic';
-  const letters = props.axisLetters ?? 'ijk';
+export function mount(host, { core, props, lang, save }) {
+  const { sequence, kind, axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
-  let angles = startingAngles(saved, props, [30, 0, 0]);
-  let swapped = typeof saved?.swapped === 'boolean' ? saved.swapped : props.swapped === true;
+  let { angles, swapped } = props;
   let language = lang;
 
-  host.classList.add('widget-inverse-transpose');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'inverse-transpose',
+    title: 'inverse.title',
+    hint: 'scene.hintDragBody',
+    sceneLabel: 'inverse.scene',
+    camera: [3.2, 2.25, 1.8],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <p class="swap-row"><button type="button" class="swap" aria-pressed="false"></button>
@@ -51,18 +51,14 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     <div class="product">
       <div class="readout" data-readout="product"></div>
       <p class="readout-check" data-readout="defect"></p>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const swap = host.querySelector('.swap');
   const roles = host.querySelector('[data-readout="roles"]');
   const columnsNote = host.querySelector('[data-readout="columns"]');
   const defectLine = host.querySelector('[data-readout="defect"]');
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [3.2, 2.25, 1.8],
-  });
+  const { view } = shell;
   const { frame0, frame1, body } = makeFramePair({ letters });
   view.scene.add(makeUnitSphere(), frame0, frame1);
 
@@ -130,14 +126,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('inverse.title', next);
-    hint.textContent = t('scene.hintDragBody', next);
-    view.setLabel(t('scene.label', next, { what: t('inverse.scene', next) }));
+    shell.setLanguage(next);
     euler.setLanguage(next);
     for (const m of [direct, inverse, product]) m.setLanguage(next);
     update();
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }

@@ -1,5 +1,4 @@
 import { BoxGeometry, EdgesGeometry, Group, LineBasicMaterial, LineSegments } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
 import { setObjectLinearMap } from '../../scene/adapter.js';
@@ -7,6 +6,7 @@ import { MatrixInput } from '../../controls/matrix-input/matrix-input.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import { radToDeg } from '../../controls/format/units.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './matrix-editor.css';
 
@@ -28,16 +28,18 @@ const TOLERANCE = 1e-6;
  * does: frame 0 faint, and the frame, a unit cube and the body mapped by M itself (adapter.setObjectLinearMap),
  * so a mirror, a shear or a scaling shows as it is.
  *
- * Props: matrix (9 numbers, row-major: the matrix shown first; the identity by default).
- * Saved: { matrix }.
+ * Props and their defaults: props.js. Saved: { matrix }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let M = validMatrix(saved?.matrix) ?? validMatrix(props.matrix) ?? PRESETS.identity;
+export function mount(host, { core, props, lang, save }) {
+  let M = props.matrix;
   let language = lang;
 
-  host.classList.add('widget-matrix-editor');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'matrix-editor',
+    title: 'editor.title',
+    sceneLabel: 'editor.scene',
+    camera: [3.6, 2.5, 2.1],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -58,9 +60,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p class="readout-line" data-readout="determinant"></p>
         <p class="readout-note" data-readout="explain"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const gridLabel = host.querySelector('[data-label="grid"]');
   const presetButtons = [...host.querySelectorAll('[data-preset]')];
   const nearest = host.querySelector('[data-action="nearest"]');
@@ -69,10 +70,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   );
   let actionKey = '';
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [3.6, 2.5, 2.1],
-  });
+  const { view } = shell;
   const mapped = new Group(); // everything M acts on
   const cube = new LineSegments(
     new EdgesGeometry(new BoxGeometry(1, 1, 1).translate(0.5, 0.5, 0.5)),
@@ -165,8 +163,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('editor.title', next);
-    hint.textContent = t('scene.hint', next);
+    shell.setLanguage(next);
     gridLabel.textContent = t('editor.grid', next);
     host.querySelector('.presets').setAttribute('aria-label', t('editor.presets', next));
     const presetText = {
@@ -178,20 +175,15 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     };
     presetButtons.forEach((button) => (button.textContent = presetText[button.dataset.preset]));
     nearest.textContent = t('editor.nearest', next);
-    view.setLabel(t('scene.label', next, { what: t('editor.scene', next) }));
     input.setLanguage(next);
     update();
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }
 
 /** A defect as a readout prints it: small ones in scientific notation, the others with three decimals. */
 function formatDefect(value, lang) {
   return value < 1e-3 ? formatError(value, lang) : formatNumber(value, lang);
-}
-
-function validMatrix(value) {
-  return Array.isArray(value) && value.length === 9 && value.every(Number.isFinite) ? [...value] : null;
 }

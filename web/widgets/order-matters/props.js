@@ -2,13 +2,16 @@ import { degrees } from '../prop-types.js';
 
 const axis = { enum: ['X', 'Y', 'Z'] };
 
-/** Lesson 1 (elementary-rotations) and lesson 2 (order-matters) pass { first: 'Y', second: 'X', angleDeg: 90 }. */
 export const props = {
   type: 'object',
   additionalProperties: false,
   properties: {
-    first: axis,
-    second: axis,
-    angleDeg: degrees,
+    /** the two elementary rotations composed both ways, and their common angle in degrees */
+    first: { ...axis, default: 'Y' },
+    second: { ...axis, default: 'X' },
+    angleDeg: { ...degrees, default: 90 },
   },
 };
+
+/** Saved: { first, second, angle, stage } (the angle under its older name; stage is read by the widget). */
+export const saved = ['first', 'second', ['angleDeg', 'angle']];

@@ -1,5 +1,4 @@
 import { Group } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeTextSprite } from '../../scene/text-sprite.js';
@@ -10,6 +9,7 @@ import { formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './order-matters.css';
 
@@ -28,21 +28,20 @@ const PLACES = [
  * shows the object before, after the first rotation applied and after both; the core's geodesic angle says how far
  * apart the two results are.
  *
- * Props: first ('Y'), second ('X'), angleDeg (90): lesson 1 (step elementary-rotations) and lesson 2 (step
- * order-matters) both pass { first: 'Y', second: 'X', angleDeg: 90 }.
- * Saved: { first, second, angle, stage }.
+ * Props and their defaults: props.js. Saved: { first, second, angle, stage }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let first = pickAxis(saved?.first, props.first, 'Y');
-  let second = pickAxis(saved?.second, props.second, 'X');
-  let angle = [saved?.angle, props.angleDeg, 90].find((a) => Number.isFinite(a) && Math.abs(a) <= 180);
+export function mount(host, { core, props, lang, saved, save }) {
+  let { first, second, angleDeg: angle } = props;
   let stage = [0, 1, 2].includes(saved?.stage) ? saved.stage : 2;
   let language = lang;
   const radioName = `order-${Math.random().toString(36).slice(2)}`;
 
-  host.classList.add('widget-order-matters');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'order-matters',
+    title: 'order.title',
+    sceneLabel: 'order.scene',
+    camera: [3.9, 2.45, 2.2],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="order-controls">
@@ -61,9 +60,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
       <div class="order-result" data-side="left"><div class="readout"></div><p class="readout-line" data-readout="image"></p></div>
       <div class="order-result" data-side="right"><div class="readout"></div><p class="readout-line" data-readout="image"></p></div>
     </div>
-    <p class="readout-check" data-readout="difference" aria-live="polite"></p>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    <p class="readout-check" data-readout="difference" aria-live="polite"></p>`,
+  });
   const selects = {
     first: host.querySelector('[data-choice="first"]'),
     second: host.querySelector('[data-choice="second"]'),
@@ -72,10 +70,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   const difference = host.querySelector('[data-readout="difference"]');
   const sides = [...host.querySelectorAll('.order-result')];
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [3.9, 2.45, 2.2],
-  });
+  const { view } = shell;
   const objects = PLACES.map((place) => {
     const fixed = makeFrameAxes({ length: 1.1, radius: 0.01, opacity: 0.4, labels: false });
     fixed.position.set(...place);
@@ -171,24 +166,18 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('order.title', next);
-    hint.textContent = t('scene.hint', next);
+    shell.setLanguage(next);
     host.querySelector('[data-label="first"]').textContent = t('order.first', next);
     host.querySelector('[data-label="second"]').textContent = t('order.second', next);
     host.querySelector('.stages legend').textContent = t('order.stage', next);
     const stageText = [t('order.stage0', next), t('order.stage1', next), t('order.stage2', next)];
     stageRadios.forEach((radio, i) => (radio.nextElementSibling.textContent = stageText[i]));
-    view.setLabel(t('scene.label', next, { what: t('order.scene', next) }));
     angleInput.setLanguage(next);
     update();
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }
 
 const sub = (axis) => ({ X: 'x', Y: 'y', Z: 'z' })[axis];
-
-function pickAxis(...candidates) {
-  return candidates.find((a) => AXES.includes(a));
-}

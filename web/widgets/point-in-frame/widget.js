@@ -1,5 +1,4 @@
 import { Group, Plane, Vector3 } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeDashedLine, makePoint, makeProjections, makeSegment } from '../../scene/point-marker.js';
 import { disposeObject } from '../../scene/angle-arc.js';
@@ -7,6 +6,7 @@ import { makeCoordinateInput, snapCoordinate } from '../../controls/coordinate-i
 import { formatCombination, formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { renderTex } from '../../content/markdown.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 
 const AXES = ['x', 'y', 'z'];
@@ -21,17 +21,20 @@ const scratchHit = new Vector3();
  * matrix whose columns are the axes); the scene draws each projection: the segment v_i e_i along axis i, in its
  * colour, and the dashed line from the point to it.
  *
- * Props: point ([0.6, 1.4, 0.9]: the coordinates at first, each in [-2, 2]).
- * Saved: { point: [v1, v2, v3] }.
+ * Props and their defaults: props.js. Saved: { point: [v1, v2, v3] }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  let v = validPoint(saved?.point) ?? validPoint(props.point) ?? [0.6, 1.4, 0.9];
+export function mount(host, { core, props, lang, save }) {
+  let v = props.point;
   let language = lang;
   const axes = core.matrixFromFrameAxes([1, 0, 0], [0, 1, 0], [0, 0, 1]);
 
-  host.classList.add('widget-point-in-frame');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'point-in-frame',
+    title: 'pointInFrame.title',
+    hint: 'pointInFrame.hint',
+    sceneLabel: 'pointInFrame.scene',
+    camera: [3.2, 2.4, 2.0],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -40,17 +43,13 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p class="readout-formula" data-readout="combination"></p>
         <p class="readout-line" data-readout="dots"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const legend = host.querySelector('legend');
   const combination = host.querySelector('[data-readout="combination"]');
   const dots = host.querySelector('[data-readout="dots"]');
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [3.2, 2.4, 2.0],
-  });
+  const { view } = shell;
   const point = makePoint({ label: 'v' });
   const drawn = new Group(); // projections, rebuilt when the point moves
   view.scene.add(makeFrameAxes({ labelHeight: 0.26 }), point, drawn);
@@ -124,22 +123,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('pointInFrame.title', next);
-    hint.textContent = t('pointInFrame.hint', next);
+    shell.setLanguage(next);
     legend.textContent = t('pointInFrame.legend', next);
-    view.setLabel(t('scene.label', next, { what: t('pointInFrame.scene', next) }));
     inputs.forEach((input) => input.setLanguage(next));
     update();
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
-}
-
-function validPoint(value) {
-  return Array.isArray(value) &&
-    value.length === 3 &&
-    value.every((c) => Number.isFinite(c) && Math.abs(c) <= RANGE)
-    ? [...value]
-    : null;
+  return { setLanguage, destroy: shell.destroy };
 }

@@ -1,4 +1,4 @@
-import { degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
+import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
 
 const coordinate = { type: 'number', minimum: -4, maximum: 4 };
 
@@ -6,10 +6,14 @@ export const props = {
   type: 'object',
   additionalProperties: false,
   properties: {
-    point1: { type: 'array', minItems: 3, maxItems: 3, items: coordinate },
-    angles: degreeTriple,
-    sequence: eulerSequence,
-    kind: eulerKind,
-    axisLetters: { enum: ['xyz', 'ijk'] },
+    /** p¹, the point's coordinates in frame 1 at first */
+    point1: { type: 'array', minItems: 3, maxItems: 3, items: coordinate, default: [1, 2, 3] },
+    angles: { ...degreeTriple, default: [30, 20, 10] },
+    sequence: { ...eulerSequence, default: 'ZYX' },
+    kind: { ...eulerKind, default: 'intrinsic' },
+    axisLetters: { ...axisLetters, default: 'ijk' },
   },
 };
+
+/** Saved: { angles, point0 } (point0, the point in space in frame 0, is read by the widget: it is not a prop). */
+export const saved = ['angles'];

@@ -1,20 +1,16 @@
 import { Group } from 'three';
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makePoint, makeProjections, makeSegment } from '../../scene/point-marker.js';
 import { disposeObject } from '../../scene/angle-arc.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
-import {
-  EULER_ANGLE_TEX,
-  startingAngles,
-  mountEulerAngles,
-} from '../../controls/euler-angles/euler-angles-input.js';
+import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector, frameAxisNames } from '../../controls/format/format-vector.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './point-two-frames.css';
 
@@ -30,24 +26,23 @@ const AXIS_LINE = 4.2;
  * point where it is in space, so p⁰ stays and p¹ changes. The scene draws the point once with its projections on
  * both frames' axes.
  *
- * Props: point1 ([1, 2, 3]: p¹ at first), angles ([30, 20, 10]), sequence ('ZYX'), kind ('intrinsic'),
- * axisLetters ('ijk').
- * Saved: { angles, point0 } (the point in space, frame 0).
+ * Props and their defaults: props.js. Saved: { angles, point0 } (the point in space, frame 0).
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const sequence = props.sequence ?? 'ZYX';
-  const kind = props.kind ?? 'intrinsic';
-  const letters = props.axisLetters ?? 'ijk';
+export function mount(host, { core, props, lang, saved, save }) {
+  const { sequence, kind, axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
-  let angles = startingAngles(saved, props, [30, 20, 10]);
+  let { angles } = props;
   let R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
-  let p0 = validPoint(saved?.point0) ?? core.matApply(R, validPoint(props.point1) ?? [1, 2, 3]);
+  let p0 = validPoint(saved?.point0) ?? core.matApply(R, props.point1);
   let language = lang;
   let show = 'both';
 
-  host.classList.add('widget-point-two-frames');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'point-two-frames',
+    title: 'twoFrames.title',
+    sceneLabel: 'twoFrames.scene',
+    camera: [5.7, 3.8, 3.3],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="show-projections" role="radiogroup"></div>
@@ -67,9 +62,8 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     <div class="point-readout" aria-live="polite">
       <p class="readout-formula" data-readout="p0"></p>
       <p class="readout-formula" data-readout="p1"></p>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const preset = host.querySelector('.preset');
   const legends = [...host.querySelectorAll('.two-points legend')];
   const readP0 = host.querySelector('[data-readout="p0"]');
@@ -87,10 +81,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     });
   });
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [5.7, 3.8, 3.3],
-  });
+  const { view } = shell;
   const { frame0, frame1 } = makeFramePair({ letters, body: false, labelHeight: 0.42 });
   // the lines of the axes, on which the coordinates are read (frame 1's turn with it)
   for (const [i, axis] of AXES.entries()) {
@@ -200,8 +191,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('twoFrames.title', next);
-    hint.textContent = t('scene.hint', next);
+    shell.setLanguage(next);
     preset.textContent = t('twoFrames.preset', next);
     legends[0].textContent = t('twoFrames.in1', next);
     legends[1].textContent = t('twoFrames.in0', next);
@@ -214,7 +204,6 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     radios.querySelectorAll('label').forEach((label) => {
       label.querySelector('span').textContent = radioText[label.querySelector('input').value];
     });
-    view.setLabel(t('scene.label', next, { what: t('twoFrames.scene', next) }));
     euler.setLanguage(next);
     matrix.setLanguage(next);
     [...inputs0, ...inputs1].forEach((input) => input.setLanguage(next));
@@ -222,7 +211,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   }
 
   setLanguage(language);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }
 
 /** A coordinate as its field shows it (the readouts keep the core's full value). */

@@ -55,6 +55,4 @@ export const STRINGS = {
   },
   'map.quatNorm': { fr: '‖q‖ = {norm}', en: '‖q‖ = {norm}' },
   'map.more': { fr: 'Pour aller plus loin :', en: 'More:' },
-  'map.toGimbal': { fr: 'le blocage de cardan', en: 'gimbal lock' },
-  'map.toExtraction': { fr: 'relire les angles', en: 'reading the angles back' },
 };

@@ -1,22 +1,19 @@
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeArrow, pointArrow } from '../../scene/arrow.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { ACCENT } from '../../scene/colors.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { startingAngles } from '../../controls/euler-angles/euler-angles-input.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import {
-  AngleTriple,
+  EulerAnglesInput,
   PHI_THETA_PSI,
   formatDegrees,
   formatTriple,
-  pickKind,
-  pickSequence,
 } from '../../controls/euler-angles/euler-angles.js';
-import { lessonPointer, stepPointer } from '../../controls/lesson-pointer/lesson-pointer.js';
+import { showPointers } from '../../controls/lesson-pointer/lesson-pointer.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './representation-map.css';
 
@@ -45,17 +42,19 @@ const CARDS = [
  * (axisAngleFromMatrix) and the unit quaternion (quatFromMatrix), each with its count of numbers, constraints and
  * degrees of freedom, where it breaks down, and a pointer to the lesson that treats it.
  *
- * Props: sequence ('ZYZ'), kind ('intrinsic'), angles (initial, degrees). Saved: { angles }.
+ * Props and their defaults: props.js. Saved: { angles }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const sequence = pickSequence(props.sequence, 'ZYZ');
-  const kind = pickKind(props.kind);
-  let angles = startingAngles(saved, props, [30, 45, 60]);
+export function mount(host, { core, props, lang, save }) {
+  const { sequence, kind } = props;
+  let { angles } = props;
   let language = lang;
 
-  host.classList.add('widget-representation-map');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'representation-map',
+    title: 'map.title',
+    hint: 'map.hint',
+    sceneLabel: 'map.scene',
+    layout: `
     <div class="map-top">
       <div class="scene-box"></div>
       <div class="angles-slot"></div>
@@ -72,18 +71,21 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
           <p class="card-pointer"></p>
         </li>`,
       ).join('')}
-    </ol>`;
-  const $ = (selector) => host.querySelector(selector);
+    </ol>`,
+  });
+  const { $ } = shell;
   const card = (id, part) => host.querySelector(`[data-card="${id}"] ${part}`);
 
-  const view = new SceneView($('.scene-box'), { label: '' });
+  const { view } = shell;
   const { frame0, frame1: turned } = makeFramePair();
   const axisArrow = makeArrow([1, 0, 0], { length: 1.5, radius: 0.03, color: ACCENT, opacity: 0.7 });
   view.scene.add(frame0, turned, axisArrow);
 
-  const triple = new AngleTriple({
+  const triple = new EulerAnglesInput({
     lang,
-    values: angles,
+    sequence,
+    kind: 'intrinsic',
+    angles,
     names: PHI_THETA_PSI,
     onChange: (values) => {
       angles = values;
@@ -154,28 +156,16 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
     save({ angles: [...angles] });
   }
 
-  /** The lesson (or the step of this one) that treats each representation. */
+  /** Where each representation is treated: lesson.json's pointers, by card. */
   function pointers(lang) {
-    const at = (id) => card(id, '.card-pointer');
     for (const id of ['matrix', 'euler', 'vector', 'axis-angle', 'quaternion']) {
-      at(id).textContent = `${t('map.more', lang)} `;
+      showPointers(card(id, '.card-pointer'), t('map.more', lang), props.pointers[id] ?? [], lang);
     }
-    at('matrix').append(lessonPointer('frames-cosine', lang));
-    at('euler').append(
-      stepPointer('gimbal-lock', t('map.toGimbal', lang)),
-      ', ',
-      stepPointer('angles-from-matrix', t('map.toExtraction', lang)),
-    );
-    at('vector').append(lessonPointer('rodrigues', lang), ', ', lessonPointer('rotation-space', lang));
-    at('axis-angle').append(lessonPointer('rodrigues', lang));
-    at('quaternion').append(lessonPointer('quaternions', lang));
   }
 
   function setLanguage(next) {
     language = next;
-    $('.widget-title').textContent = t('map.title', next);
-    $('.scene-hint').textContent = t('map.hint', next);
-    view.setLabel(t('scene.label', next, { what: t('map.scene', next) }));
+    shell.setLanguage(next);
     for (const { id, numbers, constraints, titleKey, limitKey } of CARDS) {
       card(id, '.card-title').textContent = t(titleKey, next);
       const countKey = constraints === 0 ? 'map.countNone' : constraints === 1 ? 'map.countOne' : 'map.count';
@@ -193,5 +183,5 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   }
 
   setLanguage(lang);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }

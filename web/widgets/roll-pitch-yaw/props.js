@@ -5,6 +5,9 @@ export const props = {
   additionalProperties: false,
   properties: {
     /** [roll Ψ, pitch Θ, yaw Φ] in degrees */
-    angles: degreeTriple,
+    angles: { ...degreeTriple, default: [20, 15, 30] },
   },
 };
+
+/** Saved: { angles: [roll, pitch, yaw] }. */
+export const saved = ['angles'];

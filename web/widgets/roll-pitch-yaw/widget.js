@@ -1,12 +1,11 @@
-import { SceneView } from '../../scene/scene-view.js';
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { startingAngles } from '../../controls/euler-angles/euler-angles-input.js';
 import { formatError } from '../../controls/format/format.js';
 import { degToRad } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 
 /** The three controls, in the order the prose moves them: roll Ψ about x, pitch Θ about y, yaw Φ about z. */
@@ -22,15 +21,18 @@ const CONTROLS = [
  * (Ψ, Θ, Φ); the readout checks, with the core, that intrinsic ZYX (Φ, Θ, Ψ) is the same matrix. Its first column
  * is the nose (marked): rolling does not move it.
  *
- * Props: angles ([roll, pitch, yaw], degrees). Saved: { angles: [roll, pitch, yaw] }.
+ * Props and their defaults: props.js. Saved: { angles: [roll, pitch, yaw] }.
  */
-export function mount(host, { core, props = {}, lang, saved, save }) {
-  const angles = startingAngles(saved, props, [20, 15, 30]);
+export function mount(host, { core, props, lang, save }) {
+  const { angles } = props;
   let language = lang;
 
-  host.classList.add('widget-roll-pitch-yaw');
-  host.innerHTML = `
-    <h3 class="widget-title"></h3>
+  const shell = widgetShell(host, {
+    name: 'roll-pitch-yaw',
+    title: 'rpy.title',
+    sceneLabel: 'rpy.scene',
+    camera: [2.6, 2.4, 1.5],
+    layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -40,16 +42,12 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
         <p class="readout-note" data-readout="nose"></p>
         <p class="readout-check" data-readout="same"></p>
       </div>
-    </div>`;
-  const title = host.querySelector('.widget-title');
-  const hint = host.querySelector('.scene-hint');
+    </div>`,
+  });
   const noseNote = host.querySelector('[data-readout=nose]');
   const same = host.querySelector('[data-readout=same]');
 
-  const view = new SceneView(host.querySelector('.scene-box'), {
-    label: '',
-    cameraPosition: [2.6, 2.4, 1.5],
-  });
+  const { view } = shell;
   const { frame0, frame1: plane } = makeFramePair();
   view.scene.add(frame0, plane);
 
@@ -91,9 +89,7 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    title.textContent = t('rpy.title', next);
-    hint.textContent = t('scene.hint', next);
-    view.setLabel(t('scene.label', next, { what: t('rpy.scene', next) }));
+    shell.setLanguage(next);
     host.querySelector('legend').textContent = t('rpy.legend', next);
     noseNote.textContent = t('rpy.nose', next);
     const headers = matrix.element.querySelectorAll('thead th');
@@ -115,5 +111,5 @@ export function mount(host, { core, props = {}, lang, saved, save }) {
   }
 
   setLanguage(lang);
-  return { setLanguage, destroy: () => view.dispose() };
+  return { setLanguage, destroy: shell.destroy };
 }
