@@ -27,6 +27,8 @@ export default defineConfig({
         index: fileURLToPath(new URL('./web/index.html', import.meta.url)),
         lesson: fileURLToPath(new URL('./web/lesson.html', import.meta.url)),
         report: fileURLToPath(new URL('./web/report.html', import.meta.url)),
+        // one widget alone, for its end-to-end test (tests/e2e/widgets/)
+        widget: fileURLToPath(new URL('./web/widget.html', import.meta.url)),
       },
       // Named vendor chunks: three.js (drawing) and the text stack (markdown-it + KaTeX) change rarely and are
       // shared by both pages, so a browser caches them across lessons.

@@ -1,15 +1,5 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import {
-  DESKTOP,
-  PHONE,
-  canvasPixels,
-  gotoLesson,
-  horizontalOverflow,
-  launchBrowser,
-  openPage,
-  screenshot,
-  waitForFrameAfter,
-} from './browser.js';
+import { PHONE, gotoLesson, horizontalOverflow, launchBrowser, openPage, screenshot } from './browser.js';
 import { lessonAddress, manifest, readyLessons } from './course.js';
 
 const baseUrl = inject('baseUrl');
@@ -47,75 +37,7 @@ describe('the home page', () => {
   });
 });
 
-describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson page %s', (id, lesson) => {
-  it('opens with no console error, its steps, contents and prose typeset, and non-blank scenes', async () => {
-    const { page, errors } = await openPage(browser.context);
-    await page.setViewportSize(DESKTOP);
-    await gotoLesson(page, lessonAddress(baseUrl, id));
-    expect(await page.locator('section.step').evaluateAll((s) => s.map((e) => e.id))).toEqual(
-      lesson.steps.map((s) => s.id),
-    );
-    expect(await page.locator('.toc a').count()).toBe(lesson.steps.length);
-    expect(await page.locator('.step .katex').count()).toBeGreaterThan(0);
-    expect(await page.locator('h1').textContent()).toBe(lesson.title.fr);
-    await screenshot(page, `${id}-1280x720`);
-
-    const canvases = page.locator('canvas.scene-canvas');
-    for (let i = 0; i < (await canvases.count()); i++) {
-      const canvas = canvases.nth(i);
-      await canvas.scrollIntoViewIfNeeded();
-      await waitForFrameAfter(canvas, 0);
-      const pixels = await canvasPixels(canvas);
-      expect(pixels.drawn / (pixels.width * pixels.height), `canvas ${i} of ${id} is blank`).toBeGreaterThan(
-        0.01,
-      );
-    }
-    expect(errors).toEqual([]);
-    await page.close();
-  });
-
-  it('has no horizontal overflow at 390 px, with scene and text stacked and scenes resized', async () => {
-    const { page, errors } = await openPage(browser.context);
-    await page.setViewportSize(DESKTOP);
-    await gotoLesson(page, lessonAddress(baseUrl, id));
-    await page.setViewportSize(PHONE);
-    expect(await horizontalOverflow(page)).toBe(0);
-    const withWidgets = page.locator('section.step.with-widgets').first();
-    if (await withWidgets.count()) {
-      const [text, aside] = await Promise.all([
-        withWidgets.locator('.step-text').boundingBox(),
-        withWidgets.locator('.step-aside').boundingBox(),
-      ]);
-      expect(aside.y, 'the widgets come below the text').toBeGreaterThanOrEqual(text.y + text.height - 1);
-      expect(aside.x + aside.width).toBeLessThanOrEqual(PHONE.width);
-    }
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await screenshot(page, `${id}-390x844`);
-    const canvas = page.locator('.widget[data-ready="true"] canvas').first();
-    if (await canvas.count()) {
-      await canvas.scrollIntoViewIfNeeded();
-      await waitForFrameAfter(canvas, 0);
-      const pixels = await canvasPixels(canvas);
-      const cssWidth = await canvas.evaluate((c) => Math.round(c.clientWidth * window.devicePixelRatio));
-      expect(pixels.width, 'the drawing buffer follows the new size').toBe(cssWidth);
-      expect(pixels.drawn / (pixels.width * pixels.height)).toBeGreaterThan(0.01);
-      await screenshot(page, `${id}-widget-390x844`);
-    }
-    expect(errors).toEqual([]);
-    await page.close();
-  });
-
-  it('opens a deep link at its step', async () => {
-    const { page } = await openPage(browser.context);
-    await page.setViewportSize(DESKTOP);
-    const step = lesson.steps[Math.min(3, lesson.steps.length - 1)];
-    await gotoLesson(page, lessonAddress(baseUrl, id, step.id));
-    const box = await page.locator(`section#${step.id}`).boundingBox();
-    expect(box.y).toBeGreaterThanOrEqual(0);
-    expect(box.y).toBeLessThan(DESKTOP.height / 3);
-    await page.close();
-  });
-});
+// Each ready lesson page on its own (steps, scenes, languages, 390 px): tests/e2e/lesson-smoke.test.js.
 
 describe('lesson navigation', () => {
   const lessons = manifest.lessons;

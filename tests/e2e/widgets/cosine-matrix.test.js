@@ -1,0 +1,78 @@
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser } from '../browser.js';
+import {
+  deg,
+  expectClose,
+  expectPictureChange,
+  field,
+  fr,
+  itFitsBothSizesAndLanguages,
+  json,
+  openWidget,
+} from './kit.js';
+import { loadRotationCore } from '../../../web/core/rotation-core.js';
+
+// The cosine-matrix widget alone on its page (web/widget.html), driven as a student would; every readout is compared
+// with the rotation core computed here in node, and every control that moves something must change the picture.
+
+const NAME = 'cosine-matrix';
+/** the props a lesson gives it (the tests' numbers are worked out for them) */
+const PROPS = {};
+const baseUrl = inject('baseUrl');
+let browser;
+let core;
+beforeAll(async () => {
+  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
+});
+afterAll(() => browser?.close());
+const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+
+describe('step 3, cosine-form: cosine-matrix', () => {
+  it('30° about k₀: focusing entries shows i₀·i₁ = cos 30°, i₀·j₁ = cos 120° = −0.5, k₀·k₁ = 1 (the core’s entries)', async () => {
+    const { page, errors, widget, canvas } = await open();
+    for (const [name, value] of [
+      ['angle-1', '30'],
+      ['angle-2', '0'],
+      ['angle-3', '0'],
+    ])
+      await field(widget, name).fill(value);
+    const R = core.matrixFromEuler('ZYX', 'intrinsic', [deg(30), 0, 0]);
+    expectClose(await json(widget.locator('table.matrix')), R);
+    expectClose(R, core.rotationZ(deg(30)));
+    const readout = widget.locator('[data-readout="cosine"]');
+    const cells = widget.locator('table.matrix td');
+
+    await cells.nth(0).focus();
+    expect(await readout.textContent()).toBe(`Ligne 1, colonne 1 : i₀ · i₁ = cos 30,0° = ${fr(R[0])}`);
+    expect(fr(R[0])).toBe('0,866');
+
+    await expectPictureChange(canvas, () => page.keyboard.press('ArrowRight'), 'entry (1, 2) chosen');
+    expect(await cells.nth(1).evaluate((cell) => cell === document.activeElement)).toBe(true);
+    const entry = JSON.parse(await readout.getAttribute('data-entry'));
+    expect(entry).toMatchObject({ r: 0, c: 1 });
+    expect(entry.value).toBeCloseTo(R[1], 12);
+    expect(entry.degrees).toBeCloseTo(120, 9);
+    expect(await readout.textContent()).toBe('Ligne 1, colonne 2 : i₀ · j₁ = cos 120,0° = −0,500');
+
+    await cells.nth(8).hover();
+    expect(await readout.textContent()).toBe('Ligne 3, colonne 3 : k₀ · k₁ = cos 0,0° = 1,000');
+    await cells.nth(3).click();
+    expect(await readout.textContent()).toBe(`Ligne 2, colonne 1 : j₀ · i₁ = cos 60,0° = ${fr(R[3])}`);
+    expect(await widget.locator('[data-readout="rows"]').textContent()).toContain('j₀ dans le repère 1');
+
+    // a general rotation: every entry is the cosine of the angle the core finds between the two axes
+    await field(widget, 'angle-2').fill('40');
+    await field(widget, 'angle-3').fill('-25');
+    const G = core.matrixFromEuler('ZYX', 'intrinsic', [deg(30), deg(40), deg(-25)]);
+    await cells.nth(5).focus();
+    const general = JSON.parse(await readout.getAttribute('data-entry'));
+    expect(general.value).toBeCloseTo(G[5], 12);
+    expect(Math.cos(deg(general.degrees))).toBeCloseTo(G[5], 9);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe(`the ${NAME} widget on its page`, () => {
+  itFitsBothSizesAndLanguages(open, NAME);
+});

@@ -1,0 +1,67 @@
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser } from '../browser.js';
+import {
+  deg,
+  expectClose,
+  expectPictureChange,
+  field,
+  itFitsBothSizesAndLanguages,
+  json,
+  openWidget,
+} from './kit.js';
+import { loadRotationCore } from '../../../web/core/rotation-core.js';
+
+// The inverse-transpose widget alone on its page (web/widget.html), driven as a student would; every readout is compared
+// with the rotation core computed here in node, and every control that moves something must change the picture.
+
+const NAME = 'inverse-transpose';
+/** the props a lesson gives it (the tests' numbers are worked out for them) */
+const PROPS = {};
+const baseUrl = inject('baseUrl');
+let browser;
+let core;
+beforeAll(async () => {
+  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
+});
+afterAll(() => browser?.close());
+const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+
+describe('step 5, inverse-transpose: inverse-transpose', () => {
+  it('swapping the frames shows ¹R₀ = ⁰R₁ᵀ, and ⁰R₁ᵀ ⁰R₁ stays I whatever the turn', async () => {
+    const { page, errors, widget, canvas } = await open();
+    const R = core.matrixFromEuler('ZYX', 'intrinsic', [deg(30), 0, 0]);
+    expectClose(await json(widget.locator('[data-matrix="direct"] table')), R);
+    expect(await widget.locator('[data-matrix="inverse"]').isVisible()).toBe(false);
+
+    const swap = widget.locator('button.swap');
+    await expectPictureChange(canvas, () => swap.click(), 'swap the frames');
+    expect(await swap.getAttribute('aria-pressed')).toBe('true');
+    expect(await widget.locator('[data-matrix="inverse"]').isVisible()).toBe(true);
+    expect(await widget.locator('[data-matrix="direct"]').isVisible()).toBe(false);
+    const inverse = await json(widget.locator('[data-matrix="inverse"] table'));
+    expectClose(inverse, core.matTranspose(R));
+    expectClose(inverse, core.rotationZ(deg(-30)));
+
+    await widget.locator('[data-angle="angle-2"] input[type=range]').focus();
+    for (let i = 0; i < 25; i++) await page.keyboard.press('ArrowRight');
+    await field(widget, 'angle-3').fill('-70');
+    const G = core.matrixFromEuler('ZYX', 'intrinsic', [deg(30), deg(25), deg(-70)]);
+    expectClose(await json(widget.locator('[data-matrix="inverse"] table')), core.matTranspose(G));
+    const product = await json(widget.locator('[data-matrix="product"] table'));
+    expectClose(product, core.matMul(core.matTranspose(G), G));
+    expectClose(product, [1, 0, 0, 0, 1, 0, 0, 0, 1], 12);
+    expect(await widget.locator('[data-matrix="product"] td').first().textContent()).toBe('1,000');
+    expect(await widget.locator('[data-readout="defect"]').textContent()).toMatch(/‖⁰R₁ᵀ ⁰R₁ − I‖ = \d/);
+
+    await page.keyboard.press('Tab'); // keyboard reaches the swap button back
+    await swap.focus();
+    await page.keyboard.press('Enter');
+    expect(await swap.getAttribute('aria-pressed')).toBe('false');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe(`the ${NAME} widget on its page`, () => {
+  itFitsBothSizesAndLanguages(open, NAME);
+});

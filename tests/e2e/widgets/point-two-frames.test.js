@@ -1,0 +1,64 @@
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser } from '../browser.js';
+import {
+  deg,
+  expectClose,
+  expectPictureChange,
+  field,
+  itFitsBothSizesAndLanguages,
+  json,
+  openWidget,
+} from './kit.js';
+import { loadRotationCore } from '../../../web/core/rotation-core.js';
+
+// The point-two-frames widget alone on its page (web/widget.html), driven as a student would; every readout is compared
+// with the rotation core computed here in node, and every control that moves something must change the picture.
+
+const NAME = 'point-two-frames';
+/** the props a lesson gives it (the tests' numbers are worked out for them) */
+const PROPS = { point1: [1, 2, 3] };
+const baseUrl = inject('baseUrl');
+let browser;
+let core;
+beforeAll(async () => {
+  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
+});
+afterAll(() => browser?.close());
+const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+
+describe('step 4, change-of-frame: point-two-frames', () => {
+  it('the frame of step 2 and p¹ = (1, 2, 3) give p⁰ = (3, 1, 2); turning frame 1 changes p¹, not p⁰', async () => {
+    const { page, errors, widget, canvas } = await open();
+    await expectPictureChange(canvas, () => widget.locator('button.preset').click(), 'preset frame');
+    const R = core.matrixFromFrameAxes([0, 1, 0], [0, 0, 1], [1, 0, 0]);
+    expectClose(await json(widget.locator('table.matrix')), R);
+    for (const [i, value] of ['1', '2', '3'].entries()) await field(widget, `p1-${i + 1}`).fill(value);
+    const p0 = await json(widget.locator('[data-readout="p0"]'));
+    expectClose(p0, core.matApply(R, [1, 2, 3]));
+    expectClose(p0, [3, 1, 2]);
+    expect(await widget.locator('[data-readout="p0"]').textContent()).toContain('(3,000 ; 1,000 ; 2,000)');
+    expect(await field(widget, 'p0-1').inputValue()).toBe('3');
+
+    await field(widget, 'angle-1').fill('45');
+    const R2 = core.matrixFromEuler('ZYX', 'intrinsic', [deg(45), 0, deg(90)]);
+    expectClose(await json(widget.locator('[data-readout="p0"]')), p0);
+    const p1 = await json(widget.locator('[data-readout="p1"]'));
+    expectClose(p1, core.matApply(core.matTranspose(R2), p0));
+    expect(p1[0]).not.toBeCloseTo(1, 3);
+
+    // and back: typing p⁰ gives p¹ = ⁰R₁ᵀ p⁰
+    await field(widget, 'p0-2').fill('-1,5');
+    const typed = [p0[0], -1.5, p0[2]];
+    expectClose(
+      await json(widget.locator('[data-readout="p1"]')),
+      core.matApply(core.matTranspose(R2), typed),
+    );
+    await widget.locator('input[type=radio][value="frame0"]').check();
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe(`the ${NAME} widget on its page`, () => {
+  itFitsBothSizesAndLanguages(open, NAME);
+});
