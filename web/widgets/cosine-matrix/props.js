@@ -2,6 +2,8 @@ import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-typ
 
 export const props = {
   type: 'object',
+  description:
+    '⁰R₁ whose entries, hovered or focused, light the two axes and draw the angle whose cosine they are',
   additionalProperties: false,
   properties: {
     /** the Euler angles frame 1 is turned by; the default is 30° about k₀, the lesson's example */

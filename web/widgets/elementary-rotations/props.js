@@ -2,6 +2,8 @@ import { degrees } from '../prop-types.js';
 
 export const props = {
   type: 'object',
+  description:
+    'Rx(θ), Ry(θ), Rz(θ) from `core.rotationX/Y/Z`, a slider and a matrix each; the scene shows the one last moved (or chosen) with its axis and angle arc',
   additionalProperties: false,
   properties: {
     /** the elementary rotations shown, one panel each */

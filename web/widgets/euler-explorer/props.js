@@ -2,6 +2,7 @@ import { degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
+  description: 'any of the 12 sequences, intrinsic or extrinsic, three sliders, the object and R',
   additionalProperties: false,
   properties: {
     sequence: { ...eulerSequence, default: 'ZYZ' },

@@ -2,6 +2,7 @@ import { degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
+  description: 'angles back from a matrix: both solutions as ghosts, the family at the lock',
   additionalProperties: false,
   properties: {
     sequence: { ...eulerSequence, default: 'ZYZ' },

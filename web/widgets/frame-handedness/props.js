@@ -2,6 +2,8 @@ import { axisLetters } from '../prop-types.js';
 
 export const props = {
   type: 'object',
+  description:
+    'flip any axis; x × y drawn (core.crossMatrix/matApply) and compared with z; right- or left-handed from the determinant',
   additionalProperties: false,
   properties: {
     /** the axes flipped at first */

@@ -2,6 +2,8 @@ import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-typ
 
 export const props = {
   type: 'object',
+  description:
+    'turns frame 1 against frame 0 with three Euler-angle sliders or by dragging the body; shows ⁰R₁ from `core.matrixFromEuler`, whose COLUMNS are frame 1’s axes in frame 0, and `core.rotationDefect`',
   additionalProperties: false,
   properties: {
     /** the Euler angles frame 1 is turned by */

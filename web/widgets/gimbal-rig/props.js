@@ -2,6 +2,8 @@ import { bilingual, degreeTriple, eulerSequence, pointers } from '../prop-types.
 
 export const props = {
   type: 'object',
+  description:
+    'three nested rings for a sequence; at the lock two rings turn coplanar and one freedom is lost',
   additionalProperties: false,
   properties: {
     /** the sequence the rig is built for (intrinsic: the rings are the moving axes) */

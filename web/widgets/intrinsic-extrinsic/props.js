@@ -2,6 +2,7 @@ import { angleNames, degreeTriple, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
+  description: 'the same product animated about the moving axes and about the fixed axes, side by side',
   additionalProperties: false,
   properties: {
     /** the intrinsic sequence shown on the left; the right shows the reversed sequence, extrinsic */

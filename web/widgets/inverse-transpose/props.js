@@ -2,6 +2,7 @@ import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-typ
 
 export const props = {
   type: 'object',
+  description: 'swap the frames’ roles: ¹R₀ = ⁰R₁ᵀ, and ⁰R₁ᵀ ⁰R₁ = I from core.matMul',
   additionalProperties: false,
   properties: {
     sequence: { ...eulerSequence, default: 'ZYX' },

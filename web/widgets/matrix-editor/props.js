@@ -1,5 +1,7 @@
 export const props = {
   type: 'object',
+  description:
+    'type any 3×3 matrix: is it a rotation (core.rotationDefect), what it does to the frame, nearest rotation',
   additionalProperties: false,
   properties: {
     /** the matrix shown first, 9 numbers row-major (as typed) */

@@ -4,6 +4,8 @@ const axis = { enum: ['X', 'Y', 'Z'] };
 
 export const props = {
   type: 'object',
+  description:
+    'two copies turned by R_first R_second and R_second R_first, both matrices, their angular distance',
   additionalProperties: false,
   properties: {
     /** the two elementary rotations composed both ways, and their common angle in degrees */

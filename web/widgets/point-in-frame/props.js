@@ -2,6 +2,7 @@ const coordinate = { type: 'number', minimum: -2, maximum: 2 };
 
 export const props = {
   type: 'object',
+  description: 'a point moved by sliders or dragging; v = v1 x + v2 y + v3 z with its projections',
   additionalProperties: false,
   properties: {
     /** the point's coordinates at first */

@@ -4,6 +4,7 @@ const coordinate = { type: 'number', minimum: -4, maximum: 4 };
 
 export const props = {
   type: 'object',
+  description: 'a point in both frames: p⁰ = ⁰R₁ p¹ and p¹ = ⁰R₁ᵀ p⁰, both editable',
   additionalProperties: false,
   properties: {
     /** p¹, the point's coordinates in frame 1 at first */

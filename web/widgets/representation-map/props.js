@@ -2,6 +2,8 @@ import { degreeTriple, eulerKind, eulerSequence, pointers } from '../prop-types.
 
 export const props = {
   type: 'object',
+  description:
+    'one rotation as matrix, Euler angles, θu / Gibbs / MRP, axis–angle and quaternion, with their counts',
   additionalProperties: false,
   properties: {
     /** the Euler angles the student sets the rotation with, and reads back */
