@@ -1,6 +1,7 @@
 import { t } from '../../i18n/i18n.js';
 import { parseDecimal, parseDegrees } from '../format/parse-angle.js';
 import { formatNumber } from '../format/format.js';
+import './angle-input.css';
 
 let nextId = 0;
 

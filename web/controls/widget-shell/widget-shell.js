@@ -1,5 +1,6 @@
 import { SceneView } from '../../scene/scene-view.js';
 import { t } from '../../i18n/i18n.js';
+import './widget-shell.css';
 
 /**
  * The frame every widget is built in, written once: the host element's class (`widget-<name>`), the title, the

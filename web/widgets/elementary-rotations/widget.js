@@ -11,6 +11,7 @@ import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
 import { t } from '../../i18n/i18n.js';
+import './elementary-rotations.css';
 
 const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
 /** The axis whose tip the arc follows: the next one in the cycle x → y → z → x, which the rotation turns. */
