@@ -1,23 +1,28 @@
 /**
- * The widgets a lesson can embed, by the name lesson.json gives them (`steps[].widgets[].widget`). A widget is two
- * files of this folder: `<name>.js` (loaded only when a page needs it) and `<name>.props.js`, which exports `props`,
- * the JSON Schema of what lesson.json may pass (checked by tests/site). Adding a widget is adding those two files:
- * nothing here names a widget.
+ * The widgets a lesson can embed, by the name lesson.json gives them (`steps[].widgets[].widget`). A widget is one
+ * folder of web/widgets/, named like the widget:
+ *   widget.js   exports mount(host, context) → { setLanguage(lang), destroy() } (loaded only when a page needs it)
+ *   props.js    exports `props`, the JSON Schema of what lesson.json may pass, every property with its `default`,
+ *               and `saved`, the props the student's last change overrides (web/app/widget-props.js applies both,
+ *               so the widget reads `props.x` and never guesses)
+ *   strings.js  exports `STRINGS`, its interface words in French and English (merged by web/i18n/strings.js)
+ *   <name>.css  its styles, imported by widget.js (optional)
+ * and its end-to-end test, tests/e2e/widgets/<name>.test.js, on the page that holds only that widget
+ * (web/widget.html). Adding a widget is adding that folder: nothing here names a widget.
  *
- * A widget module exports `mount(host, context)` → `{ setLanguage(lang), destroy() }` where context is
- * `{ core, props, lang, saved, save, lessonId, stepId }` (docs/site.md).
+ * context is `{ core, props, lang, saved, save, stepId }` (docs/widgets.md).
  */
 
-const schemas = import.meta.glob('./*.props.js', { eager: true, import: 'props' });
-const modules = import.meta.glob(['./*.js', '!./*.props.js', '!./registry.js', '!./prop-types.js']);
+const schemas = import.meta.glob('./*/props.js', { eager: true });
+const modules = import.meta.glob('./*/widget.js');
 
-/** @type {Record<string, { load: () => Promise<any>, props: object }>} */
+/** @type {Record<string, { load: () => Promise<any>, props: object, saved: readonly (string | string[])[] }>} */
 export const WIDGETS = Object.fromEntries(
-  Object.entries(schemas).map(([path, props]) => {
-    const name = path.slice('./'.length, -'.props.js'.length);
-    const load = modules[`./${name}.js`];
-    if (!load) throw new Error(`widget ${name} has ${path} but no ${name}.js`);
-    return [name, { load, props }];
+  Object.entries(schemas).map(([path, { props, saved = [] }]) => {
+    const name = path.slice('./'.length, -'/props.js'.length);
+    const load = modules[`./${name}/widget.js`];
+    if (!load) throw new Error(`widget ${name} has ${path} but no ${name}/widget.js`);
+    return [name, { load, props, saved }];
   }),
 );
 
