@@ -1,12 +1,12 @@
+import { EULER_SEQUENCES } from '../core/euler-sequences.js';
+
 /** JSON Schema fragments shared by the widgets' `<name>/props.js` files (each prop then gives its own default). */
 
 /** An angle in degrees, as the UI shows it. */
 export const degrees = { type: 'number', minimum: -180, maximum: 180 };
 
 /** One of the 12 Euler sequences. */
-export const eulerSequence = {
-  enum: ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'],
-};
+export const eulerSequence = { enum: [...EULER_SEQUENCES] };
 
 export const eulerKind = { enum: ['intrinsic', 'extrinsic'] };
 

@@ -1,6 +1,6 @@
 import { t } from '../../i18n/i18n.js';
 import { renderTex } from '../../content/markdown.js';
-import { EULER_SEQUENCES } from '../../core/rotation-core.js';
+import { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from '../../core/euler-sequences.js';
 import { AngleInput } from '../angle-input/angle-input.js';
 import { formatNumber } from '../format/format.js';
 import { radToDeg } from '../format/units.js';
@@ -13,11 +13,10 @@ import './euler-angles.css';
  * units.js before calling the core.
  */
 
-// The two families of the core's 12 sequences. Until web/core/rotation-core.js exports PROPER_EULER_SEQUENCES and
-// TAIT_BRYAN_SEQUENCES, they are derived here, and only here: a proper Euler sequence repeats its first axis (ABA).
-export const PROPER_SEQUENCES = Object.freeze(EULER_SEQUENCES.filter((s) => s[0] === s[2]));
-export const TAIT_BRYAN_SEQUENCES = Object.freeze(EULER_SEQUENCES.filter((s) => s[0] !== s[2]));
-export const ALL_SEQUENCES = Object.freeze([...PROPER_SEQUENCES, ...TAIT_BRYAN_SEQUENCES]);
+// The core's 12 sequences in its two families (web/core/euler-sequences.js, checked against the core's own list).
+export const PROPER_SEQUENCES = PROPER_EULER_SEQUENCES;
+export { TAIT_BRYAN_SEQUENCES };
+export const ALL_SEQUENCES = EULER_SEQUENCES;
 
 /** The lecture's names of the three angles, as TeX and as plain text. */
 export const PHI_THETA_PSI = Object.freeze([
