@@ -1,13 +1,13 @@
 #!/usr/bin/env node
 /**
- * The instructor's grader: regrades students' submission files with the course's WebAssembly core.
+ * The instructor's grader: regrades students' submission files with the course's WebAssembly exercise engine.
  * Usage and decisions: README "Grading a class"; run with --help.
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import { loadRotationCore } from '../web/core/rotation-core.js';
+import { loadExerciseEngine } from '../web/core/exercise-engine.js';
 import { courseDefinition } from '../web/grader/course.js';
 import { detailsCsv, detailsJson, gradeClass, gradebookCsv } from '../web/grader/gradebook.js';
 import { parseRoster } from '../web/grader/roster.js';
@@ -104,9 +104,9 @@ async function main() {
   }
 
   const inputs = collectInputs(positionals);
-  const core = await loadRotationCore();
+  const engine = await loadExerciseEngine();
   const showProgress = !values.quiet && inputs.files.length >= 20;
-  const result = gradeClass(core, course, inputs.files, roster, { onProgress: progressBar(showProgress) });
+  const result = gradeClass(engine, course, inputs.files, roster, { onProgress: progressBar(showProgress) });
   result.rejected = [...inputs.rejected, ...result.rejected];
 
   const out = resolve(values.out);
@@ -115,7 +115,7 @@ async function main() {
   writeFileSync(join(out, 'details.csv'), detailsCsv(result));
   writeFileSync(
     join(out, 'details.json'),
-    JSON.stringify(detailsJson(course, result, core.version), null, 2),
+    JSON.stringify(detailsJson(course, result, engine.version), null, 2),
   );
 
   const log = (line = '') => process.stdout.write(`${line}\n`);

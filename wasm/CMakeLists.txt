@@ -15,8 +15,10 @@ set(ROT_SOURCES
   src/matrix.cpp
   src/normalization.cpp
   src/quaternion.cpp)
-file(GLOB EXERCISE_SOURCES CONFIGURE_DEPENDS src/exercise/*.cpp src/exercise/kinds/*.cpp)
-list(APPEND ROT_SOURCES ${EXERCISE_SOURCES})
+# The exercise engine: its own library and its own wasm module (loaded only when an exercise opens).
+# Each kind is a folder of src/exercise/kinds/ with its kind.cpp and its test specification spec.cpp.
+file(GLOB EXERCISE_SOURCES CONFIGURE_DEPENDS src/exercise/*.cpp src/exercise/kinds/*/kind.cpp)
+file(GLOB EXERCISE_SPECS CONFIGURE_DEPENDS src/exercise/kinds/*/spec.cpp)
 
 if(EMSCRIPTEN)
   # Never -I/usr/include inside the wasm build (it drags glibc headers in): an include folder
@@ -30,7 +32,7 @@ if(EMSCRIPTEN)
   endforeach()
 
   add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp)
-  target_include_directories(rotcore_wasm PRIVATE include bindings src/exercise ${GLM_LINK_DIR})
+  target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
   target_compile_options(rotcore_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(OUT_DIR ${CMAKE_SOURCE_DIR}/../web/core/gen)
   set_target_properties(rotcore_wasm PROPERTIES
@@ -43,10 +45,24 @@ if(EMSCRIPTEN)
     -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0
     -sEXPORTED_FUNCTIONS=_malloc,_free)
 
+  # The exercise engine's module: the core's C++ (not its bindings) and the engine, JSON text in and
+  # out (web/core/exercise-engine.js is its facade).
+  add_executable(exercise_wasm ${ROT_SOURCES} ${EXERCISE_SOURCES} bindings/exercise_bindings.cpp)
+  target_include_directories(exercise_wasm PRIVATE include ${GLM_LINK_DIR})
+  target_compile_options(exercise_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
+  set_target_properties(exercise_wasm PROPERTIES
+    OUTPUT_NAME exercise-engine
+    SUFFIX ".mjs"
+    RUNTIME_OUTPUT_DIRECTORY ${OUT_DIR})
+  target_link_options(exercise_wasm PRIVATE
+    -O3 -fwasm-exceptions --bind
+    -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
+    -sEXPORT_NAME=createExerciseEngine -sFILESYSTEM=0)
+
   # The native benchmark compiled to wasm and run by node: the batches without the JS boundary, so
   # `npm run bench` can tell the compiled code's cost from the copies' (docs/benchmarks.md).
   add_executable(rotcore_bench_wasm ${ROT_SOURCES} bench/bench_native.cpp)
-  target_include_directories(rotcore_bench_wasm PRIVATE include src/exercise ${GLM_LINK_DIR})
+  target_include_directories(rotcore_bench_wasm PRIVATE include ${GLM_LINK_DIR})
   target_compile_options(rotcore_bench_wasm PRIVATE -O3 -fwasm-exceptions)
   set_target_properties(rotcore_bench_wasm PROPERTIES SUFFIX ".cjs")
   target_link_options(rotcore_bench_wasm PRIVATE -O3 -fwasm-exceptions -sENVIRONMENT=node
@@ -57,20 +73,24 @@ else()
   enable_testing()
 
   add_library(rotcore STATIC ${ROT_SOURCES})
-  find_package(nlohmann_json REQUIRED)
   target_include_directories(rotcore PUBLIC include)
-  target_link_libraries(rotcore PUBLIC glm::glm nlohmann_json::nlohmann_json)
+  target_link_libraries(rotcore PUBLIC glm::glm)
   target_compile_options(rotcore PRIVATE -Wall -Wextra -Wpedantic)
 
+  find_package(nlohmann_json REQUIRED)
+  add_library(rotexercise STATIC ${EXERCISE_SOURCES})
+  target_link_libraries(rotexercise PUBLIC rotcore nlohmann_json::nlohmann_json)
+  target_compile_options(rotexercise PRIVATE -Wall -Wextra -Wpedantic)
+
   file(GLOB ROT_TESTS CONFIGURE_DEPENDS tests/*_test.cpp)
-  add_executable(rotcore_tests ${ROT_TESTS})
+  add_executable(rotcore_tests ${ROT_TESTS} ${EXERCISE_SPECS})
   target_include_directories(rotcore_tests PRIVATE tests)
-  target_link_libraries(rotcore_tests PRIVATE rotcore GTest::gtest_main)
+  target_link_libraries(rotcore_tests PRIVATE rotexercise GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(rotcore_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(rotcore_dump tests/dump_main.cpp)
-  target_link_libraries(rotcore_dump PRIVATE rotcore)
+  target_link_libraries(rotcore_dump PRIVATE rotexercise)
 
   add_executable(rotcore_bench bench/bench_native.cpp)
   target_link_libraries(rotcore_bench PRIVATE rotcore)

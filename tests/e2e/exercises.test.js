@@ -1,7 +1,7 @@
 // The exercise panels in Chromium: a student gives their id, answers right, wrong, with a misconception and with
 // input that does not parse, sees the matching feedback, the hints and the worked solution, practises on other
 // variants without touching the graded record, and finds everything again after a reload. The expected answers
-// are computed here, in node, with the same core for that student's seed.
+// are computed here, in node, with the same exercise engine for that student's seed.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { mkdir } from 'node:fs/promises';
@@ -16,7 +16,7 @@ import {
   openPage,
 } from './browser.js';
 import { readyLessons } from './course.js';
-import { loadRotationCore } from '../../web/core/rotation-core.js';
+import { loadExerciseEngine } from '../../web/core/exercise-engine.js';
 
 const baseUrl = inject('baseUrl');
 // The course id the site was built with (course.json: vite.config.js reads the same file, unless COURSE_CONFIG).
@@ -26,22 +26,22 @@ const lessons = Object.fromEntries(readyLessons().map(({ id, lesson }) => [id, l
 const exerciseOf = (lessonId, id) => lessons[lessonId].exercises.find((e) => e.id === id);
 
 let browser;
-let core;
+let engine;
 let page;
 let errors;
 beforeAll(async () => {
-  core = await loadRotationCore();
+  engine = await loadExerciseEngine();
   browser = await launchBrowser({ locale: 'en-US' });
   ({ page, errors } = await openPage(browser.context));
 });
 afterAll(() => browser?.close());
 
-/** The graded (attempt 0) or practice variant of an exercise for STUDENT, as the core makes it in node. */
+/** The graded (attempt 0) or practice variant of an exercise for STUDENT, as the engine makes it in node. */
 function variantOf(lessonId, id, attempt = 0) {
   const exercise = exerciseOf(lessonId, id);
   // the grader's seed key: "<lesson>/<exercise>" (docs/submissions.md)
-  const seed = core.exercises.deriveSeed(COURSE_ID, STUDENT, `${lessonId}/${id}`, attempt);
-  return { seed, exercise, ...core.exercises.generate(exercise.kind, exercise.params ?? {}, seed) };
+  const seed = engine.deriveSeed(COURSE_ID, STUDENT, `${lessonId}/${id}`, attempt);
+  return { seed, exercise, ...engine.generate(exercise.kind, exercise.params ?? {}, seed) };
 }
 
 const panel = (id) => page.locator(`#exercise-${id}`);

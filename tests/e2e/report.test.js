@@ -2,7 +2,7 @@
 // the misconceptions' explanations, switch language; a wrong file gets a message.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { DESKTOP, PHONE, horizontalOverflow, launchBrowser, openPage, screenshot } from './browser.js';
-import { loadRotationCore } from '../../web/core/rotation-core.js';
+import { loadExerciseEngine } from '../../web/core/exercise-engine.js';
 import { detailsJson, gradeClass } from '../../web/grader/gradebook.js';
 import { course, studentSubmission } from '../grader/fixtures.js';
 
@@ -11,7 +11,7 @@ let browser;
 let details;
 beforeAll(async () => {
   browser = await launchBrowser({ locale: 'en-GB' });
-  const core = await loadRotationCore();
+  const engine = await loadExerciseEngine();
   const c = course();
   const plans = [
     { 'l1/frame': 'right', 'l1/quat': 'right', 'l2/order': 'right' },
@@ -20,9 +20,9 @@ beforeAll(async () => {
   ];
   const files = plans.map((plan, i) => ({
     name: `${i}.json`,
-    content: JSON.stringify(studentSubmission(core, c, { id: `s${i}`, name: `Student ${i}` }, plan)),
+    content: JSON.stringify(studentSubmission(engine, c, { id: `s${i}`, name: `Student ${i}` }, plan)),
   }));
-  details = detailsJson(c, gradeClass(core, c, files, null), core.version);
+  details = detailsJson(c, gradeClass(engine, c, files, null), engine.version);
 });
 afterAll(() => browser?.close());
 

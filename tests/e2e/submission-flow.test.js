@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { gotoLesson, launchBrowser, openPage, screenshot } from './browser.js';
 import { readyLessons } from './course.js';
-import { loadRotationCore } from '../../web/core/rotation-core.js';
+import { loadExerciseEngine } from '../../web/core/exercise-engine.js';
 
 const baseUrl = inject('baseUrl');
 const COURSE = JSON.parse(readFileSync(new URL('../../course.json', import.meta.url), 'utf8'));
@@ -19,12 +19,12 @@ const STUDENT = 'e7654321';
 const lessons = Object.fromEntries(readyLessons().map(({ id, lesson }) => [id, lesson]));
 
 let browser;
-let core;
+let engine;
 let page;
 let errors;
 const dir = mkdtempSync(join(tmpdir(), 'submission-flow-'));
 beforeAll(async () => {
-  core = await loadRotationCore();
+  engine = await loadExerciseEngine();
   browser = await launchBrowser({ locale: 'en-GB' });
   ({ page, errors } = await openPage(browser.context));
 });
@@ -32,8 +32,8 @@ afterAll(() => browser?.close());
 
 function expectedOf(lessonId, exerciseId) {
   const ex = lessons[lessonId].exercises.find((e) => e.id === exerciseId);
-  const seed = core.exercises.deriveSeed(COURSE.id, STUDENT, `${lessonId}/${exerciseId}`, 0);
-  return core.exercises.generate(ex.kind, ex.params ?? {}, seed).expected;
+  const seed = engine.deriveSeed(COURSE.id, STUDENT, `${lessonId}/${exerciseId}`, 0);
+  return engine.generate(ex.kind, ex.params ?? {}, seed).expected;
 }
 const panel = (id) => page.locator(`#exercise-${id}`);
 async function answer(id, fields) {

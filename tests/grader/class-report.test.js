@@ -1,13 +1,13 @@
 // The class report's numbers, from the grader's own details.json.
 import { beforeAll, expect, test } from 'vitest';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import { detailsJson, gradeClass } from '../../web/grader/gradebook.js';
 import { classReport, validateGrades } from '../../web/report/class-report.js';
 import { course, studentSubmission } from './fixtures.js';
 
-let core;
+let engine;
 beforeAll(async () => {
-  core = await loadCore();
+  engine = await loadEngine();
 });
 
 test('distribution, success rates and misconceptions of a graded class', () => {
@@ -20,9 +20,9 @@ test('distribution, success rates and misconceptions of a graded class', () => {
   ];
   const files = plans.map((plan, i) => ({
     name: `${i}.json`,
-    content: JSON.stringify(studentSubmission(core, c, { id: `s${i}` }, plan)),
+    content: JSON.stringify(studentSubmission(engine, c, { id: `s${i}` }, plan)),
   }));
-  const grades = detailsJson(c, gradeClass(core, c, files, null), core.version);
+  const grades = detailsJson(c, gradeClass(engine, c, files, null), engine.version);
   const checked = validateGrades(JSON.parse(JSON.stringify(grades)));
   expect(checked.ok).toBe(true);
   const r = classReport(checked.grades, 4);

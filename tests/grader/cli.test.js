@@ -8,12 +8,12 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import { CONFIG, LESSONS, course, studentSubmission } from './fixtures.js';
 
 const bin = fileURLToPath(new URL('../../bin/grade-submissions.js', import.meta.url));
 let dir;
-let core;
+let engine;
 
 function write(path, content) {
   mkdirSync(join(path, '..'), { recursive: true });
@@ -21,7 +21,7 @@ function write(path, content) {
 }
 
 beforeAll(async () => {
-  core = await loadCore();
+  engine = await loadEngine();
   dir = mkdtempSync(join(tmpdir(), 'grader-'));
   // The course and its lessons, as files.
   write(join(dir, 'course.json'), JSON.stringify(CONFIG));
@@ -29,18 +29,18 @@ beforeAll(async () => {
     write(join(dir, 'lessons', id, 'lesson.json'), JSON.stringify(lesson));
   const c = course();
   const alice = studentSubmission(
-    core,
+    engine,
     c,
     { id: 'e001', name: 'Alice Martin' },
     { 'l1/frame': 'right', 'l2/order': 'right' },
   );
   const bob = studentSubmission(
-    core,
+    engine,
     c,
     { id: 'e002', name: '=HYPERLINK("http://x")' },
     { 'l1/frame': ['transposed', 'right'] },
   );
-  const dan = studentSubmission(core, c, { id: 'e004', name: 'Dan' }, { 'l1/quat': 'right' });
+  const dan = studentSubmission(engine, c, { id: 'e004', name: 'Dan' }, { 'l1/quat': 'right' });
   const subs = join(dir, 'subs');
   write(join(subs, 'alice.json'), JSON.stringify(alice));
   write(join(subs, 'malformed.json'), '{"format": "mouvements-3d/submission", ');

@@ -27,13 +27,13 @@ const transposeFields = (f) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => f[i]);
 /**
  * A student's submission. `answers`: exercise key → 'right' | 'wrong' | 'transposed' | 'abc' | list of those.
  */
-export function studentSubmission(core, c, student, answers, exportedAt = '2026-12-01T10:00:00Z') {
+export function studentSubmission(engine, c, student, answers, exportedAt = '2026-12-01T10:00:00Z') {
   const exercises = [];
   for (const ex of c.exercises) {
     const plan = [answers[ex.key] ?? []].flat();
     if (plan.length === 0) continue;
-    const seed = core.exercises.deriveSeed(c.id, student.id, ex.key, 0);
-    const v = core.exercises.generate(ex.kind, ex.params, seed);
+    const seed = engine.deriveSeed(c.id, student.id, ex.key, 0);
+    const v = engine.generate(ex.kind, ex.params, seed);
     const attempts = plan.map((how, i) => {
       let submission = structuredClone(v.expected);
       if (how === 'wrong' && submission.fields)
@@ -49,7 +49,7 @@ export function studentSubmission(core, c, student, answers, exportedAt = '2026-
     courseId: c.id,
     student,
     appVersion: 'test',
-    coreVersion: core.version,
+    coreVersion: engine.version,
     exercises,
     now: new Date(exportedAt),
   });

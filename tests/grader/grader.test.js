@@ -1,14 +1,14 @@
 // The grader: regrading from raw answers, the course's rules (latest/best, missing students,
 // other courses, off-roster students) and Moodle's CSV.
 import { beforeAll, describe, expect, test } from 'vitest';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import { detailsCsv, detailsJson, gradeClass, gradebookCsv } from '../../web/grader/gradebook.js';
 import { gradeSubmission } from '../../web/grader/grade.js';
 import { course, studentSubmission } from './fixtures.js';
 
-let core;
+let engine;
 beforeAll(async () => {
-  core = await loadCore();
+  engine = await loadEngine();
 });
 
 const file = (name, value) => ({ name, content: JSON.stringify(value) });
@@ -18,12 +18,12 @@ const bob = { id: 'e002', name: 'Bob Durand', email: 'bob@example.org' };
 describe('grading one submission', () => {
   test('right answers earn the points, mistakes do not, misconceptions are named', () => {
     const c = course();
-    const sub = studentSubmission(core, c, alice, {
+    const sub = studentSubmission(engine, c, alice, {
       'l1/frame': ['transposed', 'right'],
       'l1/quat': 'wrong',
       'l2/order': 'right',
     });
-    const g = gradeSubmission(core, c, sub);
+    const g = gradeSubmission(engine, c, sub);
     expect(g.max).toBe(4);
     const by = Object.fromEntries(g.results.map((r) => [r.key, r]));
     expect(by['l1/frame']).toMatchObject({
@@ -41,33 +41,33 @@ describe('grading one submission', () => {
     const c = course();
     // frame allows 2 attempts: the right answer third comes too late; "abc" does not use one up.
     const late = gradeSubmission(
-      core,
+      engine,
       c,
-      studentSubmission(core, c, alice, { 'l1/frame': ['wrong', 'wrong', 'right'] }),
+      studentSubmission(engine, c, alice, { 'l1/frame': ['wrong', 'wrong', 'right'] }),
     );
     expect(late.results[0].earned).toBe(0);
     const typo = gradeSubmission(
-      core,
+      engine,
       c,
-      studentSubmission(core, c, alice, { 'l1/frame': ['abc', 'wrong', 'right'] }),
+      studentSubmission(engine, c, alice, { 'l1/frame': ['abc', 'wrong', 'right'] }),
     );
     expect(typo.results[0]).toMatchObject({ earned: 2, attemptsGraded: 2 });
   });
 
   test('a score reported by the browser is ignored: only the raw answer counts', () => {
     const c = course();
-    const sub = studentSubmission(core, c, alice, { 'l1/frame': 'wrong' });
+    const sub = studentSubmission(engine, c, alice, { 'l1/frame': 'wrong' });
     sub.exercises[0].attempts[0].result = { correct: true, score: 1 };
     sub.score = 999;
-    expect(gradeSubmission(core, c, sub).total).toBe(0);
+    expect(gradeSubmission(engine, c, sub).total).toBe(0);
   });
 
   test('each student is graded on their own variant', () => {
     const c = course();
-    const aliceAnswers = studentSubmission(core, c, alice, { 'l1/frame': 'right' });
+    const aliceAnswers = studentSubmission(engine, c, alice, { 'l1/frame': 'right' });
     // Bob hands in Alice's answers under his own id: they do not fit his variant.
     const copied = { ...aliceAnswers, student: bob };
-    expect(gradeSubmission(core, c, copied).results[0].earned).toBe(0);
+    expect(gradeSubmission(engine, c, copied).results[0].earned).toBe(0);
   });
 });
 
@@ -79,22 +79,22 @@ describe('grading a class', () => {
   ];
 
   test('latest wins by default; best when the course says so; superseded files are listed', () => {
-    const early = studentSubmission(core, course(), alice, { 'l1/frame': 'right' }, '2026-12-01T10:00:00Z');
-    const late = studentSubmission(core, course(), alice, { 'l1/frame': 'wrong' }, '2026-12-02T10:00:00Z');
+    const early = studentSubmission(engine, course(), alice, { 'l1/frame': 'right' }, '2026-12-01T10:00:00Z');
+    const late = studentSubmission(engine, course(), alice, { 'l1/frame': 'wrong' }, '2026-12-02T10:00:00Z');
     const files = [file('early.json', early), file('late.json', late)];
-    const latest = gradeClass(core, course(), files, roster);
+    const latest = gradeClass(engine, course(), files, roster);
     expect(latest.students).toHaveLength(1);
     expect(latest.students[0]).toMatchObject({ file: 'late.json', total: 0 });
     expect(latest.superseded).toEqual([
       { file: 'early.json', student: 'e001', keptFile: 'late.json', rule: 'latest' },
     ]);
-    const best = gradeClass(core, course({ multipleSubmissions: 'best' }), files, roster);
+    const best = gradeClass(engine, course({ multipleSubmissions: 'best' }), files, roster);
     expect(best.students[0]).toMatchObject({ file: 'early.json', total: 2 });
   });
 
   test('roster students without a submission are listed and graded 0 or blank', () => {
-    const files = [file('a.json', studentSubmission(core, course(), alice, { 'l1/frame': 'right' }))];
-    const r = gradeClass(core, course(), files, roster);
+    const files = [file('a.json', studentSubmission(engine, course(), alice, { 'l1/frame': 'right' }))];
+    const r = gradeClass(engine, course(), files, roster);
     expect(r.missing.map((m) => m.id)).toEqual(['e002', 'e003']);
     const csv = gradebookCsv(course(), r, roster).split('\r\n');
     expect(csv[0]).toBe('ID number,Full name,Test total');
@@ -105,9 +105,9 @@ describe('grading a class', () => {
   });
 
   test('another course and off-roster students are rejected with the reason', () => {
-    const other = studentSubmission(core, course({ id: 'another-course' }), alice, { 'l1/frame': 'right' });
-    const stranger = studentSubmission(core, course(), { id: 'x999', name: 'Eve' }, { 'l1/frame': 'right' });
-    const r = gradeClass(core, course(), [file('other.json', other), file('eve.json', stranger)], roster);
+    const other = studentSubmission(engine, course({ id: 'another-course' }), alice, { 'l1/frame': 'right' });
+    const stranger = studentSubmission(engine, course(), { id: 'x999', name: 'Eve' }, { 'l1/frame': 'right' });
+    const r = gradeClass(engine, course(), [file('other.json', other), file('eve.json', stranger)], roster);
     expect(r.rejected).toEqual([
       { file: 'other.json', reason: 'for course "another-course", not "test-course"' },
       { file: 'eve.json', reason: 'student "x999" is not on the roster' },
@@ -117,9 +117,9 @@ describe('grading a class', () => {
 
   test('without a roster every valid submission is graded, identified by email if no ids', () => {
     const r = gradeClass(
-      core,
+      engine,
       course(),
-      [file('b.json', studentSubmission(core, course(), bob, { 'l2/order': 'right' }))],
+      [file('b.json', studentSubmission(engine, course(), bob, { 'l2/order': 'right' }))],
       null,
     );
     expect(r.students[0]).toMatchObject({ studentId: 'e002', total: 1 });
@@ -128,15 +128,15 @@ describe('grading a class', () => {
 
   test('the detailed outputs carry every exercise and the misconception codes', () => {
     const files = [
-      file('a.json', studentSubmission(core, course(), alice, { 'l1/frame': ['transposed', 'transposed'] })),
+      file('a.json', studentSubmission(engine, course(), alice, { 'l1/frame': ['transposed', 'transposed'] })),
     ];
-    const r = gradeClass(core, course(), files, roster);
+    const r = gradeClass(engine, course(), files, roster);
     const lines = detailsCsv(r).split('\r\n');
     expect(lines[0]).toBe(
       'Student ID,Name,Exercise,Points,Earned,Graded attempts,Correct,Misconceptions,File',
     );
     expect(lines[1]).toBe('e001,Alice Martin,l1/frame,2,0,2,no,transposed transposed,a.json');
-    const json = detailsJson(course(), r, core.version);
+    const json = detailsJson(course(), r, engine.version);
     expect(json.course.exercises.map((e) => e.key)).toEqual(['l1/frame', 'l1/quat', 'l2/order']);
     expect(json.students[0].results[0].misconceptions).toEqual(['transposed', 'transposed']);
     expect(json.missing).toHaveLength(2);
@@ -145,18 +145,18 @@ describe('grading a class', () => {
   test('partial credit from the lesson data', () => {
     const c = course();
     const ex = c.exercises.find((e) => e.key === 'l1/quat');
-    const seed = core.exercises.deriveSeed(c.id, alice.id, ex.key, 0);
-    const v = core.exercises.generate(ex.kind, ex.params, seed);
+    const seed = engine.deriveSeed(c.id, alice.id, ex.key, 0);
+    const v = engine.generate(ex.kind, ex.params, seed);
     // The direction typed unnormalized: (cos θ/2, sin θ/2 · d).
     const d = v.values.direction.value;
     const h = (v.values.angle.value * Math.PI) / 360;
-    const sub = studentSubmission(core, c, alice, {});
+    const sub = studentSubmission(engine, c, alice, {});
     sub.exercises.push({
       lessonId: 'l1',
       exerciseId: 'quat',
       attempts: [{ submission: { fields: [Math.cos(h), ...d.map((x) => Math.sin(h) * x)].map(String) } }],
     });
-    expect(gradeSubmission(core, c, sub).results[1]).toMatchObject({
+    expect(gradeSubmission(engine, c, sub).results[1]).toMatchObject({
       earned: 0.5,
       misconceptions: ['unnormalized'],
     });

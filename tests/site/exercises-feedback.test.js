@@ -5,7 +5,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import table from '../../lessons/misconceptions.json';
 import { attachFeedback, knownCodes, verdictOf, wordsFor } from '../../web/exercises/feedback.js';
 import { renderInline } from '../../web/content/markdown.js';
@@ -36,7 +36,7 @@ function invalidCodes() {
   for (const m of engine.matchAll(/invalid\(\s*"([a-z-]+)"/g)) codes.add(m[1]);
   for (const m of engine.matchAll(/return\s+"([a-z-]+)";/g)) codes.add(m[1]);
   for (const m of engine.matchAll(/\?\s*"([a-z-]+)"\s*:\s*"([a-z-]+)"/g)) codes.add(m[1]).add(m[2]);
-  const facade = read(fileURLToPath(new URL('../../web/core/rotation-core.js', import.meta.url)));
+  const facade = read(fileURLToPath(new URL('../../web/core/exercise-engine.js', import.meta.url)));
   for (const m of facade.matchAll(/code:\s*'([a-z-]+)'/g)) codes.add(m[1]);
   return codes;
 }
@@ -114,9 +114,9 @@ describe('lessons/misconceptions.json', () => {
 });
 
 describe('codes the core returns for constructed mistakes', () => {
-  let core;
+  let engine;
   beforeAll(async () => {
-    core = await loadCore();
+    engine = await loadEngine();
   });
 
   const transpose = (f) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => f[i]);
@@ -169,12 +169,12 @@ describe('codes the core returns for constructed mistakes', () => {
 
   it('every code returned has its words, and the words attach', () => {
     const seen = new Set();
-    for (const { kind } of core.exercises.kinds()) {
+    for (const { kind } of engine.kinds()) {
       for (let i = 0; i < 60; i++) {
-        const seed = core.exercises.deriveSeed('feedback-test', `s${i}`, kind, 0);
-        const { answer, expected } = core.exercises.generate(kind, {}, seed);
+        const seed = engine.deriveSeed('feedback-test', `s${i}`, kind, 0);
+        const { answer, expected } = engine.generate(kind, {}, seed);
         for (const submission of mistakes(answer, expected)) {
-          const result = core.exercises.grade(kind, {}, seed, submission, {});
+          const result = engine.grade(kind, {}, seed, submission, {});
           const withWords = attachFeedback(table, result, kind);
           const code = result.status === 'invalid' ? result.code : result.misconception;
           if (!code) continue;

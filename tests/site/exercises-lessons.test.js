@@ -2,7 +2,7 @@
 // grades correct through the JS API, its statement, hints and solution name only values the variant has and
 // typeset without a KaTeX error, and its params are ones the kind accepts.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import { lessonFileExists, lessonFolders, readLesson } from './course-files.js';
 import { fillTemplate, answerMarkdown, placeholders } from '../../web/exercises/values.js';
 import { renderMarkdown } from '../../web/content/markdown.js';
@@ -17,14 +17,14 @@ const cases = lessons.flatMap((lesson) =>
   lesson.exercises.map((exercise) => [lesson.id, exercise.id, lesson, exercise]),
 );
 
-let core;
+let engine;
 let kinds;
 beforeAll(async () => {
-  core = await loadCore();
-  kinds = new Map(core.exercises.kinds().map((k) => [k.kind, k]));
+  engine = await loadEngine();
+  kinds = new Map(engine.kinds().map((k) => [k.kind, k]));
 });
 
-const seedOf = (exerciseId, i) => core.exercises.deriveSeed('test-course', `student-${i}`, exerciseId, i % 3);
+const seedOf = (exerciseId, i) => engine.deriveSeed('test-course', `student-${i}`, exerciseId, i % 3);
 const texts = (exercise) => [
   ...['fr', 'en'].map((lang) => [`statement.${lang}`, exercise.statement[lang]]),
   ...exercise.hints.flatMap((hint, i) => ['fr', 'en'].map((lang) => [`hints[${i}].${lang}`, hint[lang]])),
@@ -78,9 +78,9 @@ describe.each(cases)('%s / %s', (_lessonId, _exerciseId, _lesson, exercise) => {
   it('names a kind of the core, with params it accepts (and a bogus one is refused)', () => {
     expect(kinds.has(exercise.kind), `unknown kind ${exercise.kind}`).toBe(true);
     const seed = seedOf(exercise.id, 0);
-    expect(() => core.exercises.generate(exercise.kind, exercise.params ?? {}, seed)).not.toThrow();
+    expect(() => engine.generate(exercise.kind, exercise.params ?? {}, seed)).not.toThrow();
     expect(() =>
-      core.exercises.generate(exercise.kind, { ...(exercise.params ?? {}), noSuchParameter: 1 }, seed),
+      engine.generate(exercise.kind, { ...(exercise.params ?? {}), noSuchParameter: 1 }, seed),
     ).toThrow(/noSuchParameter/);
   });
 
@@ -96,8 +96,8 @@ describe.each(cases)('%s / %s', (_lessonId, _exerciseId, _lesson, exercise) => {
     const missing = new Set();
     for (let i = 0; i < SEEDS; i++) {
       const seed = seedOf(exercise.id, i);
-      const variant = core.exercises.generate(exercise.kind, exercise.params ?? {}, seed);
-      const result = core.exercises.grade(
+      const variant = engine.generate(exercise.kind, exercise.params ?? {}, seed);
+      const result = engine.grade(
         exercise.kind,
         exercise.params ?? {},
         seed,
@@ -123,7 +123,7 @@ describe.each(cases)('%s / %s', (_lessonId, _exerciseId, _lesson, exercise) => {
   it('typesets statement, hints and solution in both languages without a KaTeX error or a leftover {{…}}', () => {
     for (let i = 0; i < 12; i++) {
       const seed = seedOf(exercise.id, i);
-      const variant = core.exercises.generate(exercise.kind, exercise.params ?? {}, seed);
+      const variant = engine.generate(exercise.kind, exercise.params ?? {}, seed);
       for (const lang of ['fr', 'en']) {
         const answer = answerMarkdown(variant.answer, variant.expected, lang);
         const all = [

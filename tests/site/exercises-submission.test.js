@@ -2,7 +2,7 @@
 // exported as a submission and regraded by the grader (web/grader/), give back the results the page showed.
 import { beforeAll, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import { readLesson } from './course-files.js';
 import { emptyState, stateProblems } from '../../web/state/schema.js';
 import { submittedExercises } from '../../web/exercises/submission-data.js';
@@ -14,15 +14,15 @@ const config = JSON.parse(readFileSync(new URL('../../course.json', import.meta.
 const lessons = Object.fromEntries(config.lessons.map((id) => [id, readLesson(id)]));
 const STUDENT = 'e1234567';
 
-let core;
+let engine;
 beforeAll(async () => {
-  core = await loadCore();
+  engine = await loadEngine();
 });
 
 /** What the panel does on Check: grade attempt-0's variant, keep the raw answer and the result. */
 function attempt(lessonId, exercise, submission, at) {
-  const seed = core.exercises.deriveSeed(config.id, STUDENT, `${lessonId}/${exercise.id}`, 0);
-  const r = core.exercises.grade(
+  const seed = engine.deriveSeed(config.id, STUDENT, `${lessonId}/${exercise.id}`, 0);
+  const r = engine.grade(
     exercise.kind,
     exercise.params ?? {},
     seed,
@@ -38,9 +38,9 @@ it('exports the graded attempts made for the student, and the grader agrees with
   state.student = { id: STUDENT, name: 'Alice Martin', localId: 'anonymous-0123456789ab' };
   const [frameMatrix] = lessons['frames-cosine'].exercises.filter((e) => e.id === 'frame-matrix');
   const [elementary] = lessons['frames-cosine'].exercises.filter((e) => e.id === 'identify-elementary');
-  const seedOf = (e) => core.exercises.deriveSeed(config.id, STUDENT, `frames-cosine/${e.id}`, 0);
-  const fm = core.exercises.generate(frameMatrix.kind, frameMatrix.params, seedOf(frameMatrix)).expected;
-  const el = core.exercises.generate(elementary.kind, elementary.params, seedOf(elementary)).expected;
+  const seedOf = (e) => engine.deriveSeed(config.id, STUDENT, `frames-cosine/${e.id}`, 0);
+  const fm = engine.generate(frameMatrix.kind, frameMatrix.params, seedOf(frameMatrix)).expected;
+  const el = engine.generate(elementary.kind, elementary.params, seedOf(elementary)).expected;
   const transposed = [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => fm.fields[i]);
   const record = (attempts, studentId = STUDENT) => ({
     studentId,
@@ -88,11 +88,11 @@ it('exports the graded attempts made for the student, and the grader agrees with
     courseId: config.id,
     student: { id: STUDENT, name: 'Alice Martin' },
     appVersion: '0.1.0',
-    coreVersion: core.version,
+    coreVersion: engine.version,
     exercises,
   });
   expect(validateSubmission(submission)).toMatchObject({ ok: true });
-  const graded = gradeSubmission(core, courseDefinition(config, lessons), submission);
+  const graded = gradeSubmission(engine, courseDefinition(config, lessons), submission);
   const byId = Object.fromEntries(graded.results.map((r) => [r.exerciseId, r]));
   const pageRecords = state.lessons['frames-cosine'].answers;
   expect(byId['frame-matrix'].misconceptions).toEqual(['transposed']);

@@ -133,10 +133,6 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(dualQuatTranslation);
   BIND(dualQuatMultiply);
   BIND(dualQuatTransformPoint);
-  BIND(exerciseKinds);
-  BIND(exerciseSeed);
-  BIND(exerciseGenerate);
-  BIND(exerciseGrade);
 
   BIND_BATCH(quatMultiply);
   BIND_BATCH(matrixFromQuat);

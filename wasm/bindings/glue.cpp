@@ -137,34 +137,3 @@ Array3 dualQuatTransformPoint(const DualQuatJS& dq, const Array3& p) {
 }
 
 }  // namespace glue
-
-#include "rot/exercise/exercise.hpp"
-
-namespace glue {
-namespace {
-rot::exercise::Json parseJson(const std::string& text, const char* what) {
-  rot::exercise::Json j = rot::exercise::Json::parse(text, nullptr, false);
-  if (j.is_discarded()) throw rot::InvalidInput(std::string(what) + " is not valid JSON");
-  return j;
-}
-}  // namespace
-
-std::string exerciseKinds() { return rot::exercise::listKinds().dump(); }
-std::string exerciseSeed(const std::string& courseId, const std::string& studentId,
-                         const std::string& exerciseId, int attempt) {
-  return rot::exercise::seedToHex(rot::exercise::deriveSeed(courseId, studentId, exerciseId, attempt));
-}
-std::string exerciseGenerate(const std::string& kind, const std::string& paramsJson,
-                             const std::string& seed) {
-  return rot::exercise::generate(kind, parseJson(paramsJson, "params"), seed).dump();
-}
-std::string exerciseGrade(const std::string& kind, const std::string& paramsJson, const std::string& seed,
-                          const std::string& submissionJson, const std::string& partialCreditJson) {
-  // A submission that is not JSON is the student's (or the file's) fault: an invalid answer, not an error.
-  const rot::exercise::Json submission = rot::exercise::Json::parse(submissionJson, nullptr, false);
-  if (submission.is_discarded()) return R"({"status":"invalid","code":"malformed","field":-1})";
-  return rot::exercise::grade(kind, parseJson(paramsJson, "params"), seed, submission,
-                              parseJson(partialCreditJson, "partialCredit"))
-      .dump();
-}
-}  // namespace glue

@@ -109,13 +109,3 @@ DualQuatJS dualQuatMultiply(const DualQuatJS& a, const DualQuatJS& b);
 Array3 dualQuatTransformPoint(const DualQuatJS& dq, const Array3& p);
 
 }  // namespace glue
-
-namespace glue {
-// Exercises: JSON text in and out (docs/exercises.md); the facade parses and stringifies.
-std::string exerciseKinds();
-std::string exerciseSeed(const std::string& courseId, const std::string& studentId,
-                         const std::string& exerciseId, int attempt);
-std::string exerciseGenerate(const std::string& kind, const std::string& paramsJson, const std::string& seed);
-std::string exerciseGrade(const std::string& kind, const std::string& paramsJson, const std::string& seed,
-                          const std::string& submissionJson, const std::string& partialCreditJson);
-}  // namespace glue

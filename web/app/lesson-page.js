@@ -106,6 +106,7 @@ async function build() {
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
   // (Not judged by scrollY: the browser's scroll anchoring moves it too while the widgets grow.)
   if (!readerMoved()) scrollToHash();
+  exercises.watch(); // the exercise engine loads when the reader comes near an exercise
   main.dataset.ready = 'true';
 }
 

@@ -373,68 +373,6 @@ function makeBatch(module) {
 }
 
 /**
- * The exercise engine (docs/exercises.md): JSON crosses to the core as text, so what the browser
- * grades and what the instructor's grader grades are the same computation on the same bytes.
- */
-function makeExercises(module) {
-  const raw = (fn, ...args) => {
-    try {
-      return module[fn](...args);
-    } catch (err) {
-      return rethrow(`exercises.${fn.replace(/^exercise/, '').toLowerCase()}`, err);
-    }
-  };
-  const call = (fn, ...args) => JSON.parse(raw(fn, ...args));
-  const json = (value, name) => {
-    if (value !== undefined && (value === null || typeof value !== 'object'))
-      throw new Error(`exercises: ${name} must be an object`);
-    return JSON.stringify(value ?? {});
-  };
-  const text = (value, name) => {
-    if (typeof value !== 'string')
-      throw new Error(`exercises: ${name} must be a string, got ${describe(value)}`);
-    return value;
-  };
-  return Object.freeze({
-    /** Every kind with its answer type and its parameters' defaults. */
-    kinds: () => call('exerciseKinds'),
-    /** The seed (16 hex digits) of a student's variant; attempt 0 is graded, 1, 2, … practice. */
-    deriveSeed: (courseId, studentId, exerciseId, attempt = 0) => {
-      if (!Number.isInteger(attempt) || attempt < 0)
-        throw new Error(`exercises.deriveSeed: attempt must be a whole number ≥ 0, got ${describe(attempt)}`);
-      return raw(
-        'exerciseSeed',
-        text(courseId, 'courseId'),
-        text(studentId, 'studentId'),
-        text(exerciseId, 'exerciseId'),
-        attempt,
-      );
-    },
-    /** { values, answer, expected } of the variant. */
-    generate: (kind, params, seed) =>
-      call('exerciseGenerate', text(kind, 'kind'), json(params, 'params'), text(seed, 'seed')),
-    /** { status: 'invalid', code, field } or { status: 'graded', correct, score, misconception }. */
-    grade: (kind, params, seed, submission, partialCredit) => {
-      // Whatever a student or a file hands in is graded or reported invalid, never thrown.
-      let submissionText;
-      try {
-        submissionText = JSON.stringify(submission ?? null);
-      } catch {
-        return { status: 'invalid', code: 'malformed', field: -1 };
-      }
-      return call(
-        'exerciseGrade',
-        text(kind, 'kind'),
-        json(params, 'params'),
-        text(seed, 'seed'),
-        submissionText,
-        json(partialCredit, 'partialCredit'),
-      );
-    },
-  });
-}
-
-/**
  * Loads the core. In the browser no option is needed (vite serves and bundles the .wasm); in node
  * the facade reads the .wasm next to the glue itself, unless `wasmBinary` is given.
  * @param {{ wasmBinary?: ArrayBuffer | Uint8Array }} [options]
@@ -494,7 +432,6 @@ export async function loadRotationCore(options = {}) {
     }
   };
 
-  core.exercises = makeExercises(module);
   return Object.freeze(core);
 }
 

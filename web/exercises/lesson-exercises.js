@@ -1,15 +1,22 @@
 import './exercises.css';
 import misconceptions from '../../lessons/misconceptions.json';
 import { courseId, exerciseSettings, showSolutions } from '../app/course-config.js';
-import { getCore } from '../app/core.js';
 import { t } from '../i18n/i18n.js';
+import { getExerciseEngine } from './engine.js';
 import { currentStudent, mountIdentityPanel } from './identity.js';
 import { mountExercise } from './panel.js';
 
 /**
  * The exercises of a lesson page: each step's exercises ("step" in lesson.json) after that step's text, and one
  * identity panel before the first of them. Changing the student id remakes every panel with that student's variants.
+ *
+ * The exercise engine is its own WebAssembly module, fetched only when an exercise opens: when the reader comes
+ * near a step's exercises (within about a screen), not before, so a page read for its text and widgets loads only
+ * the rotation core. Each host says where it stands in `data-engine`: "waiting", "loading", "ready" or "failed".
  */
+
+/** How far below (or above) the screen an exercise host opens the engine: about one screen ahead of the reader. */
+const OPEN_MARGIN = '100% 0px';
 
 /**
  * @param {{
@@ -18,7 +25,9 @@ import { mountExercise } from './panel.js';
  *   store: import('../state/store.js').Store,
  *   lang: 'fr'|'en'
  * }} options
- * @returns {{ ready: Promise<void>, setLanguage(lang: 'fr'|'en'): void }}
+ * @returns {{ ready: Promise<void>, watch(): void, setLanguage(lang: 'fr'|'en'): void }} ready: the page can go on
+ *   (the exercises' places are set; the engine comes when one opens); watch: call once the page is laid out, from
+ *   then on the reader's coming near an exercise opens the engine
  */
 export function mountLessonExercises({ lesson, steps, store, lang }) {
   // In the order the page shows them (step by step), which is also how they are numbered.
@@ -34,13 +43,17 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
   }
   let mounted = [];
   let identity = null;
+  let opening = null;
+  const setState = (state) => hosts.forEach((host) => (host.dataset.engine = state));
+  setState('waiting');
 
-  const ready = (async () => {
-    if (hosts.size === 0) return;
-    let core;
+  async function open() {
+    setState('loading');
+    let engine;
     try {
-      core = await getCore();
+      engine = await getExerciseEngine();
     } catch (error) {
+      setState('failed');
       for (const host of hosts.values())
         host.textContent = t('exercises.broken', lang, { reason: error.message });
       return;
@@ -55,7 +68,7 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
         mountExercise(hosts.get(exercise.step), {
           exercise,
           number: i + 1,
-          core,
+          engine,
           table: misconceptions,
           lang,
           courseId,
@@ -69,10 +82,28 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
     };
     identity = mountIdentityPanel(identityHost, { store, lang, onChange: mountAll });
     mountAll();
-  })();
+    setState('ready');
+  }
+  const openOnce = () => (opening ??= open());
+
+  // Watched once the page is laid out (before, every host sits near the top and would open at once).
+  function watch() {
+    if (hosts.size === 0 || opening) return;
+    if (typeof IntersectionObserver === 'undefined') return void openOnce();
+    const observer = new IntersectionObserver(
+      (entries) => {
+        if (!entries.some((e) => e.isIntersecting)) return;
+        observer.disconnect();
+        openOnce();
+      },
+      { rootMargin: OPEN_MARGIN },
+    );
+    hosts.forEach((host) => observer.observe(host));
+  }
 
   return {
-    ready,
+    ready: Promise.resolve(),
+    watch,
     setLanguage(next) {
       lang = next;
       identity?.setLanguage(next);

@@ -6,7 +6,7 @@ import { answerMarkdown, fillTemplate } from './values.js';
 
 /**
  * One exercise of a lesson: its statement with the student's variant, inputs for its answer type, Check, hints, the
- * worked solution, and a practice mode. Every variant and every grade comes from the core (core.exercises); this
+ * worked solution, and a practice mode. Every variant and every grade comes from the exercise engine (web/core/exercise-engine.js); this
  * file only shows them and keeps the record.
  *
  * The graded variant is attempt 0 of deriveSeed(course id, student id, "<lesson>/<exercise>", attempt), the seed the
@@ -40,7 +40,7 @@ function pointsText(x, lang) {
 /**
  * @param {HTMLElement} host
  * @param {{
- *   exercise: object, number: number, core: object, table: object, lang: 'fr'|'en',
+ *   exercise: object, number: number, engine: import('../core/exercise-engine').ExerciseEngine, table: object, lang: 'fr'|'en',
  *   courseId: string, student: { id: string }, lessonId: string,
  *   settings: { counts: boolean, points: number, attempts: number, showSolutions: boolean },
  *   store: import('../state/store.js').Store
@@ -49,7 +49,7 @@ function pointsText(x, lang) {
  * @returns {{ setLanguage(lang: 'fr'|'en'): void, destroy(): void }}
  */
 export function mountExercise(host, options) {
-  const { exercise, number, core, table, courseId, student, lessonId, store, settings } = options;
+  const { exercise, number, engine, table, courseId, student, lessonId, store, settings } = options;
   let lang = options.lang;
   const maxAttempts = settings.attempts;
   const points = settings.points;
@@ -97,7 +97,7 @@ export function mountExercise(host, options) {
   let inputs = null;
   let record = null;
   let feedback = null; // the last result with its words, re-worded on a language switch
-  let failure = null; // lesson data the core refused (bad params): shown instead of the exercise
+  let failure = null; // lesson data the engine refused (bad params): shown instead of the exercise
 
   const graded = () => attempt === 0;
   const finished = () =>
@@ -110,11 +110,11 @@ export function mountExercise(host, options) {
     attempt = nextAttempt;
     feedback = null;
     failure = null;
-    seed = core.exercises.deriveSeed(courseId, student.id, seedKey, attempt);
+    seed = engine.deriveSeed(courseId, student.id, seedKey, attempt);
     root.dataset.seed = seed;
     root.dataset.mode = graded() ? 'graded' : 'practice';
     try {
-      variant = core.exercises.generate(exercise.kind, exercise.params ?? {}, seed);
+      variant = engine.generate(exercise.kind, exercise.params ?? {}, seed);
     } catch (error) {
       failure = error.message;
       variant = null;
@@ -147,7 +147,7 @@ export function mountExercise(host, options) {
     const submission = inputs.read();
     let result;
     try {
-      result = core.exercises.grade(
+      result = engine.grade(
         exercise.kind,
         exercise.params ?? {},
         seed,

@@ -1,25 +1,25 @@
 /**
- * Regrades one submission with the core: every attempt from its raw answer and the student's seed
+ * Regrades one submission with the exercise engine (web/core/exercise-engine.js): every attempt from its raw answer and the student's seed
  * for attempt 0 (the graded variant), exactly as the page graded it. An exercise scores the best of
  * its first `attempts` graded attempts; invalid input never counted in the page and does not here.
  */
 
 /**
- * @param {import('../core/rotation-core').RotationCore} core
+ * @param {import('../core/exercise-engine').ExerciseEngine} engine
  * @param {ReturnType<import('./course.js').courseDefinition>} course
  * @param {object} submission a validated submission
  */
-export function gradeSubmission(core, course, submission) {
+export function gradeSubmission(engine, course, submission) {
   const byKey = new Map();
   for (const ex of submission.exercises) byKey.set(`${ex.lessonId}/${ex.exerciseId}`, ex);
   const studentId = submission.student.id;
   const results = course.exercises.map((ex) => {
     const handed = byKey.get(ex.key);
-    const seed = core.exercises.deriveSeed(course.id, studentId, ex.key, 0);
+    const seed = engine.deriveSeed(course.id, studentId, ex.key, 0);
     const graded = [];
     for (const attempt of handed?.attempts ?? []) {
       if (graded.length >= ex.attempts) break;
-      const r = core.exercises.grade(ex.kind, ex.params, seed, attempt.submission, ex.partialCredit);
+      const r = engine.grade(ex.kind, ex.params, seed, attempt.submission, ex.partialCredit);
       if (r.status === 'graded') graded.push(r);
     }
     const best = graded.reduce((m, r) => Math.max(m, r.score), 0);

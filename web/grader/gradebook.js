@@ -9,13 +9,13 @@ import { parseSafeJson } from './safe-json.js';
 import { validateSubmission } from './submission.js';
 
 /**
- * @param {import('../core/rotation-core').RotationCore} core
+ * @param {import('../core/exercise-engine').ExerciseEngine} engine
  * @param {ReturnType<import('./course.js').courseDefinition>} course
  * @param {{ name: string, content: string | Uint8Array }[]} files
  * @param {{ id: string, email: string, name: string }[] | null} roster
  * @param {{ onProgress?: (done: number, total: number) => void }} [options]
  */
-export function gradeClass(core, course, files, roster, { onProgress } = {}) {
+export function gradeClass(engine, course, files, roster, { onProgress } = {}) {
   const rejected = [];
   const graded = [];
   const rosterKey = (s) => [s.id, s.email].filter(Boolean).map((k) => k.toLowerCase());
@@ -39,7 +39,7 @@ export function gradeClass(core, course, files, roster, { onProgress } = {}) {
         return rejected.push({ file: file.name, reason: `student "${sub.student.id}" is not on the roster` });
     }
     try {
-      const result = gradeSubmission(core, course, sub);
+      const result = gradeSubmission(engine, course, sub);
       graded.push({ file: file.name, exportedAt: sub.exportedAt, rosterEntry: student, ...result });
     } catch (error) {
       rejected.push({ file: file.name, reason: `could not be graded (${error.message})` });

@@ -1,5 +1,5 @@
-// Compose two rotations given as quaternions (quaternion lesson): q1 first, then q2, is q2 q1.
-#include "kinds.hpp"
+// Compose two rotations given as quaternions: q1 first, then q2, is q2 q1.
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

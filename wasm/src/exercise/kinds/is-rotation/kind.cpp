@@ -1,5 +1,5 @@
-// Is this matrix a rotation, and if not, why not (lesson 1, "is-rotation")? RRᵀ = I and det R = +1.
-#include "kinds.hpp"
+// Is this matrix a rotation, and if not, why not? RRᵀ = I and det R = +1.
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,7 +1,7 @@
-// The matrix of given Euler angles in a given sequence and kind (lesson 2, "euler-sequences").
+// The matrix of given Euler angles in a given sequence and kind.
 // Mistakes: the other kind (the product read backwards), the transpose, and trigonometry done
 // with the degrees as radians.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,7 +1,7 @@
-// From intrinsic to extrinsic (lesson 2, "intrinsic-extrinsic"): intrinsic ABC (a, b, c) is
+// From intrinsic to extrinsic: intrinsic ABC (a, b, c) is
 // extrinsic CBA (c, b, a). The student picks the extrinsic sequence and types the angles; any
 // extrinsic triple that builds the same rotation is right.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,8 +1,8 @@
-// The quaternion of a rotation by θ about a direction (quaternion lesson): [cos θ/2, sin θ/2 u]
+// The quaternion of a rotation by θ about a direction: [cos θ/2, sin θ/2 u]
 // with u the UNIT direction. Each classic mistake gives its own wrong quaternion.
 #include <cmath>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

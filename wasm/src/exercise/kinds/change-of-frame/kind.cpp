@@ -1,6 +1,6 @@
-// Coordinates of a point in the other frame (lesson 1, "change-of-frame"): p⁰ = ⁰R₁ p¹, and back
+// Coordinates of a point in the other frame: p⁰ = ⁰R₁ p¹, and back
 // p¹ = ⁰R₁ᵀ p⁰. The mistake: the matrix applied the wrong way (the transpose for the matrix).
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,9 +1,9 @@
-// Which sequence produced this orientation, given the three angles (lesson 2, "euler-sequences")?
+// Which sequence produced this orientation, given the three angles?
 // The distractors are checked not to produce it too; choosing the reversed sequence is reading the
 // product in the wrong order.
 #include <algorithm>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

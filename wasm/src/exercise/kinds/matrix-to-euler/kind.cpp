@@ -1,8 +1,8 @@
-// The angles of a given matrix in a given sequence and kind (lesson 2, "angles-from-matrix"). Any
+// The angles of a given matrix in a given sequence and kind. Any
 // triple that builds the matrix is right — both solutions away from the lock, the whole family
 // at it. Mistakes are other readings of the student's triple: the other kind, the triple
 // reversed, radians typed for degrees.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,9 +1,9 @@
-// One entry of ⁰R₁ as a cosine (lesson 1, "cosine-form"): entry (row r, column c) is the cosine of
+// One entry of ⁰R₁ as a cosine: entry (row r, column c) is the cosine of
 // the angle between axis r of frame 0 and axis c of frame 1. Reading (c, r) instead is the
 // transposed convention.
 #include <cmath>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,5 +1,5 @@
-// The inverse of a rotation is its transpose (lesson 1, "inverse-transpose").
-#include "kinds.hpp"
+// The inverse of a rotation is its transpose.
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,6 +1,6 @@
-// Build ⁰R₁ from frame 1's axes given in frame 0 (lesson 1, "two-frames"). The classic mistake is
+// Build ⁰R₁ from frame 1's axes given in frame 0. The classic mistake is
 // to write the axes as rows, as the lecture's slide does: that is ¹R₀, the transpose.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,6 +1,6 @@
-// Order the three elementary matrices of an Euler sequence, left to right (lesson 2,
-// "intrinsic-extrinsic"): intrinsic ABC (φ, θ, ψ) is R_A(φ) R_B(θ) R_C(ψ); extrinsic is the reverse.
-#include "kinds.hpp"
+// Order the three elementary matrices of an Euler sequence, left to right
+// as the product reads: intrinsic ABC (φ, θ, ψ) is R_A(φ) R_B(θ) R_C(ψ); extrinsic is the reverse.
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,8 +1,8 @@
-// Which elementary rotation is this matrix, and by what angle (lesson 1, "elementary-rotations")?
+// Which elementary rotation is this matrix, and by what angle?
 // Reading the matrix transposed flips the angle's sign; a calculator in radians gives θ in rad.
 #include <cmath>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,10 +1,10 @@
-// The axis and angle of a rotation matrix (Rodrigues lesson): any (θ, u) that builds the matrix is
+// The axis and angle of a rotation matrix: any (θ, u) that builds the matrix is
 // right — (−θ, −u) and θ + 360°k included — judged by the rotation it builds, not by its numbers.
 // Mistakes: the inverse rotation (the angle's sign, or the transposed matrix read), an axis that is
 // not a unit vector, radians typed for degrees.
 #include <cmath>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

@@ -1,6 +1,6 @@
-// Where does a body axis go after a sequence (lesson 2, "intrinsic-extrinsic")? Axis k of the
+// Where does a body axis go after a sequence? Axis k of the
 // body ends along column k of the matrix. Mistakes: the other kind, and row k (the transpose).
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {

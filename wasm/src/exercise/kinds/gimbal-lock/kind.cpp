@@ -1,7 +1,7 @@
-// Is this configuration at gimbal lock, and which freedom is lost (lesson 2, "gimbal-lock")? At the
+// Is this configuration at gimbal lock, and which freedom is lost? At the
 // lock the first and third rotations turn about the same axis: only their sum (or difference)
 // still acts. The answer is found by the core: by moving the first and third angles together.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
