@@ -62,6 +62,12 @@ const verdict = (id) => panel(id).locator('.ex-feedback').getAttribute('data-ver
 const feedbackText = (id) => panel(id).locator('.ex-feedback').textContent();
 const attemptsText = (id) => panel(id).locator('.ex-attempts').textContent();
 
+/** Brings the page's first exercises on screen, which opens the exercise engine, and waits for the panels. */
+async function openExercises() {
+  await page.locator('.step-exercises').first().scrollIntoViewIfNeeded();
+  await page.waitForSelector('.step-exercises[data-engine="ready"]');
+}
+
 async function shoot(locator, name) {
   await mkdir(SCREENSHOTS, { recursive: true });
   // A panel taller than the window is shot in pieces; the sticky site header would cover part of it.
@@ -69,6 +75,31 @@ async function shoot(locator, name) {
   await locator.scrollIntoViewIfNeeded();
   await locator.screenshot({ path: join(SCREENSHOTS, `exercises-${name}.png`) });
 }
+
+describe('the exercise engine, loaded on demand', () => {
+  it('is not fetched by a lesson page until the reader comes near an exercise', async () => {
+    const wasm = [];
+    const onRequest = (request) => {
+      if (new URL(request.url()).pathname.endsWith('.wasm')) wasm.push(new URL(request.url()).pathname);
+    };
+    page.on('request', onRequest);
+    try {
+      await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine`);
+      // the widgets have drawn with the rotation core; give a stray fetch the time to show
+      await page.waitForTimeout(300);
+      expect(wasm.length).toBe(1);
+      expect(wasm[0]).toMatch(/\/rotcore[^/]*\.wasm$/);
+      expect(await page.locator('.step-exercises[data-engine="waiting"]').count()).toBeGreaterThan(0);
+      expect(await page.locator('.exercise').count()).toBe(0);
+      await openExercises();
+      expect(wasm.some((path) => /\/exercise-engine[^/]*\.wasm$/.test(path))).toBe(true);
+      expect(wasm.length).toBe(2);
+      expect(await page.locator('.exercise[data-seed]').count()).toBeGreaterThan(0);
+    } finally {
+      page.off('request', onRequest);
+    }
+  });
+});
 
 describe('exercises in lesson 1', () => {
   it('starts anonymous, then takes the student id once', async () => {
@@ -303,10 +334,12 @@ describe('exercises in lesson 2', () => {
   it('fits a phone: no horizontal overflow, and the panels read at 390 px', async () => {
     await page.setViewportSize(PHONE);
     await gotoLesson(page, `${baseUrl}lesson.html?id=euler-angles#angles-from-matrix`);
+    await openExercises();
     expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
     await shoot(panel('matrix-to-euler-lock'), 'matrix-to-euler-phone');
     await shoot(panel('euler-product-order'), 'order-phone');
     await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    await openExercises();
     expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
     await shoot(panel('frame-matrix'), 'frame-matrix-phone');
     await shoot(panel('identify-elementary'), 'partial-phone');

@@ -16,8 +16,9 @@ const read = (path) => readFileSync(path, 'utf8');
 /** Misconception codes written in the kinds: `{false, "code"}`, `misconception = "code"`, `{"code", wrongValue}`. */
 function codesInKinds() {
   const codes = new Set();
-  for (const file of readdirSync(`${exerciseSrc}kinds`).filter((f) => f.endsWith('.cpp'))) {
-    const text = read(`${exerciseSrc}kinds/${file}`);
+  const kindDirs = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true }).filter((d) => d.isDirectory());
+  for (const { name } of kindDirs) {
+    const text = read(`${exerciseSrc}kinds/${name}/kind.cpp`);
     for (const m of text.matchAll(/\{\s*false,\s*"([a-z-]+)"\s*\}/g)) codes.add(m[1]);
     for (const m of text.matchAll(/misconception\s*=\s*"([a-z-]+)"/g)) codes.add(m[1]);
     // a (code, wrong value) pair of judgeAgainst or of a candidate list: the value is an expression, not a string
