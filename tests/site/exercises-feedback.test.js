@@ -10,6 +10,10 @@ import table from '../../lessons/misconceptions.json';
 import { attachFeedback, knownCodes, verdictOf, wordsFor } from '../../web/exercises/feedback.js';
 import { renderInline } from '../../web/content/markdown.js';
 
+const lessonExercise = (lessonId, id) =>
+  JSON.parse(
+    read(fileURLToPath(new URL(`../../lessons/${lessonId}/lesson.json`, import.meta.url))),
+  ).exercises.find((e) => e.id === id);
 const exerciseSrc = fileURLToPath(new URL('../../wasm/src/exercise/', import.meta.url));
 const read = (path) => readFileSync(path, 'utf8');
 
@@ -85,7 +89,7 @@ describe('lessons/misconceptions.json', () => {
   it('typesets its formulas (the panel renders the words as inline Markdown with KaTeX)', () => {
     for (const section of ['misconceptions', 'invalid'])
       for (const [code, entry] of Object.entries(table[section]))
-        for (const words of [entry, entry.noField, ...Object.values(entry.byKind ?? {})].filter(Boolean))
+        for (const words of [entry, entry.noField].filter(Boolean))
           for (const lang of ['fr', 'en']) {
             expect((words[lang].match(/\$/g) ?? []).length % 2, `${code}.${lang}: unbalanced $`).toBe(0);
             expect(renderInline(words[lang], lang), `${code}.${lang}`).not.toMatch(/katex-error/);
@@ -93,24 +97,60 @@ describe('lessons/misconceptions.json', () => {
   });
 
   it('has the documented codes too, and only well-formed entries', () => {
-    for (const code of [
-      'radians-degrees',
-      'reversed-order',
-      'intrinsic-extrinsic',
-      'scalar-last',
-      'conjugate',
-    ])
+    for (const code of ['reversed-order', 'intrinsic-extrinsic', 'scalar-last', 'conjugate'])
       expect(bilingual(table.misconceptions[code]), code).toBe(true);
     for (const section of ['misconceptions', 'invalid'])
       for (const [code, entry] of Object.entries(table[section])) {
+        // no per-kind wording here: an exercise words a code its own way in its lesson.json ("feedback")
         expect(
-          Object.keys(entry).filter((k) => !['fr', 'en', 'byKind', 'noField'].includes(k)),
+          Object.keys(entry).filter((k) => !['fr', 'en', 'noField'].includes(k)),
           code,
         ).toEqual([]);
-        for (const [kind, words] of Object.entries(entry.byKind ?? {}))
-          expect(bilingual(words), `${code}/${kind}`).toBe(true);
         if (entry.noField) expect(entry.noField.fr && entry.noField.en, code).toBeTruthy();
       }
+  });
+});
+
+/** The misconception codes docs/exercises.md lists: the first column of its "Misconception codes" table. */
+function codesInDocs() {
+  const docs = read(fileURLToPath(new URL('../../docs/exercises.md', import.meta.url)));
+  const section = docs.slice(docs.indexOf('### Misconception codes'));
+  const table = section.slice(0, section.indexOf('\n\n', section.indexOf('| ---')));
+  return [...table.matchAll(/^\| `([a-z-]+)` \|/gm)].map((m) => m[1]);
+}
+
+describe('the misconception codes agree everywhere', () => {
+  let engine;
+  beforeAll(async () => {
+    engine = await loadEngine();
+  });
+  const sorted = (xs) => [...new Set(xs)].sort();
+
+  it('the kinds declare, docs/exercises.md lists and lessons/misconceptions.json words the same codes', () => {
+    const declared = sorted(engine.kinds().flatMap((k) => k.misconceptions));
+    expect(declared.length).toBeGreaterThan(10);
+    expect(sorted(codesInDocs())).toEqual(declared);
+    expect(sorted(Object.keys(table.misconceptions))).toEqual(declared);
+    // what the kinds' sources return is what they declare (the native tests check it grade by grade)
+    for (const code of codesInKinds()) expect(declared, code).toContain(code);
+  });
+
+  it('the docs say which kinds emit each code, as the kinds declare it', () => {
+    const docs = read(fileURLToPath(new URL('../../docs/exercises.md', import.meta.url)));
+    for (const { kind, misconceptions } of engine.kinds())
+      for (const code of misconceptions) {
+        const row = docs.match(new RegExp(`^\\| \`${code}\` \\|.*$`, 'm'))?.[0] ?? '';
+        expect(row, `${code} for ${kind}`).toContain(`\`${kind}\``);
+      }
+  });
+
+  it('the docs’ lesson-data example uses codes that exist', () => {
+    const docs = read(fileURLToPath(new URL('../../docs/exercises.md', import.meta.url)));
+    const example = JSON.parse(docs.match(/```json\n([\s\S]*?)```/)[1]);
+    const kind = engine.kinds().find((k) => k.kind === example.kind);
+    expect(kind, example.kind).toBeTruthy();
+    for (const code of [...Object.keys(example.partialCredit ?? {}), ...Object.keys(example.feedback ?? {})])
+      expect(kind.misconceptions, code).toContain(code);
   });
 });
 
@@ -176,7 +216,7 @@ describe('codes the core returns for constructed mistakes', () => {
         const { answer, expected } = engine.generate(kind, {}, seed);
         for (const submission of mistakes(answer, expected)) {
           const result = engine.grade(kind, {}, seed, submission, {});
-          const withWords = attachFeedback(table, result, kind);
+          const withWords = attachFeedback(table, result);
           const code = result.status === 'invalid' ? result.code : result.misconception;
           if (!code) continue;
           seen.add(`${result.status === 'invalid' ? 'invalid' : 'misconception'}:${code}`);
@@ -219,12 +259,19 @@ describe('web/exercises/feedback.js', () => {
     expect(verdictOf({ status: 'graded', correct: false, score: 0, misconception: null })).toBe('wrong');
   });
 
-  it('words a code for its kind where the table has a special wording', () => {
-    const general = wordsFor(table, 'misconceptions', 'transposed', { kind: 'frame-matrix' });
-    const special = wordsFor(table, 'misconceptions', 'transposed', { kind: 'cosine-entry' });
+  it('words a code the exercise’s own way where its lesson data says so, else with the table', () => {
+    const cosineEntry = lessonExercise('frames-cosine', 'cosine-entry');
+    const general = wordsFor(table, 'misconceptions', 'transposed');
+    const special = wordsFor(table, 'misconceptions', 'transposed', { feedback: cosineEntry.feedback });
     expect(general.en).toMatch(/rows/);
     expect(special.en).toMatch(/\(column, row\)/);
-    expect(special).not.toEqual(general);
+    expect(special).toEqual(cosineEntry.feedback.transposed);
+    // a code the exercise does not word itself keeps the general words
+    expect(wordsFor(table, 'misconceptions', 'angle-sign', { feedback: cosineEntry.feedback })).toEqual(
+      wordsFor(table, 'misconceptions', 'angle-sign'),
+    );
+    const result = { status: 'graded', correct: false, score: 0, misconception: 'transposed' };
+    expect(attachFeedback(table, result, cosineEntry).explanation).toEqual(cosineEntry.feedback.transposed);
   });
 
   it('words an empty choice differently from an empty box', () => {
@@ -234,7 +281,7 @@ describe('web/exercises/feedback.js', () => {
 
   it('keeps the result as it is and adds the verdict and the words', () => {
     const result = { status: 'graded', correct: false, score: 0, misconception: 'transposed' };
-    const out = attachFeedback(table, result, 'frame-matrix');
+    const out = attachFeedback(table, result, lessonExercise('frames-cosine', 'frame-matrix'));
     expect(out).toMatchObject(result);
     expect(out.verdict).toBe('wrong');
     expect(out.explanation.fr).toMatch(/lignes/);

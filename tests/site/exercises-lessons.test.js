@@ -92,6 +92,21 @@ describe.each(cases)('%s / %s', (_lessonId, _exerciseId, _lesson, exercise) => {
     }
   });
 
+  it('words every choice it offers (options) and only codes its kind can return (feedback)', () => {
+    const declared = kinds.get(exercise.kind).misconceptions;
+    for (const code of Object.keys(exercise.feedback ?? {})) expect(declared, code).toContain(code);
+    const offered = new Set();
+    for (let i = 0; i < SEEDS; i++) {
+      const { answer } = engine.generate(exercise.kind, exercise.params ?? {}, seedOf(exercise.id, i));
+      if (answer.type === 'choice' || answer.type === 'principal-rotation')
+        for (const option of answer.options) offered.add(option);
+    }
+    // an axis (x, y, z) or a sequence (ZYX) reads as itself; any other choice needs the lesson's words
+    const needsWords = [...offered].filter((o) => !/^[xyz]$|^[XYZ]{3}$/.test(o));
+    for (const option of needsWords) expect(Object.keys(exercise.options ?? {}), option).toContain(option);
+    for (const option of Object.keys(exercise.options ?? {})) expect([...offered], option).toContain(option);
+  });
+
   it(`generates for ${SEEDS} seeds; the expected answer grades correct; every placeholder has its value`, () => {
     const missing = new Set();
     for (let i = 0; i < SEEDS; i++) {
@@ -125,7 +140,7 @@ describe.each(cases)('%s / %s', (_lessonId, _exerciseId, _lesson, exercise) => {
       const seed = seedOf(exercise.id, i);
       const variant = engine.generate(exercise.kind, exercise.params ?? {}, seed);
       for (const lang of ['fr', 'en']) {
-        const answer = answerMarkdown(variant.answer, variant.expected, lang);
+        const answer = answerMarkdown(variant.answer, variant.expected, lang, exercise.options);
         const all = [
           ...texts(exercise)
             .filter(([where]) => where.endsWith(lang))

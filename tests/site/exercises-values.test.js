@@ -89,7 +89,10 @@ describe('expected answers in solutions', () => {
         'fr',
       ),
     ).toBe('ZXY extrinsèque, $(\\varphi,\\ \\theta,\\ \\psi) = (120^\\circ,\\ 0^\\circ,\\ 90^\\circ)$');
-    expect(answerMarkdown({ type: 'choice' }, { choice: 'reflection' }, 'en')).toMatch(
+    const reflection = {
+      reflection: { fr: 'pas une rotation : une réflexion', en: 'not a rotation: a reflection' },
+    };
+    expect(answerMarkdown({ type: 'choice' }, { choice: 'reflection' }, 'en', reflection)).toMatch(
       /^\*\*not a rotation: a reflection/,
     );
     expect(answerMarkdown({ type: 'order' }, { order: ['Y:phi', 'X:theta', 'Z:psi'] }, 'en')).toBe(
@@ -101,7 +104,11 @@ describe('expected answers in solutions', () => {
   });
 
   it('labels options in the reader’s words', () => {
-    expect(optionMarkdown('sum', 'fr')).toMatch(/somme/);
+    const words = { sum: { fr: 'seule la somme compte', en: 'only the sum matters' } };
+    expect(optionMarkdown('sum', 'fr', words)).toBe('seule la somme compte');
+    expect(optionMarkdown('sum', 'en', words)).toBe('only the sum matters');
+    // without the exercise's words an option reads as itself: no kind's words live in shared code
+    expect(optionMarkdown('sum', 'en')).toBe('sum');
     expect(optionMarkdown('x', 'en')).toBe('$x$');
     expect(optionMarkdown('ZYZ', 'en')).toBe('ZYZ');
     expect(orderItemTex('Z:phi')).toBe('R_{Z}(\\varphi)');

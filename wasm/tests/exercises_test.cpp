@@ -53,6 +53,8 @@ TEST(Exercises, ExpectedEquivalentPerturbedAndMisconceptionsOverThousandsOfVaria
   for (const auto& k : allKinds()) {
     const KindSpec& spec = s.at(k->name());
     std::map<std::string, int> fired;
+    const std::vector<std::string> codes = k->misconceptions();
+    const std::set<std::string> declared(codes.begin(), codes.end());
     for (int n = 0; n < kVariants; ++n) {
       const std::string seed = seedOf(k->name(), n);
       const Json v = generate(k->name(), Json::object(), seed);
@@ -69,14 +71,19 @@ TEST(Exercises, ExpectedEquivalentPerturbedAndMisconceptionsOverThousandsOfVaria
       }
       const Json wrong = gradeOf(perturbed(v["expected"], v["answer"]));
       EXPECT_FALSE(wrong["correct"].get<bool>()) << k->name() << " " << seed << " perturbed";
+      if (!wrong["misconception"].is_null())
+        EXPECT_TRUE(declared.count(wrong["misconception"])) << wrong.dump();
       for (const auto& [code, sub] : spec.mistakes(v)) {
         const Json g = gradeOf(sub);
         EXPECT_FALSE(g["correct"].get<bool>()) << k->name() << " " << seed << " " << code;
         EXPECT_EQ(g["misconception"], code)
             << k->name() << " " << seed << " " << sub.dump() << " in " << v.dump();
+        EXPECT_TRUE(declared.count(code)) << k->name() << " does not declare " << code;
         ++fired[code];
       }
     }
+    // Every code the kind declares is built by its spec and fires.
+    for (const std::string& code : declared) EXPECT_TRUE(fired.count(code)) << k->name() << " " << code;
     // Every detector of the kind was exercised on many variants.
     for (const auto& [code, count] : fired) EXPECT_GT(count, kVariants / 20) << k->name() << " " << code;
   }

@@ -54,4 +54,6 @@ export interface ExerciseEngine {
   ): GradeResult;
 }
 
-export function loadExerciseEngine(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<ExerciseEngine>;
+export function loadExerciseEngine(options?: {
+  wasmBinary?: ArrayBuffer | Uint8Array;
+}): Promise<ExerciseEngine>;

@@ -39,7 +39,8 @@ function makeEngine(module) {
     return JSON.stringify(value ?? {});
   };
   const text = (value, name) => {
-    if (typeof value !== 'string') throw new Error(`exercises: ${name} must be a string, got ${describe(value)}`);
+    if (typeof value !== 'string')
+      throw new Error(`exercises: ${name} must be a string, got ${describe(value)}`);
     return value;
   };
   return Object.freeze({
@@ -91,7 +92,12 @@ function makeEngine(module) {
  */
 export async function loadExerciseEngine(options = {}) {
   let { wasmBinary } = options;
-  if (!wasmBinary && typeof process !== 'undefined' && process.versions?.node && typeof window === 'undefined') {
+  if (
+    !wasmBinary &&
+    typeof process !== 'undefined' &&
+    process.versions?.node &&
+    typeof window === 'undefined'
+  ) {
     // Hidden from the bundler: the browser build never reads files.
     const fsName = 'node:fs/promises';
     const { readFile } = await import(/* @vite-ignore */ fsName);

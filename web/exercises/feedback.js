@@ -1,14 +1,16 @@
 /**
  * The words of a grade. The core returns codes only (docs/exercises.md); what they mean, in French and English, is
- * lesson data: lessons/misconceptions.json. This module puts the two together, for the exercise panel and for the
+ * lesson data: lessons/misconceptions.json for every code, and an exercise's own "feedback" in its lesson.json where
+ * the general words would not fit it. This module puts the two together, for the exercise panel and for the
  * instructor's grader alike, so it touches no DOM and imports no file: the caller hands it the table
  * (the page through vite's JSON import, node with `JSON.parse(readFileSync('lessons/misconceptions.json'))`).
  */
 
 /**
  * @typedef {{ fr: string, en: string }} Words
- * @typedef {Words & { byKind?: Record<string, Words>, noField?: Words }} Entry
+ * @typedef {Words & { noField?: Words }} Entry
  * @typedef {{ misconceptions: Record<string, Entry>, invalid: Record<string, Entry> }} FeedbackTable
+ * @typedef {Record<string, Words>} ExerciseFeedback an exercise's own wording of codes (lesson.json "feedback")
  * @typedef {{ status: 'invalid', code: string, field: number }
  *   | { status: 'graded', correct: boolean, score: number, misconception: string | null }} GradeResult
  */
@@ -26,19 +28,20 @@ export function verdictOf(result) {
 }
 
 /**
- * The explanation of one code, worded for the kind where the table has a special wording.
+ * The explanation of one code: the exercise's own words where its lesson data has them ("feedback" in lesson.json,
+ * for a misconception the general text would not fit), else the table's.
  * @param {FeedbackTable} table
  * @param {'misconceptions'|'invalid'} section
  * @param {string} code
- * @param {{ kind?: string, field?: number }} [context]
- * @returns {Words | null} null when the table does not know the code
+ * @param {{ feedback?: ExerciseFeedback, field?: number }} [context]
+ * @returns {Words | null} null when neither knows the code
  */
-export function wordsFor(table, section, code, { kind, field } = {}) {
+export function wordsFor(table, section, code, { feedback, field } = {}) {
+  if (section === 'misconceptions' && feedback && Object.hasOwn(feedback, code))
+    return { fr: feedback[code].fr, en: feedback[code].en };
   const entry = Object.hasOwn(table[section] ?? {}, code) ? table[section][code] : null;
   if (!entry) return null;
-  let words = entry;
-  if (kind && entry.byKind && Object.hasOwn(entry.byKind, kind)) words = entry.byKind[kind];
-  else if (field !== undefined && field < 0 && entry.noField) words = entry.noField;
+  const words = field !== undefined && field < 0 && entry.noField ? entry.noField : entry;
   return { fr: words.fr, en: words.en };
 }
 
@@ -46,16 +49,16 @@ export function wordsFor(table, section, code, { kind, field } = {}) {
  * A grade result with its words attached: `verdict` and `explanation` ({fr, en}, or null for a right answer or a
  * wrong one the core has no name for). The result's own fields are kept as they are.
  * @param {FeedbackTable} table
- * @param {GradeResult} result from core.exercises.grade
- * @param {string} [kind] the exercise kind (some codes are worded per kind)
+ * @param {GradeResult} result from the exercise engine's grade
+ * @param {{ feedback?: ExerciseFeedback }} [exercise] the exercise (its lesson data may word some codes itself)
  * @returns {GradeResult & { verdict: string, explanation: Words | null }}
  */
-export function attachFeedback(table, result, kind) {
+export function attachFeedback(table, result, exercise) {
   const verdict = verdictOf(result);
   let explanation = null;
   if (verdict === 'invalid') explanation = wordsFor(table, 'invalid', result.code, { field: result.field });
   else if (result.misconception)
-    explanation = wordsFor(table, 'misconceptions', result.misconception, { kind });
+    explanation = wordsFor(table, 'misconceptions', result.misconception, { feedback: exercise?.feedback });
   return { ...result, verdict, explanation };
 }
 

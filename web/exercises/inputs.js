@@ -51,7 +51,7 @@ function labelledBoxes(names, { unit, onInput }) {
   return { wrap, boxes };
 }
 
-function radioGroup(options, { lang, name, onInput, legendKey }) {
+function radioGroup(options, { lang, name, onInput, legendKey, optionWords }) {
   const fieldset = document.createElement('fieldset');
   fieldset.className = 'ex-choices';
   const legend = document.createElement('legend');
@@ -74,7 +74,8 @@ function radioGroup(options, { lang, name, onInput, legendKey }) {
   });
   const setLanguage = (l) => {
     legend.textContent = t(legendKey, l);
-    for (const { text, option } of radios) text.innerHTML = renderInline(optionMarkdown(option, l), l);
+    for (const { text, option } of radios)
+      text.innerHTML = renderInline(optionMarkdown(option, l, optionWords), l);
   };
   setLanguage(lang);
   return {
@@ -167,9 +168,10 @@ const unitText = (unit) => (unit === 'rad' ? 'rad' : unit === 'deg' ? '°' : '')
 
 /**
  * @param {object} answer the variant's answer type (`generate(...).answer`)
- * @param {{ lang: 'fr'|'en', onInput?: () => void }} options onInput: called on every edit (to save the draft)
+ * @param {{ lang: 'fr'|'en', onInput?: () => void, optionWords?: Record<string, { fr: string, en: string }> }} options
+ *   onInput: called on every edit (to save the draft); optionWords: the exercise's words for its choices
  */
-export function buildInputs(answer, { lang, onInput }) {
+export function buildInputs(answer, { lang, onInput, optionWords }) {
   const element = document.createElement('div');
   element.className = `ex-inputs ex-inputs-${answer.type}`;
   const boxes = [];
@@ -225,6 +227,7 @@ export function buildInputs(answer, { lang, onInput }) {
         name: nextId('axis'),
         onInput,
         legendKey: 'exercises.whichAxis',
+        optionWords,
       });
       element.append(group.fieldset);
       numbersIn(ANGLE, unitText(answer.unit ?? 'deg'), 'exercises.angleBox');
@@ -264,6 +267,7 @@ export function buildInputs(answer, { lang, onInput }) {
         name: nextId('choice'),
         onInput,
         legendKey: 'exercises.chooseOne',
+        optionWords,
       });
       element.append(group.fieldset);
       break;

@@ -128,6 +128,7 @@ export function mountExercise(host, options) {
     if (variant) {
       inputs = buildInputs(variant.answer, {
         lang,
+        optionWords: exercise.options,
         onInput: () => {
           record.draft = inputs.read();
           persist();
@@ -136,7 +137,7 @@ export function mountExercise(host, options) {
       slot.append(inputs.element);
       inputs.fill(record.draft);
       const last = record.attempts.at(-1);
-      if (last && graded()) feedback = attachFeedback(table, { status: 'graded', ...last }, exercise.kind);
+      if (last && graded()) feedback = attachFeedback(table, { status: 'graded', ...last }, exercise);
     }
     render();
   }
@@ -158,7 +159,7 @@ export function mountExercise(host, options) {
       failure = error.message;
       return render();
     }
-    feedback = attachFeedback(table, result, exercise.kind);
+    feedback = attachFeedback(table, result, exercise);
     record.draft = submission;
     if (result.status === 'invalid') {
       render();
@@ -248,7 +249,7 @@ export function mountExercise(host, options) {
     if (!solution.hidden) {
       $('.ex-solution-title').textContent = t('exercises.solution', lang);
       const text = pick(exercise.solution, lang);
-      const answer = answerMarkdown(variant.answer, variant.expected, lang);
+      const answer = answerMarkdown(variant.answer, variant.expected, lang, exercise.options);
       const withAnswer = text.includes('{{answer}}')
         ? text.replaceAll('{{answer}}', answer)
         : `${text}\n\n${t('exercises.expected', lang)} ${answer}`;

@@ -175,24 +175,17 @@ export function placeholders(template) {
   return [...template.matchAll(/\{\{\s*([\w-]+)\s*\}\}/g)].map((m) => m[1]);
 }
 
-const OPTION_KEYS = {
-  rotation: 'exercises.option.rotation',
-  reflection: 'exercises.option.reflection',
-  'not-orthogonal': 'exercises.option.notOrthogonal',
-  free: 'exercises.option.free',
-  sum: 'exercises.option.sum',
-  difference: 'exercises.option.difference',
-};
 const ANGLE_TEX = { phi: '\\varphi', theta: '\\theta', psi: '\\psi' };
 
 /**
- * The label of a choice as Markdown: the words of a kind's options (is it a rotation? which freedom is lost?),
- * a formula for an axis, the name itself for a sequence.
+ * The label of a choice as Markdown: the exercise's words for it where its lesson data gives them ("options" in
+ * lesson.json: is it a rotation? which freedom is lost?), else a formula for an axis, the name itself for a sequence.
  * @param {string} option
  * @param {'fr'|'en'} lang
+ * @param {Record<string, { fr: string, en: string }>} [words] the exercise's "options"
  */
-export function optionMarkdown(option, lang) {
-  if (Object.hasOwn(OPTION_KEYS, option)) return t(OPTION_KEYS[option], lang);
+export function optionMarkdown(option, lang, words) {
+  if (words && Object.hasOwn(words, option)) return words[option][lang];
   if (isSymbol(option)) return `$${option}$`;
   return option;
 }
@@ -208,8 +201,9 @@ export function orderItemTex(item) {
  * @param {{ type: string, unit?: string, sequence?: string, kind?: string }} answer the variant's answer type
  * @param {{ fields?: string[], choice?: string, order?: string[] }} expected
  * @param {'fr'|'en'} lang
+ * @param {Record<string, { fr: string, en: string }>} [optionWords] the exercise's "options"
  */
-export function answerMarkdown(answer, expected, lang) {
+export function answerMarkdown(answer, expected, lang, optionWords) {
   const numbers = (expected.fields ?? []).map(Number);
   switch (answer.type) {
     case 'matrix':
@@ -227,7 +221,7 @@ export function answerMarkdown(answer, expected, lang) {
       return `${sequence} ${kindWord(answer.kind, lang)}, $${EULER_NAMES} = ${tripleTex(numbers, answer.unit ?? 'deg', lang)}$`;
     }
     case 'choice':
-      return `**${optionMarkdown(expected.choice, lang)}**`;
+      return `**${optionMarkdown(expected.choice, lang, optionWords)}**`;
     case 'order':
       return `$${expected.order.map(orderItemTex).join('\\,')}$`;
     default:

@@ -126,7 +126,10 @@ Json listKinds() {
   for (const auto& k : allKinds()) {
     Rng rng(1);
     const Variant v = k->generate(k->defaults(), rng);
-    out.push_back({{"kind", k->name()}, {"answer", v.answer}, {"params", k->defaults()}});
+    out.push_back({{"kind", k->name()},
+                   {"answer", v.answer},
+                   {"params", k->defaults()},
+                   {"misconceptions", k->misconceptions()}});
   }
   return out;
 }

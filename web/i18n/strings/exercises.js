@@ -89,28 +89,6 @@ export const STRINGS = {
   'exercises.intrinsic': { fr: 'intrinsèque', en: 'intrinsic' },
   'exercises.extrinsic': { fr: 'extrinsèque', en: 'extrinsic' },
 
-  'exercises.option.rotation': { fr: 'une rotation', en: 'a rotation' },
-  'exercises.option.reflection': {
-    fr: 'pas une rotation : une réflexion (det = −1)',
-    en: 'not a rotation: a reflection (det = −1)',
-  },
-  'exercises.option.notOrthogonal': {
-    fr: 'pas une rotation : pas orthogonale (MᵀM ≠ I)',
-    en: 'not a rotation: not orthogonal (MᵀM ≠ I)',
-  },
-  'exercises.option.free': {
-    fr: 'pas de blocage : les trois angles sont indépendants',
-    en: 'no lock: the three angles are independent',
-  },
-  'exercises.option.sum': {
-    fr: 'blocage : seule la somme du 1ᵉʳ et du 3ᵉ angle compte',
-    en: 'lock: only the sum of the 1st and 3rd angles matters',
-  },
-  'exercises.option.difference': {
-    fr: 'blocage : seule la différence du 1ᵉʳ et du 3ᵉ angle compte',
-    en: 'lock: only the difference of the 1st and 3rd angles matters',
-  },
-
   'exercises.identity.intro': {
     fr: 'Entrez une fois votre numéro d’étudiant : vos variantes des exercices en dépendent, et votre enseignant pourra les corriger. D’ici là, vous travaillez en anonyme dans ce navigateur.',
     en: 'Enter your student id once: your variants of the exercises derive from it, and your instructor can grade them. Until then you work anonymously in this browser.',

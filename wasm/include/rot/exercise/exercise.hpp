@@ -44,6 +44,9 @@ class Kind {
  public:
   virtual ~Kind() = default;
   virtual std::string name() const = 0;
+  /// Every misconception code judge() can return (docs/exercises.md lists them all; the native
+  /// tests check that judge returns no other and that the kind's spec fires each one).
+  virtual std::vector<std::string> misconceptions() const = 0;
   /// The parameters the kind takes, with their defaults (any other key is an error).
   virtual Json defaults() const = 0;
   virtual Variant generate(const Json& params, Rng& rng) const = 0;
@@ -53,7 +56,8 @@ class Kind {
 /// Every kind, in a fixed order.
 const std::vector<std::unique_ptr<Kind>>& allKinds();
 
-/// [{ kind, answer, params }] for every kind (answer: the answer type of a sample variant).
+/// [{ kind, answer, params, misconceptions }] for every kind (answer: the answer type of a sample
+/// variant; misconceptions: the codes its grades can carry).
 Json listKinds();
 
 /// The variant of `kind` for `params` (merged over the defaults) and a seed (16 hex digits).

@@ -8,6 +8,7 @@ namespace {
 class AxisAfterSequence : public Kind {
  public:
   std::string name() const override { return "axis-after-sequence"; }
+  std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic", "transposed"}; }
   Json defaults() const override {
     return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 90}, {"tolerance", 0.01}};
   }

@@ -7,17 +7,17 @@ namespace rot::exercise::spec {
 
 KindSpec specAxisAfterSequence() {
   return {[](const Json& v) { return std::vector<Json>{nearby(v)}; },
-      [](const Json& v) {
-        const Json& e = v["values"]["euler"];
-        const auto d = e["value"].get<std::vector<double>>();
-        const bool intrinsic = e["kind"] == "intrinsic";
-        const int axis = std::string(v["values"]["axis"]["value"])[0] - 'x';
-        const ref::M3 other = ref::eulerMatrix(e["sequence"], !intrinsic, radians({d[0], d[1], d[2]}));
-        const ref::M3 R = ref::eulerMatrix(e["sequence"], intrinsic, radians({d[0], d[1], d[2]}));
-        return std::map<std::string, Json>{
-            {"intrinsic-extrinsic", submit({other[0][axis], other[1][axis], other[2][axis]})},
-            {"transposed", submit({R[axis][0], R[axis][1], R[axis][2]})}};
-      }};
+          [](const Json& v) {
+            const Json& e = v["values"]["euler"];
+            const auto d = e["value"].get<std::vector<double>>();
+            const bool intrinsic = e["kind"] == "intrinsic";
+            const int axis = std::string(v["values"]["axis"]["value"])[0] - 'x';
+            const ref::M3 other = ref::eulerMatrix(e["sequence"], !intrinsic, radians({d[0], d[1], d[2]}));
+            const ref::M3 R = ref::eulerMatrix(e["sequence"], intrinsic, radians({d[0], d[1], d[2]}));
+            return std::map<std::string, Json>{
+                {"intrinsic-extrinsic", submit({other[0][axis], other[1][axis], other[2][axis]})},
+                {"transposed", submit({R[axis][0], R[axis][1], R[axis][2]})}};
+          }};
 }
 
 }  // namespace rot::exercise::spec

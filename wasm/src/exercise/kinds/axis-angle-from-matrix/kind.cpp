@@ -12,6 +12,9 @@ namespace {
 class AxisAngleFromMatrix : public Kind {
  public:
   std::string name() const override { return "axis-angle-from-matrix"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"angle-sign", "unnormalized", "degrees-radians"};
+  }
   Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     // Not a half turn: there the inverse is the same rotation and the sign mistake cannot be told.

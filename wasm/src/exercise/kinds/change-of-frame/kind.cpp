@@ -8,6 +8,7 @@ namespace {
 class ChangeOfFrame : public Kind {
  public:
   std::string name() const override { return "change-of-frame"; }
+  std::vector<std::string> misconceptions() const override { return {"wrong-frame-direction"}; }
   Json defaults() const override {
     return {{"angleStepDeg", 90}, {"direction", "random"}, {"tolerance", 0.01}};
   }

@@ -6,7 +6,8 @@
 namespace rot::exercise::spec {
 
 KindSpec specChangeOfFrame() {
-  return {[](const Json& v) { return std::vector<Json>{nearby(v)}; },
+  return {
+      [](const Json& v) { return std::vector<Json>{nearby(v)}; },
       [](const Json& v) {
         const ref::M3 R = valueMatrix(v["values"], "R");
         const ref::V3 p = valueVector(v["values"], "p");

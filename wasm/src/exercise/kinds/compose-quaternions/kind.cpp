@@ -7,6 +7,7 @@ namespace {
 class ComposeQuaternions : public Kind {
  public:
   std::string name() const override { return "compose-quaternions"; }
+  std::vector<std::string> misconceptions() const override { return {"reversed-order"}; }
   Json defaults() const override { return {{"angleStepDeg", 90}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     Quat q1, q2;

@@ -16,6 +16,7 @@ double angleDeg(double cosine) { return std::acos(std::max(-1.0, std::min(1.0, c
 class CosineEntry : public Kind {
  public:
   std::string name() const override { return "cosine-entry"; }
+  std::vector<std::string> misconceptions() const override { return {"transposed"}; }
   Json defaults() const override { return {{"angleStepDeg", 30}, {"toleranceDeg", 0.5}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     Mat3 R;

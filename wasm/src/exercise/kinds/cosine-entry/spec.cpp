@@ -7,12 +7,12 @@ namespace rot::exercise::spec {
 
 KindSpec specCosineEntry() {
   return {[](const Json&) { return std::vector<Json>{}; },
-      [](const Json& v) {
-        const ref::M3 R = valueMatrix(v["values"], "R");
-        const std::string a0 = v["values"]["axis0"]["value"], a1 = v["values"]["axis1"]["value"];
-        const int r = a0[0] - 'i', c = a1[0] - 'i';
-        return std::map<std::string, Json>{{"transposed", submit({std::acos(R[c][r]) / kDegToRad})}};
-      }};
+          [](const Json& v) {
+            const ref::M3 R = valueMatrix(v["values"], "R");
+            const std::string a0 = v["values"]["axis0"]["value"], a1 = v["values"]["axis1"]["value"];
+            const int r = a0[0] - 'i', c = a1[0] - 'i';
+            return std::map<std::string, Json>{{"transposed", submit({std::acos(R[c][r]) / kDegToRad})}};
+          }};
 }
 
 }  // namespace rot::exercise::spec

@@ -17,6 +17,7 @@ std::vector<std::string> factors(const EulerSequence& s, EulerKind k) {
 class EulerProductOrder : public Kind {
  public:
   std::string name() const override { return "euler-product-order"; }
+  std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic"}; }
   Json defaults() const override { return {{"sequence", "any"}, {"kind", "any"}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);

@@ -9,6 +9,9 @@ namespace {
 class EulerToMatrix : public Kind {
  public:
   std::string name() const override { return "euler-to-matrix"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"intrinsic-extrinsic", "transposed", "degrees-radians", "not-a-rotation"};
+  }
   Json defaults() const override {
     return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}};
   }

@@ -8,6 +8,7 @@ namespace {
 class FrameMatrix : public Kind {
  public:
   std::string name() const override { return "frame-matrix"; }
+  std::vector<std::string> misconceptions() const override { return {"transposed", "not-a-rotation"}; }
   Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");

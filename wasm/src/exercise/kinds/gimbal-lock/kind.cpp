@@ -20,6 +20,9 @@ std::string lostFreedom(const EulerSequence& s, const Vec3& deg) {
 class GimbalLock : public Kind {
  public:
   std::string name() const override { return "gimbal-lock"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"false-lock", "missed-lock", "sum-difference"};
+  }
   Json defaults() const override {
     return {{"sequence", "any"}, {"angleStepDeg", 15}, {"lockProbability", 0.6}};
   }

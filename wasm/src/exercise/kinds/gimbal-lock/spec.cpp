@@ -7,16 +7,16 @@ namespace rot::exercise::spec {
 
 KindSpec specGimbalLock() {
   return {[](const Json&) { return std::vector<Json>{}; },
-                      [](const Json& v) {
-                        const std::string truth = v["expected"]["choice"];
-                        std::map<std::string, Json> m;
-                        if (truth == "free")
-                          m["false-lock"] = {{"choice", "sum"}};
-                        else
-                          m["missed-lock"] = {{"choice", "free"}};
-                        if (truth == "sum") m["sum-difference"] = {{"choice", "difference"}};
-                        return m;
-                      }};
+          [](const Json& v) {
+            const std::string truth = v["expected"]["choice"];
+            std::map<std::string, Json> m;
+            if (truth == "free")
+              m["false-lock"] = {{"choice", "sum"}};
+            else
+              m["missed-lock"] = {{"choice", "free"}};
+            if (truth == "sum") m["sum-difference"] = {{"choice", "difference"}};
+            return m;
+          }};
 }
 
 }  // namespace rot::exercise::spec

@@ -10,6 +10,7 @@ namespace {
 class IdentifyElementary : public Kind {
  public:
   std::string name() const override { return "identify-elementary"; }
+  std::vector<std::string> misconceptions() const override { return {"angle-sign", "degrees-radians"}; }
   Json defaults() const override { return {{"angleStepDeg", 15}, {"toleranceDeg", 0.5}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");

@@ -7,16 +7,16 @@ namespace rot::exercise::spec {
 
 KindSpec specIdentifyElementary() {
   return {[](const Json& v) {
-                                const double deg = numbersOf(v["expected"])[0];
-                                return std::vector<Json>{withFields(v["expected"], {deg + 360}),
-                                                         withFields(v["expected"], {deg - 360})};
-                              },
-                              [](const Json& v) {
-                                const double deg = numbersOf(v["expected"])[0];
-                                return std::map<std::string, Json>{
-                                    {"angle-sign", withFields(v["expected"], {-deg})},
-                                    {"degrees-radians", withFields(v["expected"], {deg * kDegToRad})}};
-                              }};
+            const double deg = numbersOf(v["expected"])[0];
+            return std::vector<Json>{withFields(v["expected"], {deg + 360}),
+                                     withFields(v["expected"], {deg - 360})};
+          },
+          [](const Json& v) {
+            const double deg = numbersOf(v["expected"])[0];
+            return std::map<std::string, Json>{
+                {"angle-sign", withFields(v["expected"], {-deg})},
+                {"degrees-radians", withFields(v["expected"], {deg * kDegToRad})}};
+          }};
 }
 
 }  // namespace rot::exercise::spec

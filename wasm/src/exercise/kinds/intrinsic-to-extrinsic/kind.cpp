@@ -12,6 +12,9 @@ const std::vector<std::string> kAll = {"XYX", "XYZ", "XZX", "XZY", "YXY", "YXZ",
 class IntrinsicToExtrinsic : public Kind {
  public:
   std::string name() const override { return "intrinsic-to-extrinsic"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"intrinsic-extrinsic", "reversed-triple", "degrees-radians"};
+  }
   Json defaults() const override { return {{"sequence", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);

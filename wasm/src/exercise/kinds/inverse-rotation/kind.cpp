@@ -7,6 +7,7 @@ namespace {
 class InverseRotation : public Kind {
  public:
   std::string name() const override { return "inverse-rotation"; }
+  std::vector<std::string> misconceptions() const override { return {"inverse-not-taken", "not-a-rotation"}; }
   Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");

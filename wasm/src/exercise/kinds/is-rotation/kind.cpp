@@ -7,6 +7,9 @@ namespace {
 class IsRotation : public Kind {
  public:
   std::string name() const override { return "is-rotation"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"determinant-ignored", "not-a-rotation"};
+  }
   Json defaults() const override { return {{"angleStepDeg", 30}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     const Mat3 R = niceRotation(rng, intParam(p, "angleStepDeg"));

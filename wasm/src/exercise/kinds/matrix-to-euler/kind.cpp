@@ -10,6 +10,9 @@ namespace {
 class MatrixToEuler : public Kind {
  public:
   std::string name() const override { return "matrix-to-euler"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"intrinsic-extrinsic", "reversed-triple", "degrees-radians"};
+  }
   Json defaults() const override {
     return {{"sequence", "any"},
             {"kind", "any"},

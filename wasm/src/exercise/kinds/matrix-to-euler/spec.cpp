@@ -6,7 +6,8 @@
 namespace rot::exercise::spec {
 
 KindSpec specMatrixToEuler() {
-  return {[](const Json& v) {
+  return {
+      [](const Json& v) {
         // The other solution (away from the lock) or another member of the family (at it).
         const std::string seq = v["answer"]["sequence"];
         const bool proper = seq[0] == seq[2];

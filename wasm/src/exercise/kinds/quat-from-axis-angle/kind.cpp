@@ -15,6 +15,9 @@ const std::vector<Vec3> kDirections = {Vec3(1, 0, 0),  Vec3(0, 1, 0),  Vec3(0, 0
 class QuatFromAxisAngle : public Kind {
  public:
   std::string name() const override { return "quat-from-axis-angle"; }
+  std::vector<std::string> misconceptions() const override {
+    return {"half-angle", "conjugate", "scalar-last", "unnormalized", "degrees-radians"};
+  }
   Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Json& p, Rng& rng) const override {
     Vec3 dir;

@@ -11,6 +11,7 @@ namespace {
 class WhichSequence : public Kind {
  public:
   std::string name() const override { return "which-sequence"; }
+  std::vector<std::string> misconceptions() const override { return {"reversed-order"}; }
   Json defaults() const override {
     return {{"sequence", "any"}, {"kind", "intrinsic"}, {"angleStepDeg", 30}};
   }

@@ -7,14 +7,14 @@ namespace rot::exercise::spec {
 
 KindSpec specWhichSequence() {
   return {[](const Json&) { return std::vector<Json>{}; },
-                         [](const Json& v) {
-                           const std::string seq = v["expected"]["choice"];
-                           const std::string rev{seq[2], seq[1], seq[0]};
-                           std::map<std::string, Json> m;
-                           for (const Json& o : v["answer"]["options"])
-                             if (o == rev && rev != seq) m["reversed-order"] = {{"choice", rev}};
-                           return m;
-                         }};
+          [](const Json& v) {
+            const std::string seq = v["expected"]["choice"];
+            const std::string rev{seq[2], seq[1], seq[0]};
+            std::map<std::string, Json> m;
+            for (const Json& o : v["answer"]["options"])
+              if (o == rev && rev != seq) m["reversed-order"] = {{"choice", rev}};
+            return m;
+          }};
 }
 
 }  // namespace rot::exercise::spec
