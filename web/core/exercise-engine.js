@@ -29,7 +29,7 @@ function makeEngine(module) {
       return module[fn](...args);
     } catch (err) {
       const message = err instanceof Error ? err.message : String(err);
-      throw new Error(`exercises.${fn.replace(/^exercise/, '').toLowerCase()}: ${message}`);
+      throw new Error(`exercises.${fn.replace(/^exercise/, '').toLowerCase()}: ${message}`, { cause: err });
     }
   };
   const call = (fn, ...args) => JSON.parse(raw(fn, ...args));
