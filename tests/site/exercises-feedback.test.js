@@ -119,6 +119,30 @@ function codesInDocs() {
   return [...table.matchAll(/^\| `([a-z-]+)` \|/gm)].map((m) => m[1]);
 }
 
+describe('a kind compiles without the JSON library', () => {
+  it('no kind, and no header a kind sees, includes nlohmann (only the engine and the bindings do)', () => {
+    const headers = fileURLToPath(new URL('../../wasm/include/rot/exercise/', import.meta.url));
+    const seen = new Set();
+    // the headers a file reaches through "rot/exercise/…" and the kinds' own "../kinds.hpp", transitively
+    const reach = (path) => {
+      if (seen.has(path)) return;
+      seen.add(path);
+      const text = read(path);
+      expect(text, path).not.toMatch(/#include\s*[<"]nlohmann/);
+      for (const m of text.matchAll(/#include "rot\/exercise\/([\w.]+)"/g)) reach(`${headers}${m[1]}`);
+      for (const m of text.matchAll(/#include "(\.\.\/kinds\.hpp|list\.hpp)"/g))
+        reach(`${exerciseSrc}kinds/${m[1].replace('../', '')}`);
+    };
+    const kindDirs = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true }).filter((d) =>
+      d.isDirectory(),
+    );
+    expect(kindDirs.length).toBeGreaterThan(10);
+    for (const { name } of kindDirs) reach(`${exerciseSrc}kinds/${name}/kind.cpp`);
+    expect([...seen].some((p) => p.endsWith('kind.hpp'))).toBe(true);
+    expect(read(`${headers}exercise.hpp`)).toMatch(/nlohmann/); // the engine's API does use it
+  });
+});
+
 describe('the misconception codes agree everywhere', () => {
   let engine;
   beforeAll(async () => {

@@ -176,3 +176,29 @@ TEST(AnswerParsing, WhatStudentsType) {
   EXPECT_EQ(parseNumber("((((1").error, ParseError::NotANumber);
   EXPECT_EQ(parseNumber(std::string(500, '(')).error, ParseError::NotANumber);
 }
+
+TEST(KindValues, BracedListsReadAsNlohmannJsonDoesAndNumbersKeepTheirType) {
+  const Value v = {{"type", "matrix"}, {"value", {1.0, 0.5, 0.0}}, {"fields", 9}, {"flag", true}};
+  ASSERT_TRUE(v.isObject());
+  EXPECT_EQ(v["type"].str(), "matrix");
+  EXPECT_TRUE(v["value"].isArray());
+  EXPECT_EQ(v["value"].size(), 3u);
+  EXPECT_DOUBLE_EQ(v["value"][1].get<double>(), 0.5);
+  EXPECT_EQ(v["fields"].type(), Value::Type::Integer);
+  EXPECT_EQ(v["value"][0].type(), Value::Type::Number);
+  EXPECT_TRUE(v["flag"].get<bool>());
+  // not every item a [string, value] pair: an array
+  const Value mixed = {{"a", 1}, 2};
+  EXPECT_TRUE(mixed.isArray());
+  // integers and doubles convert when read as the other, as nlohmann::json does (truncating)
+  EXPECT_EQ(Value(2.9).get<int>(), 2);
+  EXPECT_DOUBLE_EQ(Value(3).get<double>(), 3.0);
+  // a missing member or a wrong type is an InvalidInput with the reason, never undefined behaviour
+  EXPECT_THROW(v["nope"], InvalidInput);
+  EXPECT_THROW(v["type"].get<double>(), InvalidInput);
+  EXPECT_THROW(v["value"][7], InvalidInput);
+  // what the engine prints is what the kind built: integer 9, double 1.0 → "9" and "1.0"
+  const Json j = generate("frame-matrix", Json::object(), seedOf("frame-matrix", 0));
+  EXPECT_TRUE(j["answer"]["fields"].is_number_integer());
+  EXPECT_TRUE(j["values"]["i1"]["value"][0].is_number_float());
+}

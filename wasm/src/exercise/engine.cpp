@@ -13,6 +13,51 @@ const std::vector<std::unique_ptr<Kind>>& allKinds() {
 }
 
 namespace {
+// The kinds speak Value (kind.hpp, no JSON library); the engine speaks JSON. Integers stay integers
+// and doubles doubles both ways, so the text the engine prints is what the kinds' numbers are.
+Json toJson(const Value& v) {
+  switch (v.type()) {
+    case Value::Type::Null:
+      return nullptr;
+    case Value::Type::Bool:
+      return v.get<bool>();
+    case Value::Type::Integer:
+      return v.get<int64_t>();
+    case Value::Type::Number:
+      return v.get<double>();
+    case Value::Type::String:
+      return v.str();
+    case Value::Type::Array: {
+      Json a = Json::array();
+      for (const Value& x : v.items()) a.push_back(toJson(x));
+      return a;
+    }
+    default: {
+      Json o = Json::object();
+      for (size_t i = 0; i < v.size(); ++i) o[v.keys()[i]] = toJson(v.items()[i]);
+      return o;
+    }
+  }
+}
+
+Value fromJson(const Json& j) {
+  if (j.is_boolean()) return Value(j.get<bool>());
+  if (j.is_number_integer()) return Value(j.get<int64_t>());  // unsigned too: parameters are small
+  if (j.is_number_float()) return Value(j.get<double>());
+  if (j.is_string()) return Value(j.get<std::string>());
+  if (j.is_array()) {
+    Value a = Value::array();
+    for (const Json& x : j) a.push_back(fromJson(x));
+    return a;
+  }
+  if (j.is_object()) {
+    Value o = Value::object();
+    for (auto it = j.begin(); it != j.end(); ++it) o[it.key()] = fromJson(*it);
+    return o;
+  }
+  return Value();
+}
+
 const Kind& findKind(const std::string& name) {
   for (const auto& k : allKinds())
     if (k->name() == name) return *k;
@@ -22,7 +67,7 @@ const Kind& findKind(const std::string& name) {
 // The kind's defaults overlaid with `params`; an unknown key or a value of the wrong type is an
 // error of the lesson data, reported with the key.
 Json mergeParams(const Kind& kind, const Json& params) {
-  Json merged = kind.defaults();
+  Json merged = toJson(kind.defaults());
   if (params.is_null()) return merged;
   if (!params.is_object()) throw InvalidInput("params of \"" + kind.name() + "\" must be an object");
   for (auto it = params.begin(); it != params.end(); ++it) {
@@ -115,7 +160,7 @@ bool readSubmission(const Json& answer, const Json& submission, Answer& out, Jso
   return true;
 }
 
-Variant makeVariant(const Kind& kind, const Json& merged, const std::string& seedHex) {
+Variant makeVariant(const Kind& kind, const Value& merged, const std::string& seedHex) {
   Rng rng(seedFromHex(seedHex));
   return kind.generate(merged, rng);
 }
@@ -127,8 +172,8 @@ Json listKinds() {
     Rng rng(1);
     const Variant v = k->generate(k->defaults(), rng);
     out.push_back({{"kind", k->name()},
-                   {"answer", v.answer},
-                   {"params", k->defaults()},
+                   {"answer", toJson(v.answer)},
+                   {"params", toJson(k->defaults())},
                    {"misconceptions", k->misconceptions()}});
   }
   return out;
@@ -136,20 +181,20 @@ Json listKinds() {
 
 Json generate(const std::string& kindName, const Json& params, const std::string& seedHex) {
   const Kind& kind = findKind(kindName);
-  const Variant v = makeVariant(kind, mergeParams(kind, params), seedHex);
-  return {{"values", v.values}, {"answer", v.answer}, {"expected", v.expected}};
+  const Variant v = makeVariant(kind, fromJson(mergeParams(kind, params)), seedHex);
+  return {{"values", toJson(v.values)}, {"answer", toJson(v.answer)}, {"expected", toJson(v.expected)}};
 }
 
 Json grade(const std::string& kindName, const Json& params, const std::string& seedHex,
            const Json& submission, const Json& partialCredit) {
   const Kind& kind = findKind(kindName);
-  const Json merged = mergeParams(kind, params);
+  const Value merged = fromJson(mergeParams(kind, params));
   if (!partialCredit.is_null() && !partialCredit.is_object())
     throw InvalidInput("partialCredit must be an object of misconception codes to fractions");
   const Variant v = makeVariant(kind, merged, seedHex);
   Answer answer;
   Json error;
-  if (!readSubmission(v.answer, submission, answer, error)) return error;
+  if (!readSubmission(toJson(v.answer), submission, answer, error)) return error;
   const Judgement j = kind.judge(merged, v, answer);
   double score = j.correct ? 1.0 : 0.0;
   if (!j.correct && !j.misconception.empty() && partialCredit.is_object() &&

@@ -35,43 +35,43 @@ double clean(double x) {
   return r == 0 ? 0.0 : r;  // no −0 in statements
 }
 
-Json matrixValue(const Mat3& m) {
-  Json rows = Json::array();
+Value matrixValue(const Mat3& m) {
+  Value rows = Value::array();
   const Array9 a = toRowMajor(m);
   for (double x : a) rows.push_back(clean(x));
   return {{"type", "matrix"}, {"value", rows}};
 }
-Json vectorValue(const Vec3& v) {
+Value vectorValue(const Vec3& v) {
   return {{"type", "vector"}, {"value", {clean(v.x), clean(v.y), clean(v.z)}}};
 }
-Json quaternionValue(const Quat& q) {
+Value quaternionValue(const Quat& q) {
   return {{"type", "quaternion"}, {"value", {clean(q.w), clean(q.x), clean(q.y), clean(q.z)}}};
 }
-Json numberValue(double x, const std::string& unit) {
-  Json j = {{"type", "number"}, {"value", clean(x)}};
+Value numberValue(double x, const std::string& unit) {
+  Value j = {{"type", "number"}, {"value", clean(x)}};
   if (!unit.empty()) j["unit"] = unit;
   return j;
 }
-Json textValue(const std::string& s) { return {{"type", "text"}, {"value", s}}; }
+Value textValue(const std::string& s) { return {{"type", "text"}, {"value", s}}; }
 
-Json fieldsOf(const std::vector<double>& numbers) {
-  Json f = Json::array();
+Value fieldsOf(const std::vector<double>& numbers) {
+  Value f = Value::array();
   for (double x : numbers) f.push_back(formatNumber(clean(x)));
   return {{"fields", f}};
 }
-Json fieldsOf(const Mat3& m) {
+Value fieldsOf(const Mat3& m) {
   const Array9 a = toRowMajor(m);
   return fieldsOf(std::vector<double>(a.begin(), a.end()));
 }
-Json fieldsOf(const Vec3& v) { return fieldsOf(std::vector<double>{v.x, v.y, v.z}); }
-Json fieldsOf(const Quat& q) { return fieldsOf(std::vector<double>{q.w, q.x, q.y, q.z}); }
-Json toJson(const Mat3& m) {
+Value fieldsOf(const Vec3& v) { return fieldsOf(std::vector<double>{v.x, v.y, v.z}); }
+Value fieldsOf(const Quat& q) { return fieldsOf(std::vector<double>{q.w, q.x, q.y, q.z}); }
+Value rowMajorValue(const Mat3& m) {
   const Array9 a = toRowMajor(m);
-  return Json(std::vector<double>(a.begin(), a.end()));
+  return Value(std::vector<double>(a.begin(), a.end()));
 }
-Mat3 matrixFromJson(const Json& j) {
+Mat3 matrixFromValue(const Value& j) {
   Array9 a{};
-  for (size_t i = 0; i < 9; ++i) a[i] = j.at(i).get<double>();
+  for (size_t i = 0; i < 9; ++i) a[i] = j[i].get<double>();
   return fromRowMajor(a);
 }
 
@@ -108,17 +108,17 @@ double angleDiffDeg(double a, double b) {
   return std::min(d, 360.0 - d);
 }
 
-int intParam(const Json& params, const char* key) { return params.at(key).get<int>(); }
-double numberParam(const Json& params, const char* key) { return params.at(key).get<double>(); }
-std::string stringParam(const Json& params, const char* key) { return params.at(key).get<std::string>(); }
+int intParam(const Value& params, const char* key) { return params[key].get<int>(); }
+double numberParam(const Value& params, const char* key) { return params[key].get<double>(); }
+std::string stringParam(const Value& params, const char* key) { return params[key].get<std::string>(); }
 
-EulerSequence pickSequence(const Json& params, Rng& rng) {
+EulerSequence pickSequence(const Value& params, Rng& rng) {
   static const std::vector<std::string> all = {"XYX", "XYZ", "XZX", "XZY", "YXY", "YXZ",
                                                "YZX", "YZY", "ZXY", "ZXZ", "ZYX", "ZYZ"};
   const std::string name = stringParam(params, "sequence");
   return parseEulerSequence(name == "any" ? rng.pick(all) : name);
 }
-EulerKind pickKind(const Json& params, Rng& rng) {
+EulerKind pickKind(const Value& params, Rng& rng) {
   const std::string name = stringParam(params, "kind");
   if (name == "any") return rng.integer(0, 1) ? EulerKind::Intrinsic : EulerKind::Extrinsic;
   return parseEulerKind(name);
@@ -143,7 +143,7 @@ Vec3 niceEulerDeg(Rng& rng, const EulerSequence& s, int stepDeg) {
 Mat3 eulerMatrixDeg(const EulerSequence& s, EulerKind k, const Vec3& deg) {
   return matrixFromEuler(s, k, deg * kDeg);
 }
-Json eulerValue(const EulerSequence& s, EulerKind k, const Vec3& deg) {
+Value eulerValue(const EulerSequence& s, EulerKind k, const Vec3& deg) {
   return {{"type", "euler"},
           {"sequence", s.name()},
           {"kind", kindName(k)},

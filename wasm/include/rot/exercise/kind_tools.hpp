@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "rot/exercise/exercise.hpp"
+#include "rot/exercise/kind.hpp"
 #include "rot/rot.hpp"
 
 namespace rot::exercise {
@@ -27,20 +27,20 @@ int niceAngleDeg(Rng& rng, int stepDeg, bool allowZero = false);
 /// Rounds to 12 digits so that cos 90° shows as 0, not 6.1e-17.
 double clean(double x);
 
-Json matrixValue(const Mat3& m);
-Json vectorValue(const Vec3& v);
-Json quaternionValue(const Quat& q);
-Json numberValue(double x, const std::string& unit = "");
-Json textValue(const std::string& s);
+Value matrixValue(const Mat3& m);
+Value vectorValue(const Vec3& v);
+Value quaternionValue(const Quat& q);
+Value numberValue(double x, const std::string& unit = "");
+Value textValue(const std::string& s);
 
 /// The fields of a submission that answers these numbers (the expected answer, for solutions).
-Json fieldsOf(const std::vector<double>& numbers);
-Json fieldsOf(const Mat3& m);
-Json fieldsOf(const Vec3& v);
-Json fieldsOf(const Quat& q);
+Value fieldsOf(const std::vector<double>& numbers);
+Value fieldsOf(const Mat3& m);
+Value fieldsOf(const Vec3& v);
+Value fieldsOf(const Quat& q);
 /// A matrix stored in Variant::hidden (row-major array) and back.
-Json toJson(const Mat3& m);
-Mat3 matrixFromJson(const Json& j);
+Value rowMajorValue(const Mat3& m);
+Mat3 matrixFromValue(const Value& j);
 
 /// The answer's numbers read as a matrix (row-major), a vector, a quaternion.
 Mat3 answerMatrix(const Answer& a);
@@ -55,20 +55,20 @@ double quatDiffUpToSign(const Quat& a, const Quat& b);
 double angleDiffDeg(double a, double b);
 
 /// The parameter `key` of the merged params (defaults filled in by the engine).
-int intParam(const Json& params, const char* key);
-double numberParam(const Json& params, const char* key);
-std::string stringParam(const Json& params, const char* key);
+int intParam(const Value& params, const char* key);
+double numberParam(const Value& params, const char* key);
+std::string stringParam(const Value& params, const char* key);
 
 /// The sequence named by the parameter "sequence" ("any": one of the 12 at random) and the kind
 /// named by "kind" ("any": either).
-EulerSequence pickSequence(const Json& params, Rng& rng);
-EulerKind pickKind(const Json& params, Rng& rng);
+EulerSequence pickSequence(const Value& params, Rng& rng);
+EulerKind pickKind(const Value& params, Rng& rng);
 std::string kindName(EulerKind k);
 EulerKind otherKind(EulerKind k);
 /// Three nice angles (degrees) for a sequence, the middle one away from gimbal lock by ≥ stepDeg.
 Vec3 niceEulerDeg(Rng& rng, const EulerSequence& s, int stepDeg);
 Mat3 eulerMatrixDeg(const EulerSequence& s, EulerKind k, const Vec3& deg);
-Json eulerValue(const EulerSequence& s, EulerKind k, const Vec3& deg);
+Value eulerValue(const EulerSequence& s, EulerKind k, const Vec3& deg);
 
 /// The principal axis named "x", "y" or "z" (0, 1, 2).
 int axisIndex(const std::string& name);

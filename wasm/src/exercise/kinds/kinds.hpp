@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "rot/exercise/exercise.hpp"
+#include "rot/exercise/kind.hpp"
 
 namespace rot::exercise {
 

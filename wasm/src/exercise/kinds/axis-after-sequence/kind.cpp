@@ -9,10 +9,10 @@ class AxisAfterSequence : public Kind {
  public:
   std::string name() const override { return "axis-after-sequence"; }
   std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic", "transposed"}; }
-  Json defaults() const override {
+  Value defaults() const override {
     return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 90}, {"tolerance", 0.01}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     EulerSequence s{};
     EulerKind k{};
     Vec3 deg;
@@ -38,12 +38,12 @@ class AxisAfterSequence : public Kind {
             fieldsOf(image(s, k, deg, axis)),
             {{"sequence", s.name()}, {"kind", kindName(k)}, {"deg", {deg.x, deg.y, deg.z}}, {"axis", axis}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
-    const EulerKind k = parseEulerKind(v.hidden["kind"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
+    const EulerKind k = parseEulerKind(v.hidden["kind"].str());
     const Vec3 deg(v.hidden["deg"][0].get<double>(), v.hidden["deg"][1].get<double>(),
                    v.hidden["deg"][2].get<double>());
-    const int axis = v.hidden["axis"];
+    const int axis = v.hidden["axis"].get<int>();
     const Vec3 A = answerVector(a);
     return judgeAgainst<Vec3>(
         image(s, k, deg, axis),

@@ -15,8 +15,8 @@ class AxisAngleFromMatrix : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"angle-sign", "unnormalized", "degrees-radians"};
   }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     // Not a half turn: there the inverse is the same rotation and the sign mistake cannot be told.
     const Mat3 R =
         generateDistinct<Mat3>([&] { return niceRotation(rng, intParam(p, "angleStepDeg")); },
@@ -25,10 +25,10 @@ class AxisAngleFromMatrix : public Kind {
     return {{{"R", matrixValue(R)}},
             {{"type", "axis-angle"}, {"fields", 4}, {"unit", "deg"}},
             fieldsOf(std::vector<double>{aa.axis.x, aa.axis.y, aa.axis.z, aa.angle / kDeg}),
-            {{"R", toJson(R)}}};
+            {{"R", rowMajorValue(R)}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]);
     const Vec3 axis = answerVector(a);
     const double deg = a.numbers[3];
     const double tol = numberParam(p, "tolerance");

@@ -9,10 +9,10 @@ class ChangeOfFrame : public Kind {
  public:
   std::string name() const override { return "change-of-frame"; }
   std::vector<std::string> misconceptions() const override { return {"wrong-frame-direction"}; }
-  Json defaults() const override {
+  Value defaults() const override {
     return {{"angleStepDeg", 90}, {"direction", "random"}, {"tolerance", 0.01}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
     std::string dir = stringParam(p, "direction");
     if (dir == "random") dir = rng.integer(0, 1) ? "1to0" : "0to1";
@@ -34,13 +34,13 @@ class ChangeOfFrame : public Kind {
              {"to", textValue(dir == "1to0" ? "0" : "1")}},
             {{"type", "vector"}, {"fields", 3}},
             fieldsOf(expected),
-            {{"R", toJson(R)}, {"p", {x.x, x.y, x.z}}, {"direction", dir}}};
+            {{"R", rowMajorValue(R)}, {"p", {x.x, x.y, x.z}}, {"direction", dir}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]);
     const Vec3 x(v.hidden["p"][0].get<double>(), v.hidden["p"][1].get<double>(),
                  v.hidden["p"][2].get<double>());
-    const bool toFrame0 = v.hidden["direction"] == "1to0";
+    const bool toFrame0 = v.hidden["direction"].str() == "1to0";
     const Vec3 right = toFrame0 ? R * x : glm::transpose(R) * x;
     const Vec3 wrong = toFrame0 ? glm::transpose(R) * x : R * x;
     const Vec3 A = answerVector(a);

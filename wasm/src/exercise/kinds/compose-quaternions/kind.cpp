@@ -8,8 +8,8 @@ class ComposeQuaternions : public Kind {
  public:
   std::string name() const override { return "compose-quaternions"; }
   std::vector<std::string> misconceptions() const override { return {"reversed-order"}; }
-  Json defaults() const override { return {{"angleStepDeg", 90}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 90}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     Quat q1, q2;
     generateDistinct<int>(
         [&] {
@@ -27,9 +27,9 @@ class ComposeQuaternions : public Kind {
             fieldsOf(quatMultiply(q2, q1)),
             {{"q1", {q1.w, q1.x, q1.y, q1.z}}, {"q2", {q2.w, q2.x, q2.y, q2.z}}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
     auto q = [&](const char* key) {
-      const Json& j = v.hidden[key];
+      const Value& j = v.hidden[key];
       return quat(j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>());
     };
     const Quat q1 = q("q1"), q2 = q("q2"), A = answerQuat(a);

@@ -17,8 +17,8 @@ class CosineEntry : public Kind {
  public:
   std::string name() const override { return "cosine-entry"; }
   std::vector<std::string> misconceptions() const override { return {"transposed"}; }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"toleranceDeg", 0.5}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"toleranceDeg", 0.5}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     Mat3 R;
     int r = 0, c = 0;
     generateDistinct<int>(
@@ -33,11 +33,11 @@ class CosineEntry : public Kind {
     return {{{"R", matrixValue(R)}, {"axis0", textValue(kFrame0[r])}, {"axis1", textValue(kFrame1[c])}},
             {{"type", "number"}, {"fields", 1}, {"unit", "deg"}},
             fieldsOf(std::vector<double>{deg}),
-            {{"R", toJson(R)}, {"r", r}, {"c", c}}};
+            {{"R", rowMajorValue(R)}, {"r", r}, {"c", c}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]);
-    const int r = v.hidden["r"], c = v.hidden["c"];
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]);
+    const int r = v.hidden["r"].get<int>(), c = v.hidden["c"].get<int>();
     const double given = a.numbers[0];
     return judgeAgainst<double>(angleDeg(R[c][r]), {{"transposed", angleDeg(R[r][c])}}, [&](const double& d) {
       return std::abs(given - d) <= numberParam(p, "toleranceDeg");

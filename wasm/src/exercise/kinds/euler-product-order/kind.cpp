@@ -18,8 +18,8 @@ class EulerProductOrder : public Kind {
  public:
   std::string name() const override { return "euler-product-order"; }
   std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic"}; }
-  Json defaults() const override { return {{"sequence", "any"}, {"kind", "any"}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"sequence", "any"}, {"kind", "any"}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     const EulerKind k = pickKind(p, rng);
     const std::vector<std::string> right = factors(s, k);
@@ -32,9 +32,9 @@ class EulerProductOrder : public Kind {
             {{"order", right}},
             {{"sequence", s.name()}, {"kind", kindName(k)}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
-    const EulerKind k = parseEulerKind(v.hidden["kind"]);
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
+    const EulerKind k = parseEulerKind(v.hidden["kind"].str());
     if (a.order == factors(s, k)) return {true, ""};
     if (a.order == factors(s, otherKind(k))) return {false, "intrinsic-extrinsic"};
     return {false, ""};

@@ -12,10 +12,10 @@ class EulerToMatrix : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"intrinsic-extrinsic", "transposed", "degrees-radians", "not-a-rotation"};
   }
-  Json defaults() const override {
+  Value defaults() const override {
     return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     const EulerKind k = pickKind(p, rng);
     const Vec3 deg = generateDistinct<Vec3>([&] { return niceEulerDeg(rng, s, intParam(p, "angleStepDeg")); },
@@ -32,9 +32,9 @@ class EulerToMatrix : public Kind {
             fieldsOf(R),
             {{"sequence", s.name()}, {"kind", kindName(k)}, {"deg", {deg.x, deg.y, deg.z}}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
-    const EulerKind k = parseEulerKind(v.hidden["kind"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
+    const EulerKind k = parseEulerKind(v.hidden["kind"].str());
     const Vec3 deg(v.hidden["deg"][0].get<double>(), v.hidden["deg"][1].get<double>(),
                    v.hidden["deg"][2].get<double>());
     const std::vector<Mat3> m = mistakes(s, k, deg);

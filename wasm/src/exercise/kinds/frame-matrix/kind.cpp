@@ -9,17 +9,17 @@ class FrameMatrix : public Kind {
  public:
   std::string name() const override { return "frame-matrix"; }
   std::vector<std::string> misconceptions() const override { return {"transposed", "not-a-rotation"}; }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
     const Mat3 R = niceAsymmetricRotation(rng, step);
     return {{{"i1", vectorValue(R[0])}, {"j1", vectorValue(R[1])}, {"k1", vectorValue(R[2])}},
             {{"type", "matrix"}, {"fields", 9}},
             fieldsOf(R),
-            {{"R", toJson(R)}}};
+            {{"R", rowMajorValue(R)}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]), A = answerMatrix(a);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]), A = answerMatrix(a);
     const double tol = numberParam(p, "tolerance");
     Judgement j = judgeAgainst<Mat3>(R, {{"transposed", glm::transpose(R)}},
                                      [&](const Mat3& m) { return maxEntryDiff(A, m) <= tol; });

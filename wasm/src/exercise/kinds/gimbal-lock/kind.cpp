@@ -23,10 +23,10 @@ class GimbalLock : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"false-lock", "missed-lock", "sum-difference"};
   }
-  Json defaults() const override {
+  Value defaults() const override {
     return {{"sequence", "any"}, {"angleStepDeg", 15}, {"lockProbability", 0.6}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     Vec3 deg = niceEulerDeg(rng, s, intParam(p, "angleStepDeg"));
     if (rng.uniform() < numberParam(p, "lockProbability"))
@@ -37,8 +37,8 @@ class GimbalLock : public Kind {
             {{"choice", truth}},
             {{"truth", truth}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const std::string truth = v.hidden["truth"];
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const std::string truth = v.hidden["truth"].str();
     if (a.choice == truth) return {true, ""};
     if (truth == "free") return {false, "false-lock"};
     if (a.choice == "free") return {false, "missed-lock"};

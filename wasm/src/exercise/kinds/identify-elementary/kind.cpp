@@ -11,8 +11,8 @@ class IdentifyElementary : public Kind {
  public:
   std::string name() const override { return "identify-elementary"; }
   std::vector<std::string> misconceptions() const override { return {"angle-sign", "degrees-radians"}; }
-  Json defaults() const override { return {{"angleStepDeg", 15}, {"toleranceDeg", 0.5}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 15}, {"toleranceDeg", 0.5}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
     const int axis = rng.integer(0, 2);
     // Not 180°: there −θ and θ are the same rotation and the sign cannot be read.
@@ -24,9 +24,9 @@ class IdentifyElementary : public Kind {
             {{"choice", axisName(axis)}, {"fields", {std::to_string(deg)}}},
             {{"axis", axis}, {"deg", deg}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
     const double tol = numberParam(p, "toleranceDeg");
-    const int deg = v.hidden["deg"];
+    const int deg = v.hidden["deg"].get<int>();
     if (axisIndex(a.choice) != v.hidden["axis"].get<int>()) return {false, ""};
     const double given = a.numbers[0];
     if (angleDiffDeg(given, deg) <= tol) return {true, ""};

@@ -15,8 +15,8 @@ class IntrinsicToExtrinsic : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"intrinsic-extrinsic", "reversed-triple", "degrees-radians"};
   }
-  Json defaults() const override { return {{"sequence", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"sequence", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     // a ≠ c, so that the triple kept in order is a real mistake, not the same rotation.
     const Vec3 deg = generateDistinct<Vec3>(
@@ -36,8 +36,8 @@ class IntrinsicToExtrinsic : public Kind {
             {{"choice", reversed(s).name()}, {"fields", fieldsOf(Vec3(deg.z, deg.y, deg.x))["fields"]}},
             {{"sequence", s.name()}, {"deg", {deg.x, deg.y, deg.z}}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
     const Vec3 deg(v.hidden["deg"][0].get<double>(), v.hidden["deg"][1].get<double>(),
                    v.hidden["deg"][2].get<double>());
     const Mat3 R = eulerMatrixDeg(s, EulerKind::Intrinsic, deg);

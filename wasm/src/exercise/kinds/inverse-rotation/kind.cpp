@@ -8,17 +8,17 @@ class InverseRotation : public Kind {
  public:
   std::string name() const override { return "inverse-rotation"; }
   std::vector<std::string> misconceptions() const override { return {"inverse-not-taken", "not-a-rotation"}; }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
     const Mat3 R = niceAsymmetricRotation(rng, step);
     return {{{"R", matrixValue(R)}},
             {{"type", "matrix"}, {"fields", 9}},
             fieldsOf(glm::transpose(R)),
-            {{"R", toJson(R)}}};
+            {{"R", rowMajorValue(R)}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]), A = answerMatrix(a);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]), A = answerMatrix(a);
     Judgement j = judgeAgainst<Mat3>(glm::transpose(R), {{"inverse-not-taken", R}}, [&](const Mat3& m) {
       return maxEntryDiff(A, m) <= numberParam(p, "tolerance");
     });

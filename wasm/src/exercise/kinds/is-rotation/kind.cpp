@@ -10,8 +10,8 @@ class IsRotation : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"determinant-ignored", "not-a-rotation"};
   }
-  Json defaults() const override { return {{"angleStepDeg", 30}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 30}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const Mat3 R = niceRotation(rng, intParam(p, "angleStepDeg"));
     const int which = rng.integer(0, 3);
     Mat3 M = R;
@@ -39,8 +39,8 @@ class IsRotation : public Kind {
             {{"choice", truth}},
             {{"truth", truth}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const std::string truth = v.hidden["truth"];
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const std::string truth = v.hidden["truth"].str();
     if (a.choice == truth) return {true, ""};
     // Orthogonal but det −1: the determinant was not checked.
     if (truth == "reflection" && a.choice == "rotation") return {false, "determinant-ignored"};

@@ -13,14 +13,14 @@ class MatrixToEuler : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"intrinsic-extrinsic", "reversed-triple", "degrees-radians"};
   }
-  Json defaults() const override {
+  Value defaults() const override {
     return {{"sequence", "any"},
             {"kind", "any"},
             {"angleStepDeg", 30},
             {"lockProbability", 0.25},
             {"tolerance", 0.01}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     const EulerKind k = pickKind(p, rng);
     const bool lock = rng.uniform() < numberParam(p, "lockProbability");
@@ -35,12 +35,12 @@ class MatrixToEuler : public Kind {
          {"alternative", eulerValue(s, k, e.alternative / kDeg)}},
         {{"type", "euler"}, {"fields", 3}, {"unit", "deg"}, {"sequence", s.name()}, {"kind", kindName(k)}},
         fieldsOf(e.angles / kDeg),
-        {{"R", toJson(R)}, {"sequence", s.name()}, {"kind", kindName(k)}, {"lock", e.gimbalLock}}};
+        {{"R", rowMajorValue(R)}, {"sequence", s.name()}, {"kind", kindName(k)}, {"lock", e.gimbalLock}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
-    const EulerKind k = parseEulerKind(v.hidden["kind"]);
-    const Mat3 R = matrixFromJson(v.hidden["R"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
+    const EulerKind k = parseEulerKind(v.hidden["kind"].str());
+    const Mat3 R = matrixFromValue(v.hidden["R"]);
     const Vec3 d = answerVector(a);
     const double tol = numberParam(p, "tolerance");
     auto builds = [&](const Mat3& m) { return maxEntryDiff(m, R) <= tol; };

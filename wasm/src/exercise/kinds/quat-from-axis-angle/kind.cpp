@@ -18,8 +18,8 @@ class QuatFromAxisAngle : public Kind {
   std::vector<std::string> misconceptions() const override {
     return {"half-angle", "conjugate", "scalar-last", "unnormalized", "degrees-radians"};
   }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     Vec3 dir;
     int deg = 0;
     generateDistinct<int>(
@@ -39,7 +39,7 @@ class QuatFromAxisAngle : public Kind {
             fieldsOf(candidates(dir, deg)[0].second),
             {{"dir", {dir.x, dir.y, dir.z}}, {"deg", deg}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
     const Vec3 dir(v.hidden["dir"][0].get<double>(), v.hidden["dir"][1].get<double>(),
                    v.hidden["dir"][2].get<double>());
     const auto all = candidates(dir, v.hidden["deg"].get<int>());

@@ -12,10 +12,10 @@ class WhichSequence : public Kind {
  public:
   std::string name() const override { return "which-sequence"; }
   std::vector<std::string> misconceptions() const override { return {"reversed-order"}; }
-  Json defaults() const override {
+  Value defaults() const override {
     return {{"sequence", "any"}, {"kind", "intrinsic"}, {"angleStepDeg", 30}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     static const std::vector<std::string> all = {"XYX", "XYZ", "XZX", "XZY", "YXY", "YXZ",
                                                  "YZX", "YZY", "ZXY", "ZXZ", "ZYX", "ZYZ"};
     const EulerSequence s = pickSequence(p, rng);
@@ -41,8 +41,8 @@ class WhichSequence : public Kind {
             {{"choice", s.name()}},
             {{"sequence", s.name()}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const std::string s = v.hidden["sequence"];
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const std::string s = v.hidden["sequence"].str();
     if (a.choice == s) return {true, ""};
     if (a.choice == std::string{s[2], s[1], s[0]}) return {false, "reversed-order"};
     return {false, ""};
