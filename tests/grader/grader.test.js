@@ -106,7 +106,12 @@ describe('grading a class', () => {
 
   test('another course and off-roster students are rejected with the reason', () => {
     const other = studentSubmission(engine, course({ id: 'another-course' }), alice, { 'l1/frame': 'right' });
-    const stranger = studentSubmission(engine, course(), { id: 'x999', name: 'Eve' }, { 'l1/frame': 'right' });
+    const stranger = studentSubmission(
+      engine,
+      course(),
+      { id: 'x999', name: 'Eve' },
+      { 'l1/frame': 'right' },
+    );
     const r = gradeClass(engine, course(), [file('other.json', other), file('eve.json', stranger)], roster);
     expect(r.rejected).toEqual([
       { file: 'other.json', reason: 'for course "another-course", not "test-course"' },
@@ -128,7 +133,10 @@ describe('grading a class', () => {
 
   test('the detailed outputs carry every exercise and the misconception codes', () => {
     const files = [
-      file('a.json', studentSubmission(engine, course(), alice, { 'l1/frame': ['transposed', 'transposed'] })),
+      file(
+        'a.json',
+        studentSubmission(engine, course(), alice, { 'l1/frame': ['transposed', 'transposed'] }),
+      ),
     ];
     const r = gradeClass(engine, course(), files, roster);
     const lines = detailsCsv(r).split('\r\n');
