@@ -99,6 +99,24 @@ describe('the exercise engine, loaded on demand', () => {
       page.off('request', onRequest);
     }
   });
+
+  it.each(['frames-cosine', 'euler-angles'])(
+    'does not push a deep-linked step of %s down when the panels above it appear',
+    async (lessonId) => {
+      // the fourth step: exercises above it open (a screen ahead) once the page is ready
+      const step = lessons[lessonId].steps[3];
+      const fresh = (await openPage(browser.context)).page;
+      try {
+        await gotoLesson(fresh, `${baseUrl}lesson.html?id=${lessonId}#${step.id}`);
+        await fresh.waitForSelector('.step-exercises[data-engine="ready"]');
+        const box = await fresh.locator(`section#${step.id}`).boundingBox();
+        expect(box.y).toBeGreaterThanOrEqual(0);
+        expect(box.y).toBeLessThan(fresh.viewportSize().height / 3);
+      } finally {
+        await fresh.close();
+      }
+    },
+  );
 });
 
 describe('exercises in lesson 1', () => {

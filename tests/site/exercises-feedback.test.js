@@ -150,6 +150,16 @@ describe('the misconception codes agree everywhere', () => {
   });
   const sorted = (xs) => [...new Set(xs)].sort();
 
+  it('every folder of kinds/ is a kind of the engine (its line in kinds/list.hpp), and back', () => {
+    const folders = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true })
+      .filter((d) => d.isDirectory())
+      .map((d) => d.name);
+    expect(sorted(engine.kinds().map((k) => k.kind))).toEqual(sorted(folders));
+    for (const name of folders)
+      for (const file of ['kind.cpp', 'spec.cpp'])
+        expect(readdirSync(`${exerciseSrc}kinds/${name}`), `${name}/${file}`).toContain(file);
+  });
+
   it('the kinds declare, docs/exercises.md lists and lessons/misconceptions.json words the same codes', () => {
     const declared = sorted(engine.kinds().flatMap((k) => k.misconceptions));
     expect(declared.length).toBeGreaterThan(10);

@@ -80,8 +80,19 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
         }),
       );
     };
+    // The panels may appear above what the reader looks at (the engine opens a screen ahead): keep the first step
+    // on screen where it was, as a deep link left it, instead of letting the new panels push it down.
+    const sections = steps.map((s) => s.section);
+    const anchor =
+      sections.find((section) => section.getBoundingClientRect().top >= 0) ??
+      sections.findLast((section) => section.getBoundingClientRect().top < 0);
+    const anchorTop = anchor?.getBoundingClientRect().top;
     identity = mountIdentityPanel(identityHost, { store, lang, onChange: mountAll });
     mountAll();
+    if (anchor) {
+      const shift = anchor.getBoundingClientRect().top - anchorTop;
+      if (Math.abs(shift) >= 1) window.scrollBy(0, shift);
+    }
     setState('ready');
   }
   const openOnce = () => (opening ??= open());
