@@ -80,12 +80,13 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
         }),
       );
     };
-    // The panels may appear above what the reader looks at (the engine opens a screen ahead): keep the first step
-    // on screen where it was, as a deep link left it, instead of letting the new panels push it down.
-    const sections = steps.map((s) => s.section);
-    const anchor =
-      sections.find((section) => section.getBoundingClientRect().top >= 0) ??
-      sections.findLast((section) => section.getBoundingClientRect().top < 0);
+    // The panels may appear above what the reader looks at (the engine opens a screen ahead), and the browser's own
+    // scroll anchoring may pick the sticky table of contents: keep the first block of a step still reaching into the
+    // screen (a step's text, widgets or foot, never an exercises host, which is what grows) where it was.
+    const blocks = steps.flatMap(({ section }) =>
+      [...section.children].filter((el) => !el.classList.contains('step-exercises')),
+    );
+    const anchor = blocks.find((el) => el.getBoundingClientRect().bottom > 0);
     const anchorTop = anchor?.getBoundingClientRect().top;
     identity = mountIdentityPanel(identityHost, { store, lang, onChange: mountAll });
     mountAll();
