@@ -43,9 +43,15 @@ Json perturbed(const Json& expected, const Json& answer) {
 }
 }  // namespace
 
-TEST(Exercises, EveryKindHasASpec) {
-  const auto s = allSpecs();
-  for (const auto& k : allKinds()) EXPECT_TRUE(s.count(k->name())) << k->name();
+TEST(Exercises, EveryLineOfTheListIsADistinctKindWithItsSpecAndCodes) {
+  // (A missing make<Kind> or spec<Kind> does not link; two lines naming one kind would share a spec.)
+  std::set<std::string> names;
+  for (const auto& k : allKinds()) {
+    EXPECT_TRUE(names.insert(k->name()).second) << "two kinds are named " << k->name();
+    const std::vector<std::string> codes = k->misconceptions();
+    EXPECT_EQ(std::set<std::string>(codes.begin(), codes.end()).size(), codes.size()) << k->name();
+  }
+  EXPECT_EQ(allSpecs().size(), allKinds().size());
 }
 
 TEST(Exercises, ExpectedEquivalentPerturbedAndMisconceptionsOverThousandsOfVariants) {
