@@ -1,7 +1,7 @@
 // The exercise panels in Chromium: a student gives their id, answers right, wrong, with a misconception and with
 // input that does not parse, sees the matching feedback, the hints and the worked solution, practises on other
 // variants without touching the graded record, and finds everything again after a reload. The expected answers
-// are computed here, in node, with the same core for that student's seed.
+// are computed here, in node, with the same exercise engine for that student's seed.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { mkdir } from 'node:fs/promises';
@@ -16,7 +16,7 @@ import {
   openPage,
 } from './browser.js';
 import { readyLessons } from './course.js';
-import { loadRotationCore } from '../../web/core/rotation-core.js';
+import { loadExerciseEngine } from '../../web/core/exercise-engine.js';
 
 const baseUrl = inject('baseUrl');
 // The course id the site was built with (course.json: vite.config.js reads the same file, unless COURSE_CONFIG).
@@ -26,22 +26,22 @@ const lessons = Object.fromEntries(readyLessons().map(({ id, lesson }) => [id, l
 const exerciseOf = (lessonId, id) => lessons[lessonId].exercises.find((e) => e.id === id);
 
 let browser;
-let core;
+let engine;
 let page;
 let errors;
 beforeAll(async () => {
-  core = await loadRotationCore();
+  engine = await loadExerciseEngine();
   browser = await launchBrowser({ locale: 'en-US' });
   ({ page, errors } = await openPage(browser.context));
 });
 afterAll(() => browser?.close());
 
-/** The graded (attempt 0) or practice variant of an exercise for STUDENT, as the core makes it in node. */
+/** The graded (attempt 0) or practice variant of an exercise for STUDENT, as the engine makes it in node. */
 function variantOf(lessonId, id, attempt = 0) {
   const exercise = exerciseOf(lessonId, id);
   // the grader's seed key: "<lesson>/<exercise>" (docs/submissions.md)
-  const seed = core.exercises.deriveSeed(COURSE_ID, STUDENT, `${lessonId}/${id}`, attempt);
-  return { seed, exercise, ...core.exercises.generate(exercise.kind, exercise.params ?? {}, seed) };
+  const seed = engine.deriveSeed(COURSE_ID, STUDENT, `${lessonId}/${id}`, attempt);
+  return { seed, exercise, ...engine.generate(exercise.kind, exercise.params ?? {}, seed) };
 }
 
 const panel = (id) => page.locator(`#exercise-${id}`);
@@ -62,6 +62,12 @@ const verdict = (id) => panel(id).locator('.ex-feedback').getAttribute('data-ver
 const feedbackText = (id) => panel(id).locator('.ex-feedback').textContent();
 const attemptsText = (id) => panel(id).locator('.ex-attempts').textContent();
 
+/** Brings the page's first exercises on screen, which opens the exercise engine, and waits for the panels. */
+async function openExercises() {
+  await page.locator('.step-exercises').first().scrollIntoViewIfNeeded();
+  await page.waitForSelector('.step-exercises[data-engine="ready"]');
+}
+
 async function shoot(locator, name) {
   await mkdir(SCREENSHOTS, { recursive: true });
   // A panel taller than the window is shot in pieces; the sticky site header would cover part of it.
@@ -69,6 +75,49 @@ async function shoot(locator, name) {
   await locator.scrollIntoViewIfNeeded();
   await locator.screenshot({ path: join(SCREENSHOTS, `exercises-${name}.png`) });
 }
+
+describe('the exercise engine, loaded on demand', () => {
+  it('is not fetched by a lesson page until the reader comes near an exercise', async () => {
+    const wasm = [];
+    const onRequest = (request) => {
+      if (new URL(request.url()).pathname.endsWith('.wasm')) wasm.push(new URL(request.url()).pathname);
+    };
+    page.on('request', onRequest);
+    try {
+      await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine`);
+      // the widgets have drawn with the rotation core; give a stray fetch the time to show
+      await page.waitForTimeout(300);
+      expect(wasm.length).toBe(1);
+      expect(wasm[0]).toMatch(/\/rotcore[^/]*\.wasm$/);
+      expect(await page.locator('.step-exercises[data-engine="waiting"]').count()).toBeGreaterThan(0);
+      expect(await page.locator('.exercise').count()).toBe(0);
+      await openExercises();
+      expect(wasm.some((path) => /\/exercise-engine[^/]*\.wasm$/.test(path))).toBe(true);
+      expect(wasm.length).toBe(2);
+      expect(await page.locator('.exercise[data-seed]').count()).toBeGreaterThan(0);
+    } finally {
+      page.off('request', onRequest);
+    }
+  });
+
+  it.each(['frames-cosine', 'euler-angles'])(
+    'does not push a deep-linked step of %s down when the panels above it appear',
+    async (lessonId) => {
+      // the fourth step: exercises above it open (a screen ahead) once the page is ready
+      const step = lessons[lessonId].steps[3];
+      const fresh = (await openPage(browser.context)).page;
+      try {
+        await gotoLesson(fresh, `${baseUrl}lesson.html?id=${lessonId}#${step.id}`);
+        await fresh.waitForSelector('.step-exercises[data-engine="ready"]');
+        const box = await fresh.locator(`section#${step.id}`).boundingBox();
+        expect(box.y).toBeGreaterThanOrEqual(0);
+        expect(box.y).toBeLessThan(fresh.viewportSize().height / 3);
+      } finally {
+        await fresh.close();
+      }
+    },
+  );
+});
 
 describe('exercises in lesson 1', () => {
   it('starts anonymous, then takes the student id once', async () => {
@@ -303,10 +352,12 @@ describe('exercises in lesson 2', () => {
   it('fits a phone: no horizontal overflow, and the panels read at 390 px', async () => {
     await page.setViewportSize(PHONE);
     await gotoLesson(page, `${baseUrl}lesson.html?id=euler-angles#angles-from-matrix`);
+    await openExercises();
     expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
     await shoot(panel('matrix-to-euler-lock'), 'matrix-to-euler-phone');
     await shoot(panel('euler-product-order'), 'order-phone');
     await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    await openExercises();
     expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
     await shoot(panel('frame-matrix'), 'frame-matrix-phone');
     await shoot(panel('identify-elementary'), 'partial-phone');

@@ -5,19 +5,24 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { core as loadCore } from '../core/load.js';
+import { engine as loadEngine } from '../core/load.js';
 import table from '../../lessons/misconceptions.json';
 import { attachFeedback, knownCodes, verdictOf, wordsFor } from '../../web/exercises/feedback.js';
 import { renderInline } from '../../web/content/markdown.js';
 
+const lessonExercise = (lessonId, id) =>
+  JSON.parse(
+    read(fileURLToPath(new URL(`../../lessons/${lessonId}/lesson.json`, import.meta.url))),
+  ).exercises.find((e) => e.id === id);
 const exerciseSrc = fileURLToPath(new URL('../../wasm/src/exercise/', import.meta.url));
 const read = (path) => readFileSync(path, 'utf8');
 
 /** Misconception codes written in the kinds: `{false, "code"}`, `misconception = "code"`, `{"code", wrongValue}`. */
 function codesInKinds() {
   const codes = new Set();
-  for (const file of readdirSync(`${exerciseSrc}kinds`).filter((f) => f.endsWith('.cpp'))) {
-    const text = read(`${exerciseSrc}kinds/${file}`);
+  const kindDirs = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true }).filter((d) => d.isDirectory());
+  for (const { name } of kindDirs) {
+    const text = read(`${exerciseSrc}kinds/${name}/kind.cpp`);
     for (const m of text.matchAll(/\{\s*false,\s*"([a-z-]+)"\s*\}/g)) codes.add(m[1]);
     for (const m of text.matchAll(/misconception\s*=\s*"([a-z-]+)"/g)) codes.add(m[1]);
     // a (code, wrong value) pair of judgeAgainst or of a candidate list: the value is an expression, not a string
@@ -36,7 +41,7 @@ function invalidCodes() {
   for (const m of engine.matchAll(/invalid\(\s*"([a-z-]+)"/g)) codes.add(m[1]);
   for (const m of engine.matchAll(/return\s+"([a-z-]+)";/g)) codes.add(m[1]);
   for (const m of engine.matchAll(/\?\s*"([a-z-]+)"\s*:\s*"([a-z-]+)"/g)) codes.add(m[1]).add(m[2]);
-  const facade = read(fileURLToPath(new URL('../../web/core/rotation-core.js', import.meta.url)));
+  const facade = read(fileURLToPath(new URL('../../web/core/exercise-engine.js', import.meta.url)));
   for (const m of facade.matchAll(/code:\s*'([a-z-]+)'/g)) codes.add(m[1]);
   return codes;
 }
@@ -84,7 +89,7 @@ describe('lessons/misconceptions.json', () => {
   it('typesets its formulas (the panel renders the words as inline Markdown with KaTeX)', () => {
     for (const section of ['misconceptions', 'invalid'])
       for (const [code, entry] of Object.entries(table[section]))
-        for (const words of [entry, entry.noField, ...Object.values(entry.byKind ?? {})].filter(Boolean))
+        for (const words of [entry, entry.noField].filter(Boolean))
           for (const lang of ['fr', 'en']) {
             expect((words[lang].match(/\$/g) ?? []).length % 2, `${code}.${lang}: unbalanced $`).toBe(0);
             expect(renderInline(words[lang], lang), `${code}.${lang}`).not.toMatch(/katex-error/);
@@ -92,31 +97,101 @@ describe('lessons/misconceptions.json', () => {
   });
 
   it('has the documented codes too, and only well-formed entries', () => {
-    for (const code of [
-      'radians-degrees',
-      'reversed-order',
-      'intrinsic-extrinsic',
-      'scalar-last',
-      'conjugate',
-    ])
+    for (const code of ['reversed-order', 'intrinsic-extrinsic', 'scalar-last', 'conjugate'])
       expect(bilingual(table.misconceptions[code]), code).toBe(true);
     for (const section of ['misconceptions', 'invalid'])
       for (const [code, entry] of Object.entries(table[section])) {
+        // no per-kind wording here: an exercise words a code its own way in its lesson.json ("feedback")
         expect(
-          Object.keys(entry).filter((k) => !['fr', 'en', 'byKind', 'noField'].includes(k)),
+          Object.keys(entry).filter((k) => !['fr', 'en', 'noField'].includes(k)),
           code,
         ).toEqual([]);
-        for (const [kind, words] of Object.entries(entry.byKind ?? {}))
-          expect(bilingual(words), `${code}/${kind}`).toBe(true);
         if (entry.noField) expect(entry.noField.fr && entry.noField.en, code).toBeTruthy();
       }
   });
 });
 
-describe('codes the core returns for constructed mistakes', () => {
-  let core;
+/** The misconception codes docs/exercises.md lists: the first column of its "Misconception codes" table. */
+function codesInDocs() {
+  const docs = read(fileURLToPath(new URL('../../docs/exercises.md', import.meta.url)));
+  const section = docs.slice(docs.indexOf('### Misconception codes'));
+  const table = section.slice(0, section.indexOf('\n\n', section.indexOf('| ---')));
+  return [...table.matchAll(/^\| `([a-z-]+)` \|/gm)].map((m) => m[1]);
+}
+
+describe('a kind compiles without the JSON library', () => {
+  it('no kind, and no header a kind sees, includes nlohmann (only the engine and the bindings do)', () => {
+    const headers = fileURLToPath(new URL('../../wasm/include/rot/exercise/', import.meta.url));
+    const seen = new Set();
+    // the headers a file reaches through "rot/exercise/…" and the kinds' own "../kinds.hpp", transitively
+    const reach = (path) => {
+      if (seen.has(path)) return;
+      seen.add(path);
+      const text = read(path);
+      expect(text, path).not.toMatch(/#include\s*[<"]nlohmann/);
+      for (const m of text.matchAll(/#include "rot\/exercise\/([\w.]+)"/g)) reach(`${headers}${m[1]}`);
+      for (const m of text.matchAll(/#include "(\.\.\/kinds\.hpp|list\.hpp)"/g))
+        reach(`${exerciseSrc}kinds/${m[1].replace('../', '')}`);
+    };
+    const kindDirs = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true }).filter((d) =>
+      d.isDirectory(),
+    );
+    expect(kindDirs.length).toBeGreaterThan(10);
+    for (const { name } of kindDirs) reach(`${exerciseSrc}kinds/${name}/kind.cpp`);
+    expect([...seen].some((p) => p.endsWith('kind.hpp'))).toBe(true);
+    expect(read(`${headers}exercise.hpp`)).toMatch(/nlohmann/); // the engine's API does use it
+  });
+});
+
+describe('the misconception codes agree everywhere', () => {
+  let engine;
   beforeAll(async () => {
-    core = await loadCore();
+    engine = await loadEngine();
+  });
+  const sorted = (xs) => [...new Set(xs)].sort();
+
+  it('every folder of kinds/ is a kind of the engine (its line in kinds/list.hpp), and back', () => {
+    const folders = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true })
+      .filter((d) => d.isDirectory())
+      .map((d) => d.name);
+    expect(sorted(engine.kinds().map((k) => k.kind))).toEqual(sorted(folders));
+    for (const name of folders)
+      for (const file of ['kind.cpp', 'spec.cpp'])
+        expect(readdirSync(`${exerciseSrc}kinds/${name}`), `${name}/${file}`).toContain(file);
+  });
+
+  it('the kinds declare, docs/exercises.md lists and lessons/misconceptions.json words the same codes', () => {
+    const declared = sorted(engine.kinds().flatMap((k) => k.misconceptions));
+    expect(declared.length).toBeGreaterThan(10);
+    expect(sorted(codesInDocs())).toEqual(declared);
+    expect(sorted(Object.keys(table.misconceptions))).toEqual(declared);
+    // what the kinds' sources return is what they declare (the native tests check it grade by grade)
+    for (const code of codesInKinds()) expect(declared, code).toContain(code);
+  });
+
+  it('the docs say which kinds emit each code, as the kinds declare it', () => {
+    const docs = read(fileURLToPath(new URL('../../docs/exercises.md', import.meta.url)));
+    for (const { kind, misconceptions } of engine.kinds())
+      for (const code of misconceptions) {
+        const row = docs.match(new RegExp(`^\\| \`${code}\` \\|.*$`, 'm'))?.[0] ?? '';
+        expect(row, `${code} for ${kind}`).toContain(`\`${kind}\``);
+      }
+  });
+
+  it('the docs’ lesson-data example uses codes that exist', () => {
+    const docs = read(fileURLToPath(new URL('../../docs/exercises.md', import.meta.url)));
+    const example = JSON.parse(docs.match(/```json\n([\s\S]*?)```/)[1]);
+    const kind = engine.kinds().find((k) => k.kind === example.kind);
+    expect(kind, example.kind).toBeTruthy();
+    for (const code of [...Object.keys(example.partialCredit ?? {}), ...Object.keys(example.feedback ?? {})])
+      expect(kind.misconceptions, code).toContain(code);
+  });
+});
+
+describe('codes the core returns for constructed mistakes', () => {
+  let engine;
+  beforeAll(async () => {
+    engine = await loadEngine();
   });
 
   const transpose = (f) => [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => f[i]);
@@ -169,13 +244,13 @@ describe('codes the core returns for constructed mistakes', () => {
 
   it('every code returned has its words, and the words attach', () => {
     const seen = new Set();
-    for (const { kind } of core.exercises.kinds()) {
+    for (const { kind } of engine.kinds()) {
       for (let i = 0; i < 60; i++) {
-        const seed = core.exercises.deriveSeed('feedback-test', `s${i}`, kind, 0);
-        const { answer, expected } = core.exercises.generate(kind, {}, seed);
+        const seed = engine.deriveSeed('feedback-test', `s${i}`, kind, 0);
+        const { answer, expected } = engine.generate(kind, {}, seed);
         for (const submission of mistakes(answer, expected)) {
-          const result = core.exercises.grade(kind, {}, seed, submission, {});
-          const withWords = attachFeedback(table, result, kind);
+          const result = engine.grade(kind, {}, seed, submission, {});
+          const withWords = attachFeedback(table, result);
           const code = result.status === 'invalid' ? result.code : result.misconception;
           if (!code) continue;
           seen.add(`${result.status === 'invalid' ? 'invalid' : 'misconception'}:${code}`);
@@ -218,12 +293,19 @@ describe('web/exercises/feedback.js', () => {
     expect(verdictOf({ status: 'graded', correct: false, score: 0, misconception: null })).toBe('wrong');
   });
 
-  it('words a code for its kind where the table has a special wording', () => {
-    const general = wordsFor(table, 'misconceptions', 'transposed', { kind: 'frame-matrix' });
-    const special = wordsFor(table, 'misconceptions', 'transposed', { kind: 'cosine-entry' });
+  it('words a code the exercise’s own way where its lesson data says so, else with the table', () => {
+    const cosineEntry = lessonExercise('frames-cosine', 'cosine-entry');
+    const general = wordsFor(table, 'misconceptions', 'transposed');
+    const special = wordsFor(table, 'misconceptions', 'transposed', { feedback: cosineEntry.feedback });
     expect(general.en).toMatch(/rows/);
     expect(special.en).toMatch(/\(column, row\)/);
-    expect(special).not.toEqual(general);
+    expect(special).toEqual(cosineEntry.feedback.transposed);
+    // a code the exercise does not word itself keeps the general words
+    expect(wordsFor(table, 'misconceptions', 'angle-sign', { feedback: cosineEntry.feedback })).toEqual(
+      wordsFor(table, 'misconceptions', 'angle-sign'),
+    );
+    const result = { status: 'graded', correct: false, score: 0, misconception: 'transposed' };
+    expect(attachFeedback(table, result, cosineEntry).explanation).toEqual(cosineEntry.feedback.transposed);
   });
 
   it('words an empty choice differently from an empty box', () => {
@@ -233,7 +315,7 @@ describe('web/exercises/feedback.js', () => {
 
   it('keeps the result as it is and adds the verdict and the words', () => {
     const result = { status: 'graded', correct: false, score: 0, misconception: 'transposed' };
-    const out = attachFeedback(table, result, 'frame-matrix');
+    const out = attachFeedback(table, result, lessonExercise('frames-cosine', 'frame-matrix'));
     expect(out).toMatchObject(result);
     expect(out.verdict).toBe('wrong');
     expect(out.explanation.fr).toMatch(/lignes/);

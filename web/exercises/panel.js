@@ -6,7 +6,7 @@ import { answerMarkdown, fillTemplate } from './values.js';
 
 /**
  * One exercise of a lesson: its statement with the student's variant, inputs for its answer type, Check, hints, the
- * worked solution, and a practice mode. Every variant and every grade comes from the core (core.exercises); this
+ * worked solution, and a practice mode. Every variant and every grade comes from the exercise engine (web/core/exercise-engine.js); this
  * file only shows them and keeps the record.
  *
  * The graded variant is attempt 0 of deriveSeed(course id, student id, "<lesson>/<exercise>", attempt), the seed the
@@ -40,7 +40,7 @@ function pointsText(x, lang) {
 /**
  * @param {HTMLElement} host
  * @param {{
- *   exercise: object, number: number, core: object, table: object, lang: 'fr'|'en',
+ *   exercise: object, number: number, engine: import('../core/exercise-engine').ExerciseEngine, table: object, lang: 'fr'|'en',
  *   courseId: string, student: { id: string }, lessonId: string,
  *   settings: { counts: boolean, points: number, attempts: number, showSolutions: boolean },
  *   store: import('../state/store.js').Store
@@ -49,7 +49,7 @@ function pointsText(x, lang) {
  * @returns {{ setLanguage(lang: 'fr'|'en'): void, destroy(): void }}
  */
 export function mountExercise(host, options) {
-  const { exercise, number, core, table, courseId, student, lessonId, store, settings } = options;
+  const { exercise, number, engine, table, courseId, student, lessonId, store, settings } = options;
   let lang = options.lang;
   const maxAttempts = settings.attempts;
   const points = settings.points;
@@ -97,7 +97,7 @@ export function mountExercise(host, options) {
   let inputs = null;
   let record = null;
   let feedback = null; // the last result with its words, re-worded on a language switch
-  let failure = null; // lesson data the core refused (bad params): shown instead of the exercise
+  let failure = null; // lesson data the engine refused (bad params): shown instead of the exercise
 
   const graded = () => attempt === 0;
   const finished = () =>
@@ -110,11 +110,11 @@ export function mountExercise(host, options) {
     attempt = nextAttempt;
     feedback = null;
     failure = null;
-    seed = core.exercises.deriveSeed(courseId, student.id, seedKey, attempt);
+    seed = engine.deriveSeed(courseId, student.id, seedKey, attempt);
     root.dataset.seed = seed;
     root.dataset.mode = graded() ? 'graded' : 'practice';
     try {
-      variant = core.exercises.generate(exercise.kind, exercise.params ?? {}, seed);
+      variant = engine.generate(exercise.kind, exercise.params ?? {}, seed);
     } catch (error) {
       failure = error.message;
       variant = null;
@@ -128,6 +128,7 @@ export function mountExercise(host, options) {
     if (variant) {
       inputs = buildInputs(variant.answer, {
         lang,
+        optionWords: exercise.options,
         onInput: () => {
           record.draft = inputs.read();
           persist();
@@ -136,7 +137,7 @@ export function mountExercise(host, options) {
       slot.append(inputs.element);
       inputs.fill(record.draft);
       const last = record.attempts.at(-1);
-      if (last && graded()) feedback = attachFeedback(table, { status: 'graded', ...last }, exercise.kind);
+      if (last && graded()) feedback = attachFeedback(table, { status: 'graded', ...last }, exercise);
     }
     render();
   }
@@ -147,7 +148,7 @@ export function mountExercise(host, options) {
     const submission = inputs.read();
     let result;
     try {
-      result = core.exercises.grade(
+      result = engine.grade(
         exercise.kind,
         exercise.params ?? {},
         seed,
@@ -158,7 +159,7 @@ export function mountExercise(host, options) {
       failure = error.message;
       return render();
     }
-    feedback = attachFeedback(table, result, exercise.kind);
+    feedback = attachFeedback(table, result, exercise);
     record.draft = submission;
     if (result.status === 'invalid') {
       render();
@@ -248,7 +249,7 @@ export function mountExercise(host, options) {
     if (!solution.hidden) {
       $('.ex-solution-title').textContent = t('exercises.solution', lang);
       const text = pick(exercise.solution, lang);
-      const answer = answerMarkdown(variant.answer, variant.expected, lang);
+      const answer = answerMarkdown(variant.answer, variant.expected, lang, exercise.options);
       const withAnswer = text.includes('{{answer}}')
         ? text.replaceAll('{{answer}}', answer)
         : `${text}\n\n${t('exercises.expected', lang)} ${answer}`;

@@ -1,9 +1,9 @@
-// Which sequence produced this orientation, given the three angles (lesson 2, "euler-sequences")?
+// Which sequence produced this orientation, given the three angles?
 // The distractors are checked not to produce it too; choosing the reversed sequence is reading the
 // product in the wrong order.
 #include <algorithm>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -11,10 +11,11 @@ namespace {
 class WhichSequence : public Kind {
  public:
   std::string name() const override { return "which-sequence"; }
-  Json defaults() const override {
+  std::vector<std::string> misconceptions() const override { return {"reversed-order"}; }
+  Value defaults() const override {
     return {{"sequence", "any"}, {"kind", "intrinsic"}, {"angleStepDeg", 30}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     static const std::vector<std::string> all = {"XYX", "XYZ", "XZX", "XZY", "YXY", "YXZ",
                                                  "YZX", "YZY", "ZXY", "ZXZ", "ZYX", "ZYZ"};
     const EulerSequence s = pickSequence(p, rng);
@@ -40,8 +41,8 @@ class WhichSequence : public Kind {
             {{"choice", s.name()}},
             {{"sequence", s.name()}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const std::string s = v.hidden["sequence"];
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const std::string s = v.hidden["sequence"].str();
     if (a.choice == s) return {true, ""};
     if (a.choice == std::string{s[2], s[1], s[0]}) return {false, "reversed-order"};
     return {false, ""};

@@ -1,6 +1,6 @@
-// Coordinates of a point in the other frame (lesson 1, "change-of-frame"): p⁰ = ⁰R₁ p¹, and back
+// Coordinates of a point in the other frame: p⁰ = ⁰R₁ p¹, and back
 // p¹ = ⁰R₁ᵀ p⁰. The mistake: the matrix applied the wrong way (the transpose for the matrix).
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -8,10 +8,11 @@ namespace {
 class ChangeOfFrame : public Kind {
  public:
   std::string name() const override { return "change-of-frame"; }
-  Json defaults() const override {
+  std::vector<std::string> misconceptions() const override { return {"wrong-frame-direction"}; }
+  Value defaults() const override {
     return {{"angleStepDeg", 90}, {"direction", "random"}, {"tolerance", 0.01}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     const int step = intParam(p, "angleStepDeg");
     std::string dir = stringParam(p, "direction");
     if (dir == "random") dir = rng.integer(0, 1) ? "1to0" : "0to1";
@@ -33,13 +34,13 @@ class ChangeOfFrame : public Kind {
              {"to", textValue(dir == "1to0" ? "0" : "1")}},
             {{"type", "vector"}, {"fields", 3}},
             fieldsOf(expected),
-            {{"R", toJson(R)}, {"p", {x.x, x.y, x.z}}, {"direction", dir}}};
+            {{"R", rowMajorValue(R)}, {"p", {x.x, x.y, x.z}}, {"direction", dir}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]);
     const Vec3 x(v.hidden["p"][0].get<double>(), v.hidden["p"][1].get<double>(),
                  v.hidden["p"][2].get<double>());
-    const bool toFrame0 = v.hidden["direction"] == "1to0";
+    const bool toFrame0 = v.hidden["direction"].str() == "1to0";
     const Vec3 right = toFrame0 ? R * x : glm::transpose(R) * x;
     const Vec3 wrong = toFrame0 ? glm::transpose(R) * x : R * x;
     const Vec3 A = answerVector(a);

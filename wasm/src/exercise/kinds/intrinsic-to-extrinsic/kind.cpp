@@ -1,7 +1,7 @@
-// From intrinsic to extrinsic (lesson 2, "intrinsic-extrinsic"): intrinsic ABC (a, b, c) is
+// From intrinsic to extrinsic: intrinsic ABC (a, b, c) is
 // extrinsic CBA (c, b, a). The student picks the extrinsic sequence and types the angles; any
 // extrinsic triple that builds the same rotation is right.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -12,8 +12,11 @@ const std::vector<std::string> kAll = {"XYX", "XYZ", "XZX", "XZY", "YXY", "YXZ",
 class IntrinsicToExtrinsic : public Kind {
  public:
   std::string name() const override { return "intrinsic-to-extrinsic"; }
-  Json defaults() const override { return {{"sequence", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  std::vector<std::string> misconceptions() const override {
+    return {"intrinsic-extrinsic", "reversed-triple", "degrees-radians"};
+  }
+  Value defaults() const override { return {{"sequence", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     // a ≠ c, so that the triple kept in order is a real mistake, not the same rotation.
     const Vec3 deg = generateDistinct<Vec3>(
@@ -33,8 +36,8 @@ class IntrinsicToExtrinsic : public Kind {
             {{"choice", reversed(s).name()}, {"fields", fieldsOf(Vec3(deg.z, deg.y, deg.x))["fields"]}},
             {{"sequence", s.name()}, {"deg", {deg.x, deg.y, deg.z}}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
     const Vec3 deg(v.hidden["deg"][0].get<double>(), v.hidden["deg"][1].get<double>(),
                    v.hidden["deg"][2].get<double>());
     const Mat3 R = eulerMatrixDeg(s, EulerKind::Intrinsic, deg);

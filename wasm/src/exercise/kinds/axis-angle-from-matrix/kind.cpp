@@ -1,10 +1,10 @@
-// The axis and angle of a rotation matrix (Rodrigues lesson): any (θ, u) that builds the matrix is
+// The axis and angle of a rotation matrix: any (θ, u) that builds the matrix is
 // right — (−θ, −u) and θ + 360°k included — judged by the rotation it builds, not by its numbers.
 // Mistakes: the inverse rotation (the angle's sign, or the transposed matrix read), an axis that is
 // not a unit vector, radians typed for degrees.
 #include <cmath>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -12,8 +12,11 @@ namespace {
 class AxisAngleFromMatrix : public Kind {
  public:
   std::string name() const override { return "axis-angle-from-matrix"; }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  std::vector<std::string> misconceptions() const override {
+    return {"angle-sign", "unnormalized", "degrees-radians"};
+  }
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     // Not a half turn: there the inverse is the same rotation and the sign mistake cannot be told.
     const Mat3 R =
         generateDistinct<Mat3>([&] { return niceRotation(rng, intParam(p, "angleStepDeg")); },
@@ -22,10 +25,10 @@ class AxisAngleFromMatrix : public Kind {
     return {{{"R", matrixValue(R)}},
             {{"type", "axis-angle"}, {"fields", 4}, {"unit", "deg"}},
             fieldsOf(std::vector<double>{aa.axis.x, aa.axis.y, aa.axis.z, aa.angle / kDeg}),
-            {{"R", toJson(R)}}};
+            {{"R", rowMajorValue(R)}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const Mat3 R = matrixFromJson(v.hidden["R"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const Mat3 R = matrixFromValue(v.hidden["R"]);
     const Vec3 axis = answerVector(a);
     const double deg = a.numbers[3];
     const double tol = numberParam(p, "tolerance");

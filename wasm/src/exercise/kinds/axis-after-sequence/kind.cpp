@@ -1,6 +1,6 @@
-// Where does a body axis go after a sequence (lesson 2, "intrinsic-extrinsic")? Axis k of the
+// Where does a body axis go after a sequence? Axis k of the
 // body ends along column k of the matrix. Mistakes: the other kind, and row k (the transpose).
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -8,10 +8,11 @@ namespace {
 class AxisAfterSequence : public Kind {
  public:
   std::string name() const override { return "axis-after-sequence"; }
-  Json defaults() const override {
+  std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic", "transposed"}; }
+  Value defaults() const override {
     return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 90}, {"tolerance", 0.01}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     EulerSequence s{};
     EulerKind k{};
     Vec3 deg;
@@ -37,12 +38,12 @@ class AxisAfterSequence : public Kind {
             fieldsOf(image(s, k, deg, axis)),
             {{"sequence", s.name()}, {"kind", kindName(k)}, {"deg", {deg.x, deg.y, deg.z}}, {"axis", axis}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
-    const EulerKind k = parseEulerKind(v.hidden["kind"]);
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
+    const EulerKind k = parseEulerKind(v.hidden["kind"].str());
     const Vec3 deg(v.hidden["deg"][0].get<double>(), v.hidden["deg"][1].get<double>(),
                    v.hidden["deg"][2].get<double>());
-    const int axis = v.hidden["axis"];
+    const int axis = v.hidden["axis"].get<int>();
     const Vec3 A = answerVector(a);
     return judgeAgainst<Vec3>(
         image(s, k, deg, axis),

@@ -1,8 +1,8 @@
-// The quaternion of a rotation by θ about a direction (quaternion lesson): [cos θ/2, sin θ/2 u]
+// The quaternion of a rotation by θ about a direction: [cos θ/2, sin θ/2 u]
 // with u the UNIT direction. Each classic mistake gives its own wrong quaternion.
 #include <cmath>
 
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -15,8 +15,11 @@ const std::vector<Vec3> kDirections = {Vec3(1, 0, 0),  Vec3(0, 1, 0),  Vec3(0, 0
 class QuatFromAxisAngle : public Kind {
  public:
   std::string name() const override { return "quat-from-axis-angle"; }
-  Json defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  std::vector<std::string> misconceptions() const override {
+    return {"half-angle", "conjugate", "scalar-last", "unnormalized", "degrees-radians"};
+  }
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     Vec3 dir;
     int deg = 0;
     generateDistinct<int>(
@@ -36,7 +39,7 @@ class QuatFromAxisAngle : public Kind {
             fieldsOf(candidates(dir, deg)[0].second),
             {{"dir", {dir.x, dir.y, dir.z}}, {"deg", deg}}};
   }
-  Judgement judge(const Json& p, const Variant& v, const Answer& a) const override {
+  Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
     const Vec3 dir(v.hidden["dir"][0].get<double>(), v.hidden["dir"][1].get<double>(),
                    v.hidden["dir"][2].get<double>());
     const auto all = candidates(dir, v.hidden["deg"].get<int>());

@@ -1,7 +1,7 @@
-// Is this configuration at gimbal lock, and which freedom is lost (lesson 2, "gimbal-lock")? At the
+// Is this configuration at gimbal lock, and which freedom is lost? At the
 // lock the first and third rotations turn about the same axis: only their sum (or difference)
 // still acts. The answer is found by the core: by moving the first and third angles together.
-#include "kinds.hpp"
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -20,10 +20,13 @@ std::string lostFreedom(const EulerSequence& s, const Vec3& deg) {
 class GimbalLock : public Kind {
  public:
   std::string name() const override { return "gimbal-lock"; }
-  Json defaults() const override {
+  std::vector<std::string> misconceptions() const override {
+    return {"false-lock", "missed-lock", "sum-difference"};
+  }
+  Value defaults() const override {
     return {{"sequence", "any"}, {"angleStepDeg", 15}, {"lockProbability", 0.6}};
   }
-  Variant generate(const Json& p, Rng& rng) const override {
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     Vec3 deg = niceEulerDeg(rng, s, intParam(p, "angleStepDeg"));
     if (rng.uniform() < numberParam(p, "lockProbability"))
@@ -34,8 +37,8 @@ class GimbalLock : public Kind {
             {{"choice", truth}},
             {{"truth", truth}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const std::string truth = v.hidden["truth"];
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const std::string truth = v.hidden["truth"].str();
     if (a.choice == truth) return {true, ""};
     if (truth == "free") return {false, "false-lock"};
     if (a.choice == "free") return {false, "missed-lock"};

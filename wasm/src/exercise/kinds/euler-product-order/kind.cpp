@@ -1,6 +1,6 @@
-// Order the three elementary matrices of an Euler sequence, left to right (lesson 2,
-// "intrinsic-extrinsic"): intrinsic ABC (φ, θ, ψ) is R_A(φ) R_B(θ) R_C(ψ); extrinsic is the reverse.
-#include "kinds.hpp"
+// Order the three elementary matrices of an Euler sequence, left to right
+// as the product reads: intrinsic ABC (φ, θ, ψ) is R_A(φ) R_B(θ) R_C(ψ); extrinsic is the reverse.
+#include "../kinds.hpp"
 #include "rot/exercise/kind_tools.hpp"
 
 namespace rot::exercise {
@@ -17,8 +17,9 @@ std::vector<std::string> factors(const EulerSequence& s, EulerKind k) {
 class EulerProductOrder : public Kind {
  public:
   std::string name() const override { return "euler-product-order"; }
-  Json defaults() const override { return {{"sequence", "any"}, {"kind", "any"}}; }
-  Variant generate(const Json& p, Rng& rng) const override {
+  std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic"}; }
+  Value defaults() const override { return {{"sequence", "any"}, {"kind", "any"}}; }
+  Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     const EulerKind k = pickKind(p, rng);
     const std::vector<std::string> right = factors(s, k);
@@ -31,9 +32,9 @@ class EulerProductOrder : public Kind {
             {{"order", right}},
             {{"sequence", s.name()}, {"kind", kindName(k)}}};
   }
-  Judgement judge(const Json&, const Variant& v, const Answer& a) const override {
-    const EulerSequence s = parseEulerSequence(v.hidden["sequence"]);
-    const EulerKind k = parseEulerKind(v.hidden["kind"]);
+  Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
+    const EulerSequence s = parseEulerSequence(v.hidden["sequence"].str());
+    const EulerKind k = parseEulerKind(v.hidden["kind"].str());
     if (a.order == factors(s, k)) return {true, ""};
     if (a.order == factors(s, otherKind(k))) return {false, "intrinsic-extrinsic"};
     return {false, ""};
