@@ -4,7 +4,7 @@ import { loadRotationCore } from '../../web/core/rotation-core.js';
 import { parseDecimal, parseDegrees } from '../../web/controls/format/parse-angle.js';
 import { formatCombination, formatVector } from '../../web/controls/format/format-vector.js';
 import { snapCoordinate } from '../../web/controls/coordinate-input/coordinate-input.js';
-import { validAngles } from '../../web/controls/euler-angles/euler-angles.js';
+import { validAngles } from '../../web/controls/euler-angle-input/euler-angle-input.js';
 import { angleBetween } from '../../web/scene/angle-between.js';
 import { setObjectLinearMap } from '../../web/scene/adapter.js';
 

@@ -18,7 +18,7 @@ import {
   pickSequence,
   productTex,
   stepAxisName,
-} from '../../web/controls/euler-angles/euler-angles.js';
+} from '../../web/controls/euler-angle-input/euler-angle-input.js';
 
 // The step-by-step orientations the Euler widgets draw, checked against the core's own matrixFromEuler.
 

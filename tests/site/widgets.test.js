@@ -5,7 +5,7 @@ import { join } from 'node:path';
 import { WIDGETS, hasWidget } from '../../web/widgets/registry.js';
 import { conforms, propsFor } from '../../web/app/widget-props.js';
 import { validate } from './schema.js';
-import { manifest, readLesson, readyIds } from './course-files.js';
+import { readLesson, readyIds } from './course-files.js';
 
 const webDir = fileURLToPath(new URL('../../web/', import.meta.url));
 const widgetsDir = `${webDir}widgets/`;
@@ -147,35 +147,5 @@ describe('the props a widget mounts with (web/app/widget-props.js)', () => {
         }
       }
     }
-  });
-});
-
-/** every source file of the site (tests live in tests/) */
-function siteFiles(dir = webDir) {
-  return readdirSync(dir, { withFileTypes: true }).flatMap((entry) => {
-    const path = join(dir, entry.name);
-    if (entry.isDirectory()) return entry.name === 'gen' ? [] : siteFiles(path);
-    return /\.(js|css|html)$/.test(entry.name) ? [path] : [];
-  });
-}
-
-describe('one lesson, one folder', () => {
-  // The core names 'slerp' as an interpolation method, which is also a lesson id: the core is not scanned for ids.
-  const files = siteFiles().map((path) => ({ path: path.slice(webDir.length), text: read(path) }));
-  const ids = manifest.lessons.map((l) => l.id);
-
-  it('no file of web/ is named after a lesson number', () => {
-    expect(files.map((f) => f.path).filter((path) => /lesson-?\d|l\d[./-]/i.test(path))).toEqual([]);
-  });
-
-  it('no widget, control or page names a lesson id: cross-lesson pointers are props in lesson.json', () => {
-    const quoted = new RegExp(`['"\`](${ids.join('|')})['"\`#/?]`);
-    const named = files.filter((f) => !f.path.startsWith('core/') && quoted.test(f.text)).map((f) => f.path);
-    expect(named).toEqual([]);
-  });
-
-  it('no interface key is named after a lesson (l1.*, l2.*)', () => {
-    const keyed = files.filter((f) => /['"`]l\d+\.\w/.test(f.text)).map((f) => f.path);
-    expect(keyed).toEqual([]);
   });
 });

@@ -5,7 +5,7 @@ import { makeAngleArc, disposeObject } from '../../scene/angle-arc.js';
 import { angleBetween } from '../../scene/angle-between.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
-import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
+import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';

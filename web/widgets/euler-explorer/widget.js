@@ -7,7 +7,7 @@ import {
   PHI_THETA_PSI,
   SequencePicker,
   productTex,
-} from '../../controls/euler-angles/euler-angles.js';
+} from '../../controls/euler-angle-input/euler-angle-input.js';
 import { degToRad } from '../../controls/format/units.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';

@@ -11,7 +11,7 @@ import {
   SequencePicker,
   formatDegrees,
   formatTriple,
-} from '../../controls/euler-angles/euler-angles.js';
+} from '../../controls/euler-angle-input/euler-angle-input.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';

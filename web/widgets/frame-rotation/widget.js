@@ -1,7 +1,7 @@
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
+import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';

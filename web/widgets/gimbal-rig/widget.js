@@ -24,7 +24,7 @@ import {
   formatTriple,
   productTex,
   stepAxisName,
-} from '../../controls/euler-angles/euler-angles.js';
+} from '../../controls/euler-angle-input/euler-angle-input.js';
 import { showPointers } from '../../controls/lesson-pointer/lesson-pointer.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';

@@ -13,7 +13,7 @@ import {
   SequencePicker,
   formatDegrees,
   stepAxisName,
-} from '../../controls/euler-angles/euler-angles.js';
+} from '../../controls/euler-angle-input/euler-angle-input.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/markdown.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';

@@ -1,7 +1,7 @@
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import { mountEulerAngles } from '../../controls/euler-angles/euler-angles.js';
+import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { degToRad } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';

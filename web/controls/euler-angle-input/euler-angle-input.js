@@ -4,7 +4,7 @@ import { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from '.
 import { AngleInput } from '../angle-input/angle-input.js';
 import { formatNumber } from '../format/format.js';
 import { radToDeg } from '../format/units.js';
-import './euler-angles.css';
+import './euler-angle-input.css';
 
 /**
  * The one Euler-angle control of the course: a sequence picker (the 12 sequences, intrinsic or extrinsic) and three

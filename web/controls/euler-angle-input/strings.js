@@ -1,5 +1,5 @@
 /**
- * Interface words of the euler-angles control, French and English (merged into the site's table by web/i18n/strings.js).
+ * Interface words of the euler-angle-input control, French and English (merged into the site's table by web/i18n/strings.js).
  * @type {Record<string, {fr: string, en: string}>}
  */
 export const STRINGS = {
