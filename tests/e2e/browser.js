@@ -4,7 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-/** Debian's Chromium with the flags that work on this machine (../shared/TOOLCHAIN.md). */
+/** Debian's Chromium with the flags that work headless here (without the networking ones it floods a closed network). */
 const CHROMIUM_ARGS = [
   '--headless',
   '--no-sandbox',

@@ -26,7 +26,7 @@ function headingIds(md) {
 
 /**
  * `::: erratum [what the slide is]` … `:::` becomes a visible note. The lesson's text says what the slide reads, the
- * correct form, and why (../shared/seed/NOTES.md); here it only gets its frame and label.
+ * correct form, and why (the errata: docs/conventions.md); here it only gets its frame and label.
  * @param {MarkdownIt} md
  * @param {'fr'|'en'} lang
  */

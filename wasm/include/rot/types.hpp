@@ -1,6 +1,6 @@
 // Value types of the core: GLM in double precision, named once so no caller meets GLM's traps.
 //
-// GLM traps settled here, never met by callers (../shared/STYLE.md):
+// GLM traps settled here, never met by callers:
 //  - glm::dquat's constructor takes (w, x, y, z) but stores x, y, z, w: build quaternions with
 //    rot::quat(w, x, y, z) and read q.w, q.x, q.y, q.z by name.
 //  - glm::dmat3 is column-major, m[col][row]: cross boundaries with fromRowMajor / toRowMajor.
