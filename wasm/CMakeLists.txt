@@ -20,6 +20,29 @@ set(ROT_SOURCES
 file(GLOB EXERCISE_SOURCES CONFIGURE_DEPENDS src/exercise/*.cpp src/exercise/kinds/*/kind.cpp)
 file(GLOB EXERCISE_SPECS CONFIGURE_DEPENDS src/exercise/kinds/*/spec.cpp)
 
+# The one list of kinds, made from the folders: a folder kinds/<some-kind>/ is the kind whose kind.cpp
+# defines make<SomeKind>() and whose spec.cpp defines spec<SomeKind>(). The engine, kinds() and the native
+# tests enumerate this list (in folder order), so adding a kind is adding its folder and nothing else.
+file(GLOB KIND_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/exercise/kinds/*)
+set(KIND_LIST "")
+foreach(folder ${KIND_FOLDERS})
+  if(IS_DIRECTORY ${folder})
+    get_filename_component(kind ${folder} NAME)
+    string(REPLACE "-" ";" words ${kind})
+    set(factory "")
+    foreach(word ${words})
+      string(SUBSTRING ${word} 0 1 initial)
+      string(TOUPPER ${initial} initial)
+      string(SUBSTRING ${word} 1 -1 rest)
+      string(APPEND factory "${initial}${rest}")
+    endforeach()
+    string(APPEND KIND_LIST "ROT_KIND(${factory})\n")
+  endif()
+endforeach()
+set(KIND_LIST_DIR ${CMAKE_BINARY_DIR}/generated)
+file(CONFIGURE OUTPUT ${KIND_LIST_DIR}/rot_kind_list.hpp
+  CONTENT "// Made by wasm/CMakeLists.txt from the folders of src/exercise/kinds/: one line per kind.\n// No include guard: the includer defines ROT_KIND, includes this file, undefines it.\n${KIND_LIST}")
+
 if(EMSCRIPTEN)
   # Never -I/usr/include inside the wasm build (it drags glibc headers in): an include folder
   # that holds only a link to GLM (TOOLCHAIN.md).
@@ -48,7 +71,7 @@ if(EMSCRIPTEN)
   # The exercise engine's module: the core's C++ (not its bindings) and the engine, JSON text in and
   # out (web/core/exercise-engine.js is its facade).
   add_executable(exercise_wasm ${ROT_SOURCES} ${EXERCISE_SOURCES} bindings/exercise_bindings.cpp)
-  target_include_directories(exercise_wasm PRIVATE include ${GLM_LINK_DIR})
+  target_include_directories(exercise_wasm PRIVATE include ${KIND_LIST_DIR} ${GLM_LINK_DIR})
   target_compile_options(exercise_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set_target_properties(exercise_wasm PROPERTIES
     OUTPUT_NAME exercise-engine
@@ -80,6 +103,7 @@ else()
   find_package(nlohmann_json REQUIRED)
   add_library(rotexercise STATIC ${EXERCISE_SOURCES})
   target_link_libraries(rotexercise PUBLIC rotcore nlohmann_json::nlohmann_json)
+  target_include_directories(rotexercise PUBLIC ${KIND_LIST_DIR})
   target_compile_options(rotexercise PRIVATE -Wall -Wextra -Wpedantic)
 
   file(GLOB ROT_TESTS CONFIGURE_DEPENDS tests/*_test.cpp)

@@ -150,7 +150,7 @@ describe('the misconception codes agree everywhere', () => {
   });
   const sorted = (xs) => [...new Set(xs)].sort();
 
-  it('every folder of kinds/ is a kind of the engine (its line in kinds/list.hpp), and back', () => {
+  it('every folder of kinds/ is a kind of the engine (the build lists the folders), and back', () => {
     const folders = readdirSync(`${exerciseSrc}kinds`, { withFileTypes: true })
       .filter((d) => d.isDirectory())
       .map((d) => d.name);

@@ -70,14 +70,14 @@ inline Json nearby(const Json& v) {
 }
 
 #define ROT_KIND(Factory) KindSpec spec##Factory();
-#include "../src/exercise/kinds/list.hpp"
+#include "rot_kind_list.hpp"
 #undef ROT_KIND
 
 /// Every kind's specification, by kind name, from the one list of kinds.
 inline std::map<std::string, KindSpec> allSpecs() {
   std::map<std::string, KindSpec> specs;
 #define ROT_KIND(Factory) specs[make##Factory()->name()] = spec##Factory();
-#include "../src/exercise/kinds/list.hpp"
+#include "rot_kind_list.hpp"
 #undef ROT_KIND
   return specs;
 }

@@ -1,7 +1,7 @@
 // The exercise engine over thousands of seeded variants of every kind: the expected answer and
 // its equivalent forms grade correct, perturbed answers grade wrong, each misconception's mistake
 // (each kind's specification, kinds/<kind>/spec.cpp) fires its detector, and bad input is
-// reported, never thrown. The kinds come from the one list (kinds/list.hpp).
+// reported, never thrown. The kinds come from the one list the build makes from the folders of kinds/.
 #include <gtest/gtest.h>
 
 #include <functional>
