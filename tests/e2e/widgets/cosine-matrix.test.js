@@ -1,5 +1,4 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser } from '../browser.js';
+import { describe, expect, it } from 'vitest';
 import {
   deg,
   expectClose,
@@ -8,7 +7,7 @@ import {
   fr,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -18,14 +17,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'cosine-matrix';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = {};
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('step 3, cosine-form: cosine-matrix', () => {
   it('30° about k₀: focusing entries shows i₀·i₁ = cos 30°, i₀·j₁ = cos 120° = −0.5, k₀·k₁ = 1 (the core’s entries)', async () => {

@@ -1,6 +1,6 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser, screenshot } from '../browser.js';
-import { deg, itFitsBothSizesAndLanguages, json, openWidget, pixelsAfter } from './kit.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels, screenshot } from '../browser.js';
+import { deg, itFitsBothSizesAndLanguages, json, pixelsAfter, widgetTestbed } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
 // The elementary-rotations widget alone on its page (web/widget.html), driven as a student would; every readout is compared
@@ -9,14 +9,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'elementary-rotations';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = {};
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('the elementary-rotations widget', () => {
   it('gives Rx, Ry, Rz from the core, one slider each, and draws the one moved', async () => {

@@ -1,14 +1,14 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser } from '../browser.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels } from '../browser.js';
 import {
   anglesOf,
   deg,
   expectClose,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
   pictureChanges,
   setAngle,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -18,17 +18,12 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'euler-extraction';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = { sequence: 'ZYZ', kind: 'intrinsic' };
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 /** Angles compared modulo 360° (the core wraps into (−180°, 180°]). */
 const expectSameAngles = (actualRad, expectedDeg) =>
   actualRad.forEach((a, i) => expect(core.wrapAngle(a - deg(expectedDeg[i]))).toBeCloseTo(0, 6));
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
 
 describe('step 7, angles-from-matrix: reading the angles back', () => {
   it('shows both solutions away from the lock and moves along the family at the lock', async () => {

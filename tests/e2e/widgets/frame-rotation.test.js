@@ -1,14 +1,14 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser, openPage, screenshot, waitForFrameAfter } from '../browser.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels, openPage, screenshot, waitForFrameAfter } from '../browser.js';
 import {
   anglesOf,
   deg,
   itFitsBothSizesAndLanguages,
   json,
   lastSaved,
-  openWidget,
   pixelsAfter,
   setAngle,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -18,14 +18,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'frame-rotation';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = { axisLetters: 'ijk' };
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('the frame-rotation widget', () => {
   it('turns frame 1 from the keyboard: the readout is the core matrix of the angles, and the picture changes', async () => {
@@ -147,9 +142,9 @@ describe('the widget host, through the frame-rotation widget', () => {
   });
 
   it('answers props that do not fit with a message that names them, and mounts nothing', async () => {
-    const { page } = await openPage(browser.context);
+    const { page } = await openPage(bed.context);
     const props = JSON.stringify({ sequence: 'QQQ', colour: 'red' });
-    await page.goto(`${baseUrl}widget.html?name=${NAME}&props=${encodeURIComponent(props)}`);
+    await page.goto(`${bed.baseUrl}widget.html?name=${NAME}&props=${encodeURIComponent(props)}`);
     await page.waitForSelector('main[data-ready="error"]');
     const message = await page.locator('[role=alert]').textContent();
     expect(message).toContain('prop “sequence” does not fit');

@@ -1,14 +1,14 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser } from '../browser.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels } from '../browser.js';
 import {
   anglesOf,
   deg,
   expectClose,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
   pictureChanges,
   setAngle,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -27,17 +27,12 @@ const PROPS = {
     pointers: [{ lesson: 'quaternions' }],
   },
 };
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 /** Angles compared modulo 360° (the core wraps into (−180°, 180°]). */
 const expectSameAngles = (actualRad, expectedDeg) =>
   actualRad.forEach((a, i) => expect(core.wrapAngle(a - deg(expectedDeg[i]))).toBeCloseTo(0, 6));
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
 
 describe('step 6, gimbal-lock: the rig', () => {
   it('locks at θ = 0: coplanar rings, Rz(φ + ψ), φ and ψ the same motion, the read-back flags gimbalLock', async () => {

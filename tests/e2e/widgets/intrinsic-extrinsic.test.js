@@ -1,13 +1,13 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser, waitForFrameAfter } from '../browser.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels, waitForFrameAfter } from '../browser.js';
 import {
   anglesOf,
   deg,
   expectClose,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
   pictureChanges,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -17,14 +17,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'intrinsic-extrinsic';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = { sequence: 'ZYX', angleNames: 'abc' };
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('step 3, intrinsic-extrinsic: the same product both ways', () => {
   it('steps both readings from the keyboard and ends in the same orientation', async () => {

@@ -1,6 +1,7 @@
-import { expect, it } from 'vitest';
+import { afterAll, beforeAll, expect, inject, it } from 'vitest';
 import { join } from 'node:path';
 import {
+  launchBrowser,
   DESKTOP,
   PHONE,
   SCREENSHOTS,
@@ -18,6 +19,29 @@ import { STRINGS } from '../../../web/i18n/strings.js';
  */
 
 export const deg = (d) => (d * Math.PI) / 180;
+
+/**
+ * What every widget's test file sets up: one browser for the file (a fresh French profile), and `open(options)`, the
+ * widget alone on its page with the props a lesson gives it (options.props replaces them).
+ * @param {string} name the widget
+ * @param {object} props
+ * @returns {{ open: (options?: object) => ReturnType<typeof openWidget>, readonly context: any, baseUrl: string }}
+ */
+export function widgetTestbed(name, props) {
+  const baseUrl = inject('baseUrl');
+  let browser;
+  beforeAll(async () => {
+    browser = await launchBrowser({ locale: 'fr-FR' });
+  });
+  afterAll(() => browser?.close());
+  return {
+    baseUrl,
+    get context() {
+      return browser.context;
+    },
+    open: (options = {}) => openWidget(browser.context, baseUrl, name, { props, ...options }),
+  };
+}
 
 /**
  * Opens `widget.html` with one widget and waits until it is mounted and has drawn.

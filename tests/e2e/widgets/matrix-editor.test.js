@@ -1,6 +1,5 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser } from '../browser.js';
-import { expectPictureChange, itFitsBothSizesAndLanguages, openWidget } from './kit.js';
+import { describe, expect, it } from 'vitest';
+import { expectPictureChange, itFitsBothSizesAndLanguages, widgetTestbed } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
 // The matrix-editor widget alone on its page (web/widget.html), driven as a student would; every readout is compared
@@ -9,14 +8,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'matrix-editor';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = {};
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('step 7, is-rotation: matrix-editor', () => {
   it('presets and typed matrices: the core’s verdict, defect and determinant; bad text gets a message', async () => {

@@ -1,5 +1,4 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser } from '../browser.js';
+import { describe, expect, it } from 'vitest';
 import {
   deg,
   expectClose,
@@ -7,7 +6,7 @@ import {
   field,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -17,14 +16,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'order-matters';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = { first: 'Y', second: 'X', angleDeg: 90 };
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('step 6, elementary-rotations: order-matters', () => {
   it('Ry(90°)Rx(90°) sends i₀ to −k₀, Rx(90°)Ry(90°) sends it to j₀ (core.matMul); the angle is the student’s', async () => {

@@ -1,7 +1,7 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { PerspectiveCamera, Vector3 } from 'three';
-import { canvasPixels, launchBrowser, waitForFrameAfter } from '../browser.js';
-import { expectPictureChange, field, itFitsBothSizesAndLanguages, openWidget } from './kit.js';
+import { canvasPixels, waitForFrameAfter } from '../browser.js';
+import { expectPictureChange, field, itFitsBothSizesAndLanguages, widgetTestbed } from './kit.js';
 
 // The point-in-frame widget alone on its page (web/widget.html), driven as a student would; every readout is compared
 // with the rotation core computed here in node, and every control that moves something must change the picture.
@@ -9,13 +9,8 @@ import { expectPictureChange, field, itFitsBothSizesAndLanguages, openWidget } f
 const NAME = 'point-in-frame';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = {};
-const baseUrl = inject('baseUrl');
-let browser;
-beforeAll(async () => {
-  browser = await launchBrowser({ locale: 'fr-FR' });
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 /** Where the point of point-in-frame is on screen: the widget's camera, rebuilt here with three.js. */
 function screenPoint(box, p, cameraPosition) {

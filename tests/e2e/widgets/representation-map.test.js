@@ -1,14 +1,14 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser } from '../browser.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels } from '../browser.js';
 import {
   anglesOf,
   deg,
   expectClose,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
   pictureChanges,
   setAngle,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -29,14 +29,9 @@ const PROPS = {
     quaternion: [{ lesson: 'quaternions' }],
   },
 };
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('step 1, redundancy: the representation map', () => {
   it('shows one rotation in every representation, all from the core, and follows the sliders', async () => {

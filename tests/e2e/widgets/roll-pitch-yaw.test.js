@@ -1,14 +1,14 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, launchBrowser } from '../browser.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPixels } from '../browser.js';
 import {
   anglesOf,
   deg,
   expectClose,
   itFitsBothSizesAndLanguages,
   json,
-  openWidget,
   pictureChanges,
   setAngle,
+  widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -18,14 +18,9 @@ import { loadRotationCore } from '../../../web/core/rotation-core.js';
 const NAME = 'roll-pitch-yaw';
 /** the props a lesson gives it (the tests' numbers are worked out for them) */
 const PROPS = {};
-const baseUrl = inject('baseUrl');
-let browser;
-let core;
-beforeAll(async () => {
-  [browser, core] = await Promise.all([launchBrowser({ locale: 'fr-FR' }), loadRotationCore()]);
-});
-afterAll(() => browser?.close());
-const open = (options = {}) => openWidget(browser.context, baseUrl, NAME, { props: PROPS, ...options });
+const core = await loadRotationCore();
+const bed = widgetTestbed(NAME, PROPS);
+const open = bed.open;
 
 describe('step 4, roll-pitch-yaw', () => {
   it('is Rz(Φ) Ry(Θ) Rx(Ψ) from the core, and rolling leaves the nose column alone', async () => {

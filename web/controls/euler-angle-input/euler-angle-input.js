@@ -238,10 +238,12 @@ export class EulerAnglesInput {
  * @param {{ sequence: string, kind: 'intrinsic'|'extrinsic', angles: number[], lang: 'fr'|'en',
  *   names?: readonly {tex: string, text: string}[] }} options
  * @param {(angles: number[]) => void} onChange
+ * @param {{ first?: boolean }} [where] first: before what the box already holds
  */
-export function mountEulerAngles(box, options, onChange) {
+export function mountEulerAngles(box, options, onChange, { first = false } = {}) {
   const input = new EulerAnglesInput({ ...options, onChange });
-  box.append(input.element);
+  if (first) box.prepend(input.element);
+  else box.append(input.element);
   return input;
 }
 

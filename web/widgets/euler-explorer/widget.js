@@ -3,7 +3,7 @@ import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import {
-  EulerAnglesInput,
+  mountEulerAngles,
   PHI_THETA_PSI,
   SequencePicker,
   productTex,
@@ -58,19 +58,14 @@ export function mount(host, { core, props, lang, save }) {
     },
   });
   host.querySelector('.picker-slot').append(picker.element);
-  const triple = new EulerAnglesInput({
-    lang,
-    sequence,
-    kind: 'intrinsic',
-    angles,
-    names: PHI_THETA_PSI,
-    onChange: (values) => {
+  const triple = mountEulerAngles(
+    host.querySelector('.angles-slot'),
+    { lang, sequence, kind, angles },
+    (values) => {
       angles = values;
       update();
     },
-  });
-  triple.setSequence(sequence, kind);
-  host.querySelector('.angles-slot').append(triple.element);
+  );
   const matrix = new MatrixView({
     nameTex: '',
     name: 'R',

@@ -6,7 +6,7 @@ import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { formatError } from '../../controls/format/format.js';
 import {
-  EulerAnglesInput,
+  mountEulerAngles,
   PHI_THETA_PSI,
   SequencePicker,
   formatDegrees,
@@ -85,19 +85,15 @@ export function mount(host, { core, props, lang, saved, save }) {
     },
   });
   $('.picker-slot').append(picker.element);
-  const triple = new EulerAnglesInput({
-    lang,
-    sequence,
-    kind: 'intrinsic',
-    angles,
-    names: PHI_THETA_PSI,
-    onChange: (values) => {
+  const triple = mountEulerAngles(
+    $('.angles-slot'),
+    { lang, sequence, kind, angles },
+    (values) => {
       angles = values;
       update();
     },
-  });
-  triple.setSequence(sequence, kind);
-  $('.angles-slot').prepend(triple.element);
+    { first: true },
+  );
   const matrix = new MatrixView({ nameTex: '', name: 'M', lang });
   $('.readout').append(matrix.element);
   const freeInput = new AngleInput({

@@ -16,7 +16,7 @@ import {
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import {
-  EulerAnglesInput,
+  mountEulerAngles,
   PHI_THETA_PSI,
   SequencePicker,
   degreesTex,
@@ -120,19 +120,14 @@ export function mount(host, { core, props, lang, saved, save }) {
     },
   });
   $('.picker-slot').append(picker.element);
-  const triple = new EulerAnglesInput({
-    lang,
-    sequence,
-    kind: 'intrinsic',
-    angles,
-    names: PHI_THETA_PSI,
-    onChange: (values) => {
+  const triple = mountEulerAngles(
+    $('.angles-slot'),
+    { lang, sequence, kind: 'intrinsic', angles },
+    (values) => {
       angles = values;
       update();
     },
-  });
-  triple.setSequence(sequence, 'intrinsic');
-  $('.angles-slot').append(triple.element);
+  );
   const matrix = new MatrixView({ nameTex: '', name: 'R', lang });
   $('.readout').append(matrix.element);
   nudgeBox.addEventListener('change', () => {

@@ -9,7 +9,7 @@ import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { StepPlayer } from '../../controls/step-player/step-player.js';
 import {
   ANGLE_NAMES,
-  EulerAnglesInput,
+  mountEulerAngles,
   SequencePicker,
   formatDegrees,
   stepAxisName,
@@ -98,20 +98,15 @@ export function mount(host, { core, props, lang, save }) {
     },
   });
   host.querySelector('.picker-slot').append(picker.element);
-  const triple = new EulerAnglesInput({
-    lang,
-    sequence,
-    kind: 'intrinsic',
-    angles,
-    names: angleNames,
-    onChange: (values) => {
+  const triple = mountEulerAngles(
+    host.querySelector('.angles-slot'),
+    { lang, sequence, kind: 'intrinsic', angles, names: angleNames },
+    (values) => {
       angles = values;
       refreshText();
       draw();
     },
-  });
-  triple.setSequence(sequence, 'intrinsic');
-  host.querySelector('.angles-slot').append(triple.element);
+  );
   const player = new StepPlayer({
     steps: 3,
     lang,

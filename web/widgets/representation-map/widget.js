@@ -5,8 +5,7 @@ import { ACCENT } from '../../scene/colors.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import {
-  EulerAnglesInput,
-  PHI_THETA_PSI,
+  mountEulerAngles,
   formatDegrees,
   formatTriple,
 } from '../../controls/euler-angle-input/euler-angle-input.js';
@@ -81,19 +80,10 @@ export function mount(host, { core, props, lang, save }) {
   const axisArrow = makeArrow([1, 0, 0], { length: 1.5, radius: 0.03, color: ACCENT, opacity: 0.7 });
   view.scene.add(frame0, turned, axisArrow);
 
-  const triple = new EulerAnglesInput({
-    lang,
-    sequence,
-    kind: 'intrinsic',
-    angles,
-    names: PHI_THETA_PSI,
-    onChange: (values) => {
-      angles = values;
-      update();
-    },
+  const triple = mountEulerAngles($('.angles-slot'), { lang, sequence, kind, angles }, (values) => {
+    angles = values;
+    update();
   });
-  triple.setSequence(sequence, kind);
-  $('.angles-slot').append(triple.element);
   const matrix = new MatrixView({ nameTex: 'R', name: 'R', lang });
   card('matrix', '.card-value').append(matrix.element);
   const matrixCheck = document.createElement('p');
