@@ -9,6 +9,7 @@
  * never thrown.
  */
 import createExerciseEngine from './gen/exercise-engine.mjs';
+import { moduleOptions } from './module-options.js';
 
 /** @param {unknown} value @returns {string} what the value is, for a message */
 function describe(value) {
@@ -91,17 +92,9 @@ function makeEngine(module) {
  * @returns {Promise<import('./exercise-engine').ExerciseEngine>}
  */
 export async function loadExerciseEngine(options = {}) {
-  let { wasmBinary } = options;
-  if (
-    !wasmBinary &&
-    typeof process !== 'undefined' &&
-    process.versions?.node &&
-    typeof window === 'undefined'
-  ) {
-    // Hidden from the bundler: the browser build never reads files.
-    const fsName = 'node:fs/promises';
-    const { readFile } = await import(/* @vite-ignore */ fsName);
-    wasmBinary = await readFile(new URL('./gen/exercise-engine.wasm', import.meta.url));
-  }
-  return makeEngine(await createExerciseEngine(wasmBinary ? { wasmBinary } : {}));
+  return makeEngine(
+    await createExerciseEngine(
+      await moduleOptions(options, new URL('./gen/exercise-engine.wasm', import.meta.url)),
+    ),
+  );
 }

@@ -14,6 +14,7 @@
  * from it.
  */
 import createRotationCore from './gen/rotcore.mjs';
+import { moduleOptions } from './module-options.js';
 
 import { BATCH_API, CORE_FUNCTIONS } from './core-api-table.js';
 
@@ -197,19 +198,9 @@ function makeBatch(module) {
  * @returns {Promise<import('./rotation-core').RotationCore>}
  */
 export async function loadRotationCore(options = {}) {
-  let { wasmBinary } = options;
-  if (
-    !wasmBinary &&
-    typeof process !== 'undefined' &&
-    process.versions?.node &&
-    typeof window === 'undefined'
-  ) {
-    // Hidden from the bundler: the browser build never reads files.
-    const fsName = 'node:fs/promises';
-    const { readFile } = await import(/* @vite-ignore */ fsName);
-    wasmBinary = await readFile(new URL('./gen/rotcore.wasm', import.meta.url));
-  }
-  const module = await createRotationCore(wasmBinary ? { wasmBinary } : {});
+  const module = await createRotationCore(
+    await moduleOptions(options, new URL('./gen/rotcore.wasm', import.meta.url)),
+  );
   const core = { version: module.version(), batch: makeBatch(module) };
   for (const { name, args, custom } of CORE_FUNCTIONS) if (!custom) core[name] = wrap(module, name, args);
 
