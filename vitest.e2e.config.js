@@ -11,7 +11,8 @@ export default defineConfig({
     globalSetup: ['tests/e2e/global-setup.js'],
     fileParallelism: true,
     maxWorkers: 2,
-    testTimeout: 20_000,
+    // generous: a slow machine must not fail a test that only waits (a hang still fails)
+    testTimeout: 45_000,
     hookTimeout: 30_000,
   },
 });

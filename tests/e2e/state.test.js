@@ -145,7 +145,7 @@ describe('the saved state', () => {
 describe('two tabs and a busy page', () => {
   const place = findWidget('frame-rotation');
 
-  it('writes a burst of key presses to storage a few times, not once per press', async () => {
+  it('writes a burst of forty slider moves to storage once, after they stop, and loses none', async () => {
     const { page, errors } = await openPage(browser.context);
     await page.addInitScript(() => {
       window.__stateWrites = 0;
@@ -156,21 +156,27 @@ describe('two tabs and a busy page', () => {
       };
     });
     await gotoLesson(page, lessonAddress(baseUrl, place.lessonId, place.stepId));
-    const slider = page
-      .locator(
-        `#${place.stepId} .widget[data-widget="frame-rotation"] [data-angle="angle-1"] input[type=range]`,
-      )
-      .first();
-    await slider.focus();
-    const before = await page.evaluate(() => window.__stateWrites);
-    for (let i = 0; i < 40; i++) await slider.press('ArrowRight');
-    const during = (await page.evaluate(() => window.__stateWrites)) - before;
-    expect(during).toBeLessThan(10);
-    // and nothing is lost: the last value is there after a reload
-    const value = await slider.inputValue();
+    const selector = `#${place.stepId} .widget[data-widget="frame-rotation"] [data-angle="angle-1"] input[type=range]`;
+    // Forty moves in one task, as a fast drag delivers them: no write may happen in between (the old store wrote
+    // forty times), and they are written together once the page is quiet.
+    const { before, during, value } = await page.evaluate((selector) => {
+      const slider = document.querySelector(selector);
+      const before = window.__stateWrites;
+      for (let i = 0; i < 40; i++) {
+        slider.value = String(Number(slider.value) + 1);
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+      }
+      return { before, during: window.__stateWrites - before, value: slider.value };
+    }, selector);
+    expect(during).toBe(0);
+    await page.waitForFunction((before) => window.__stateWrites > before, before);
+    const saved = JSON.parse(await page.evaluate(() => localStorage.getItem('mouvements-3d/state')));
+    expect(JSON.stringify(saved.lessons[place.lessonId].widgets[`${place.stepId}/${place.index}`])).toContain(
+      value,
+    );
     await page.reload();
     await page.waitForSelector('main[data-ready="true"]');
-    expect(await slider.inputValue()).toBe(value);
+    expect(await page.locator(selector).inputValue()).toBe(value);
     expect(errors).toEqual([]);
     await page.close();
   });
