@@ -1,6 +1,7 @@
 import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
 import { resolve } from 'node:path';
+import { lessonProsePlugin } from './web/content/prose-build.js';
 
 // The site's pages live in web/ (vite's root); lessons/ sits beside it and is imported as data
 // (JSON, Markdown and C++ as raw text), so the build is one static folder that needs no network.
@@ -16,7 +17,19 @@ export default defineConfig({
   // Relative asset URLs: the built site works from any static server and any sub-path.
   base: './',
   publicDir: false,
-  resolve: { alias: { '@course-config': courseConfigPath } },
+  // The lessons' prose is rendered to HTML here, at build time (web/content/prose-build.js).
+  plugins: [lessonProsePlugin({ alias: { '@course-config': courseConfigPath } })],
+  resolve: {
+    alias: [
+      { find: '@course-config', replacement: courseConfigPath },
+      // One KaTeX: markdown-it-texmath's fallback `require('katex')` (never run: markdown.js passes KaTeX as its
+      // engine) would otherwise bundle KaTeX's CommonJS build beside the ES one that the site imports (+75 KB gzip).
+      {
+        find: /^katex$/,
+        replacement: fileURLToPath(new URL('./node_modules/katex/dist/katex.mjs', import.meta.url)),
+      },
+    ],
+  },
   build: {
     outDir: fileURLToPath(new URL('./dist/', import.meta.url)),
     emptyOutDir: true,
@@ -30,15 +43,17 @@ export default defineConfig({
         // one widget alone, for its end-to-end test (tests/e2e/widgets/)
         widget: fileURLToPath(new URL('./web/widget.html', import.meta.url)),
       },
-      // Named vendor chunks: three.js (drawing) and the text stack (markdown-it + KaTeX) change rarely and are
-      // shared by both pages, so a browser caches them across lessons.
+      // Named vendor chunks, which change rarely and which a browser caches across lessons: three.js (drawing),
+      // KaTeX (the widgets' live formulas) and markdown-it (the exercises' text, loaded with the exercise engine).
+      // KaTeX and markdown-it apart: a lesson page first loads KaTeX only, the home page neither.
       output: {
         codeSplitting: {
           groups: [
             { name: 'three', test: /node_modules[\\/]three[\\/]/ },
+            { name: 'katex', test: /node_modules[\\/]katex[\\/]/ },
             {
-              name: 'text',
-              test: /node_modules[\\/](katex|markdown-it[^\\/]*|linkify-it|mdurl|uc\.micro|entities|punycode\.js)[\\/]/,
+              name: 'markdown',
+              test: /node_modules[\\/](markdown-it[^\\/]*|linkify-it|mdurl|uc\.micro|entities|punycode\.js)[\\/]/,
             },
           ],
         },

@@ -1,14 +1,14 @@
 import manifest from '../../lessons/manifest.json';
-import { splitSections } from '../content/sections.js';
 
 /**
  * The course's data as the pages see it: the manifest (lesson order and status) and, loaded on demand, each ready
- * lesson's lesson.json, prose (fr.md, en.md) and code views. Vite bundles them from lessons/ as JSON and raw text, so
- * adding a lesson is adding a folder and a manifest entry.
+ * lesson's lesson.json, prose (fr.md, en.md, rendered to HTML at build time: web/content/prose-build.js) and code
+ * views. Vite bundles them from lessons/, so adding a lesson is adding a folder and a manifest entry.
  */
 
 const lessonFiles = import.meta.glob('../../lessons/*/lesson.json', { import: 'default' });
-const proseFiles = import.meta.glob('../../lessons/*/{fr,en}.md', { query: '?raw', import: 'default' });
+const proseFiles = import.meta.glob('../../lessons/*/{fr,en}.md', { query: '?prose', import: 'default' });
+const cardFiles = import.meta.glob('../../lessons/*/{fr,en}.md', { query: '?card', import: 'default' });
 const codeFiles = import.meta.glob('../../lessons/*/code/*.{cpp,hpp,h}', {
   query: '?raw',
   import: 'default',
@@ -35,13 +35,26 @@ export function loadLesson(id) {
 }
 
 /**
+ * A lesson's prose in one language, as HTML.
  * @param {string} id
  * @param {'fr'|'en'} lang
- * @returns {Promise<{ intro: string, sections: { id: string, title: string, body: string }[] }>}
+ * @returns {Promise<{ summaryHtml: string, introHtml: string,
+ *   sections: { id: string, title: string, titleHtml: string, html: string }[] }>}
  */
 export async function loadProse(id, lang) {
   const load = proseFiles[`../../lessons/${id}/${lang}.md`];
-  return splitSections(load ? await load() : '');
+  return load ? load() : { summaryHtml: '', introHtml: '', sections: [] };
+}
+
+/**
+ * What the home page shows of a lesson in one language: its summary as HTML and its steps' titles (as written).
+ * @param {string} id
+ * @param {'fr'|'en'} lang
+ * @returns {Promise<{ summaryHtml: string, stepTitles: Record<string, string> }>}
+ */
+export async function loadCard(id, lang) {
+  const load = cardFiles[`../../lessons/${id}/${lang}.md`];
+  return load ? load() : { summaryHtml: '', stepTitles: {} };
 }
 
 /**

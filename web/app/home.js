@@ -3,10 +3,9 @@ import { getStore } from '../state/store.js';
 import { pick, t } from '../i18n/i18n.js';
 import { applyDocumentLanguage, currentLanguage } from './language.js';
 import { mountSiteHeader, renderSiteFooter } from './site-header.js';
-import { courseLessons, isReady, loadLesson, loadProse, manifest } from './course-data.js';
+import { courseLessons, isReady, loadCard, loadLesson, manifest } from './course-data.js';
 import { lessonUrl } from './urls.js';
 import { renderStatePanel } from './state-panel.js';
-import { renderInline } from '../content/markdown.js';
 import { escapeHtml as esc } from '../lib/html.js';
 
 /**
@@ -35,11 +34,6 @@ async function readyLessons() {
 }
 const lessonsPromise = readyLessons();
 
-async function stepTitle(lessonId, stepId) {
-  const prose = await loadProse(lessonId, lang);
-  return prose.sections.find((s) => s.id === stepId)?.title ?? stepId;
-}
-
 async function render(message) {
   applyDocumentLanguage(lang);
   document.title = `${manifest.course.title[lang]} — ${t('home.map', lang)}`;
@@ -49,6 +43,8 @@ async function render(message) {
   const items = await Promise.all(
     courseLessons().map(async (entry, index) => {
       const data = lessons.get(entry.id);
+      // Rendered at build time: the home page carries no Markdown or TeX renderer.
+      const card = data && (await loadCard(entry.id, lang));
       const number = t('home.lessonNumber', lang, { n: index + 1 });
       if (!data) {
         return `<li class="lesson-card coming" data-lesson="${entry.id}">
@@ -62,14 +58,14 @@ async function render(message) {
       const resumeStep = stepIds.includes(saved.lastStep) ? saved.lastStep : null;
       const action = resumeStep
         ? `<a class="button" href="${lessonUrl(entry.id, resumeStep)}">${esc(
-            t('home.resumeAt', lang, { step: await stepTitle(entry.id, resumeStep) }),
+            t('home.resumeAt', lang, { step: card.stepTitles[resumeStep] ?? resumeStep }),
           )}</a>`
         : `<a class="button" href="${lessonUrl(entry.id)}">${t('home.start', lang)}</a>`;
       const progressText = t('home.progress', lang, { done, total: stepIds.length });
       return `<li class="lesson-card ready" data-lesson="${entry.id}">
         <p class="lesson-number">${number}</p>
         <h3><a href="${lessonUrl(entry.id)}">${esc(pick(data.title ?? entry.title, lang))}</a></h3>
-        <p class="summary">${renderInline(pick(data.summary, lang), lang)}</p>
+        <p class="summary">${card.summaryHtml}</p>
         <div class="progress"><progress max="${stepIds.length}" value="${done}" aria-label="${esc(progressText)}"></progress>
           <span class="progress-text">${esc(progressText)}</span></div>
         ${action}</li>`;

@@ -6,8 +6,6 @@ import { mountSiteHeader, renderSiteFooter } from './site-header.js';
 import { isReady, loadCode, loadLesson, loadProse, manifest } from './course-data.js';
 import { lessonIdFromLocation, lessonUrl } from './urls.js';
 import { neighbours } from './lesson-nav.js';
-import { introWithoutTitle } from '../content/sections.js';
-import { renderInline, renderMarkdown } from '../content/markdown.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
 import { escapeHtml as esc } from '../lib/html.js';
 import { WidgetHost } from './widget-host.js';
@@ -15,7 +13,7 @@ import { mountLessonExercises } from '../exercises/lesson-exercises.js';
 
 /**
  * A lesson page, `lesson.html?id=<lesson>#<step>`: the lesson's steps in order, each with its prose (Markdown with
- * KaTeX), its widgets beside it, its code view and an "understood" check; a table of contents; the previous and next
+ * KaTeX, rendered to HTML at build time), its widgets beside it, its code view and an "understood" check; a table of contents; the previous and next
  * lessons. Switching language re-renders the text in place and leaves the widgets (and their state) as they are.
  */
 
@@ -150,19 +148,19 @@ async function renderText() {
   applyDocumentLanguage(lang);
   document.title = `${pick(lesson.title, lang)} — ${manifest.course.title[lang]}`;
   main.querySelector('.lesson-head h1').textContent = pick(lesson.title, lang);
-  main.querySelector('.lesson-head .summary').innerHTML = renderInline(pick(lesson.summary, lang), lang);
+  main.querySelector('.lesson-head .summary').innerHTML = text.summaryHtml;
   main.querySelector('.lesson-head .source').textContent = t('lesson.source', lang, {
     source: sourceText(lesson.source),
   });
-  main.querySelector('.lesson-intro').innerHTML = renderMarkdown(introWithoutTitle(text.intro), lang);
+  main.querySelector('.lesson-intro').innerHTML = text.introHtml;
   const toc = main.querySelector('.toc ol');
   toc.innerHTML = '';
   for (const { step, section } of steps) {
-    const part = text.sections.find((s) => s.id === step.id) ?? { title: step.id, body: '' };
-    section.querySelector('.step-title').innerHTML = renderInline(part.title, lang);
-    section.querySelector('.prose').innerHTML = renderMarkdown(part.body, lang);
+    const part = text.sections.find((s) => s.id === step.id) ?? { titleHtml: esc(step.id), html: '' };
+    section.querySelector('.step-title').innerHTML = part.titleHtml;
+    section.querySelector('.prose').innerHTML = part.html;
     const item = document.createElement('li');
-    item.innerHTML = `<a href="#${esc(step.id)}">${renderInline(part.title, lang)}</a>`;
+    item.innerHTML = `<a href="#${esc(step.id)}">${part.titleHtml}</a>`;
     toc.append(item);
   }
   const coming = main.querySelector('.lesson-nav .coming');

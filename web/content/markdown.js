@@ -4,6 +4,8 @@ import container from 'markdown-it-container';
 import katex from 'katex';
 import { t } from '../i18n/i18n.js';
 
+export { renderTex } from './tex.js';
+
 /**
  * markdown-it plugin: a trailing `{#id}` on any heading becomes its id (the lessons' step headings use it; markdown-it
  * has no attribute syntax of its own).
@@ -48,7 +50,9 @@ const renderers = new Map();
 
 /**
  * The Markdown renderer of the lessons: CommonMark without raw HTML, formulas in `$…$` and `$$…$$` typeset by KaTeX
- * (bundled, offline), `{#id}` headings and `::: erratum` notes.
+ * (bundled, offline), `{#id}` headings and `::: erratum` notes. It runs at build time for the lessons' prose
+ * (web/content/prose-build.js) and in the browser only for what is written live: the exercises, whose panels load
+ * with the exercise engine.
  * @param {'fr'|'en'} lang the language of the erratum label
  * @returns {MarkdownIt}
  */
@@ -70,15 +74,6 @@ export function markdownRenderer(lang) {
  */
 export function renderMarkdown(markdown, lang) {
   return markdownRenderer(lang).render(markdown);
-}
-
-/**
- * One TeX formula as HTML (widget captions such as ^0R_1).
- * @param {string} tex
- * @param {boolean} [display]
- */
-export function renderTex(tex, display = false) {
-  return katex.renderToString(tex, { throwOnError: false, displayMode: display });
 }
 
 /**

@@ -4,7 +4,6 @@ import { courseId, exerciseSettings, showSolutions } from '../app/course-config.
 import { t } from '../i18n/i18n.js';
 import { getExerciseEngine } from './engine.js';
 import { currentStudent, mountIdentityPanel } from './identity.js';
-import { mountExercise } from './panel.js';
 
 /**
  * The exercises of a lesson page: each step's exercises ("step" in lesson.json) after that step's text, and one
@@ -50,8 +49,10 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
   async function open() {
     setState('loading');
     let engine;
+    let mountExercise;
     try {
-      engine = await getExerciseEngine();
+      // The panels (and markdown-it, which words them) come with the engine, not with the page (issue 11).
+      [engine, { mountExercise }] = await Promise.all([getExerciseEngine(), import('./panel.js')]);
     } catch (error) {
       setState('failed');
       for (const host of hosts.values())

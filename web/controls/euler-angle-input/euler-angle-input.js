@@ -1,5 +1,5 @@
 import { t } from '../../i18n/i18n.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from '../../core/euler-sequences.js';
 import { AngleInput } from '../angle-input/angle-input.js';
 import { formatNumber } from '../format/format.js';

@@ -1,6 +1,6 @@
 import { formatNumber } from '../format/format.js';
 import { t } from '../../i18n/i18n.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import './matrix-view.css';
 
 /**

@@ -9,7 +9,7 @@ import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { t } from '../../i18n/i18n.js';
 import './elementary-rotations.css';
 

@@ -27,7 +27,7 @@ import {
 } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { showPointers } from '../../controls/lesson-pointer/lesson-pointer.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { pick, t } from '../../i18n/i18n.js';
 import './gimbal-rig.css';

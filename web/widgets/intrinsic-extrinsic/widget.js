@@ -15,7 +15,7 @@ import {
   stepAxisName,
 } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './intrinsic-extrinsic.css';

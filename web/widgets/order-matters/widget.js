@@ -8,7 +8,7 @@ import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './order-matters.css';

@@ -5,7 +5,7 @@ import { disposeObject } from '../../scene/angle-arc.js';
 import { makeCoordinateInput, snapCoordinate } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 

@@ -9,7 +9,7 @@ import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector, frameAxisNames } from '../../controls/format/format-vector.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 import './point-two-frames.css';

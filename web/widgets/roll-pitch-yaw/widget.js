@@ -4,7 +4,7 @@ import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { formatError } from '../../controls/format/format.js';
 import { degToRad } from '../../controls/format/units.js';
-import { renderTex } from '../../content/markdown.js';
+import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
 

@@ -1,0 +1,99 @@
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { runnerImport } from 'vite';
+import { introWithoutTitle, splitSections } from './sections.js';
+
+/**
+ * The lessons' prose rendered at build time: markdown-it and KaTeX run here, in node, when vite builds (or serves)
+ * the site, and a page receives HTML. So KaTeX's CSS and fonts ship to the browser, and markdown-it does not; the
+ * home page's summaries need no JS renderer at all (issue 11, page weight).
+ *
+ * Two views of a lesson's `<lang>.md`, imported with a query:
+ * - `lessons/<id>/<lang>.md?prose` (the lesson page): summary, introduction and every step, as HTML;
+ * - `lessons/<id>/<lang>.md?card` (the home page): the summary as HTML and the steps' titles as written.
+ *
+ * The renderer is the site's own (web/content/markdown.js, the one the exercises use live), passed in as `md`.
+ */
+
+/** @typedef {{ renderMarkdown(markdown: string, lang: string): string, renderInline(text: string, lang: string): string }} Renderer */
+
+/**
+ * @param {Renderer} md
+ * @param {string} markdown the lesson's fr.md or en.md
+ * @param {string} summary the lesson's summary in that language (lesson.json; it may hold $…$)
+ * @param {'fr'|'en'} lang
+ * @returns {{ summaryHtml: string, introHtml: string, sections: { id: string, title: string, titleHtml: string,
+ *   html: string }[] }} title: the step's title as written (Markdown), titleHtml: rendered inline
+ */
+export function renderLessonProse(md, markdown, summary, lang) {
+  const { intro, sections } = splitSections(markdown);
+  return {
+    summaryHtml: md.renderInline(summary, lang),
+    introHtml: md.renderMarkdown(introWithoutTitle(intro), lang),
+    sections: sections.map(({ id, title, body }) => ({
+      id,
+      title,
+      titleHtml: md.renderInline(title, lang),
+      html: md.renderMarkdown(body, lang),
+    })),
+  };
+}
+
+/**
+ * @param {Renderer} md
+ * @param {string} markdown
+ * @param {string} summary
+ * @param {'fr'|'en'} lang
+ * @returns {{ summaryHtml: string, stepTitles: Record<string, string> }} step id → title as written
+ */
+export function renderLessonCard(md, markdown, summary, lang) {
+  const { sections } = splitSections(markdown);
+  return {
+    summaryHtml: md.renderInline(summary, lang),
+    stepTitles: Object.fromEntries(sections.map(({ id, title }) => [id, title])),
+  };
+}
+
+const VIEW = /[\\/]lessons[\\/][^\\/]+[\\/](fr|en)\.md\?(prose|card)$/;
+const VIEWS = { prose: renderLessonProse, card: renderLessonCard };
+
+/** @returns {string} the summary a lesson.json gives in `lang`, '' if none */
+function summaryOf(lessonJsonPath, lang) {
+  const lesson = JSON.parse(readFileSync(lessonJsonPath, 'utf8'));
+  const summary = lesson.summary?.[lang];
+  return typeof summary === 'string' ? summary : '';
+}
+
+/**
+ * The vite plugin that serves those two views (a JS module whose default export is the object above). markdown.js
+ * is loaded through vite's module runner, not node's import: it reaches the interface strings, which vite gathers
+ * with import.meta.glob. Loaded once per build (or dev server: restart it after editing markdown.js).
+ * @param {{ alias?: Record<string, string> }} [options] the site's resolve aliases
+ * @returns {import('vite').Plugin}
+ */
+export function lessonProsePlugin({ alias = {} } = {}) {
+  let renderer = null;
+  const loadRenderer = () =>
+    (renderer ??= runnerImport(fileURLToPath(new URL('./markdown.js', import.meta.url)), {
+      configFile: false,
+      logLevel: 'error',
+      resolve: { alias },
+    }).then((result) => result.module));
+  return {
+    name: 'lesson-prose',
+    enforce: 'pre',
+    async load(id) {
+      const match = id.match(VIEW);
+      if (!match) return null;
+      const [, lang, view] = match;
+      const file = id.slice(0, id.lastIndexOf('?'));
+      const lessonJson = join(dirname(file), 'lesson.json');
+      this.addWatchFile(file);
+      this.addWatchFile(lessonJson);
+      const md = await loadRenderer();
+      const data = VIEWS[view](md, readFileSync(file, 'utf8'), summaryOf(lessonJson, lang), lang);
+      return { code: `export default ${JSON.stringify(data)};`, map: null };
+    },
+  };
+}
