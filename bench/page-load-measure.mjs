@@ -49,17 +49,18 @@ export function cumulativeLayoutShift(shifts) {
 /**
  * @param {import('playwright-core').BrowserContext} context a fresh profile (empty cache)
  * @param {string} url
- * @param {{ scene?: boolean, quietMs?: number, timeoutMs?: number }} [options] scene: wait for a scene to be drawn
- *   (lesson pages); quietMs: how long the network must stay idle before the load counts as over
+ * @param {{ scene?: boolean, quietMs?: number, timeoutMs?: number, inspect?: (page: import('playwright-core').Page)
+ *   => Promise<any> }} [options] scene: wait for a scene to be drawn (lesson pages); quietMs: how long the network
+ *   must stay idle before the load counts as over; inspect: run on the loaded page before it closes
  * @returns {Promise<{
  *   url: string, bytes: number, requests: number, firstSceneMs: number|null, cls: number,
- *   resources: { url: string, type: string, bytes: number }[]
+ *   resources: { url: string, type: string, bytes: number }[], inspected: any
  * }>} bytes as transferred (headers and gzipped bodies, as DevTools counts them)
  */
 export async function measurePageLoad(
   context,
   url,
-  { scene = false, quietMs = 700, timeoutMs = 15_000 } = {},
+  { scene = false, quietMs = 700, timeoutMs = 15_000, inspect = null } = {},
 ) {
   const page = await context.newPage();
   const cdp = await context.newCDPSession(page);
@@ -98,6 +99,7 @@ export async function measurePageLoad(
     await new Promise((r) => setTimeout(r, 50));
   }
   const record = await page.evaluate(() => window.__pageLoad);
+  const inspected = inspect ? await inspect(page) : undefined;
   await page.close();
   if (errors.length) throw new Error(`${url}: ${errors.join('; ')}`);
   return {
@@ -107,5 +109,6 @@ export async function measurePageLoad(
     firstSceneMs: record.firstSceneMs,
     cls: cumulativeLayoutShift(record.shifts),
     resources,
+    inspected,
   };
 }

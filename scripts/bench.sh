@@ -9,3 +9,6 @@ bash scripts/build-wasm.sh >/dev/null
 NODE_PATH=/usr/share/nodejs cmake --build build/wasm --target rotcore_bench_wasm >/dev/null
 node bench/core-bench.mjs "$@"
 node bench/grader-bench.mjs
+# The built site's page loads in headless Chromium (bench/page-load.mjs).
+npx vite build --logLevel warn
+node bench/page-load.mjs
