@@ -35,6 +35,9 @@ export default defineConfig({
     emptyOutDir: true,
     // three.js alone is ~200 KB minified even when imported module by module.
     chunkSizeWarningLimit: 900,
+    // Fonts stay files, however small (the KaTeX subsets are 3–15 KB): inlined in the CSS, every page would carry
+    // them all, used or not.
+    assetsInlineLimit: (file) => (file.endsWith('.woff2') ? false : undefined),
     rolldownOptions: {
       input: {
         index: fileURLToPath(new URL('./web/index.html', import.meta.url)),

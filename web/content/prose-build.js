@@ -1,8 +1,9 @@
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runnerImport } from 'vite';
 import { introWithoutTitle, splitSections } from './sections.js';
+import { writeKatexSubsets } from './katex-font-subsets.js';
 
 /**
  * The lessons' prose rendered at build time: markdown-it and KaTeX run here, in node, when vite builds (or serves)
@@ -55,6 +56,7 @@ export function renderLessonCard(md, markdown, summary, lang) {
   };
 }
 
+const LESSONS_DIR = fileURLToPath(new URL('../../lessons/', import.meta.url));
 const VIEW = /[\\/]lessons[\\/][^\\/]+[\\/](fr|en)\.md\?(prose|card)$/;
 const VIEWS = { prose: renderLessonProse, card: renderLessonCard };
 
@@ -83,6 +85,26 @@ export function lessonProsePlugin({ alias = {} } = {}) {
   return {
     name: 'lesson-prose',
     enforce: 'pre',
+    // KaTeX's fonts cut to the characters of every lesson's formulas, before any CSS is processed.
+    async buildStart() {
+      const md = await loadRenderer();
+      const htmls = [];
+      for (const folder of readdirSync(LESSONS_DIR)) {
+        for (const lang of ['fr', 'en']) {
+          const file = join(LESSONS_DIR, folder, `${lang}.md`);
+          const lessonJson = join(LESSONS_DIR, folder, 'lesson.json');
+          if (!existsSync(file) || !existsSync(lessonJson)) continue;
+          this.addWatchFile(file);
+          const prose = renderLessonProse(md, readFileSync(file, 'utf8'), summaryOf(lessonJson, lang), lang);
+          htmls.push(
+            prose.summaryHtml,
+            prose.introHtml,
+            ...prose.sections.flatMap((s) => [s.titleHtml, s.html]),
+          );
+        }
+      }
+      await writeKatexSubsets(htmls);
+    },
     async load(id) {
       const match = id.match(VIEW);
       if (!match) return null;

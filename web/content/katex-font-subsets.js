@@ -1,0 +1,135 @@
+import { mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import subsetFont from 'subset-font';
+
+/**
+ * KaTeX's fonts cut down to the characters the course's formulas use, at build time (issue 11, page weight).
+ *
+ * KaTeX's CSS declares one @font-face per font (KaTeX_Main, KaTeX_Math, KaTeX_AMS, …), each a whole font of
+ * 5–28 KB gzipped, and a lesson page's formulas pull in five or six of them for a few dozen characters. This adds,
+ * after KaTeX's own rules, a second @font-face for each font, same family, weight and style, pointing at a subset
+ * and limited by `unicode-range` to the characters kept. A browser looks a character up in the faces of a family
+ * from the last declared to the first (CSS Fonts 4, §4.5): a character of the course's formulas comes from the small
+ * subset, and any other one — a formula a reader types, a widget's caption — falls back to KaTeX's full font, which
+ * loads then as before. Nothing can render differently: the subset holds the full font's own glyphs.
+ *
+ * Written to web/styles/gen/ (not in git, like web/core/gen/): katex-subsets.css and its fonts, which
+ * web/styles/site.css imports after KaTeX's CSS.
+ */
+
+const require = createRequire(import.meta.url);
+const katexDist = dirname(require.resolve('katex/dist/katex.min.css'));
+export const SUBSETS_DIR = fileURLToPath(new URL('../styles/gen/', import.meta.url));
+
+/**
+ * Always kept beside what the prose uses: digits, Latin and lowercase Greek letters, the characters of the widgets'
+ * live captions (θ_x, v_1, ^0R_1, ψ θ φ), so that a widget's first draw does not fetch a full font.
+ */
+const ALWAYS = `0123456789()[]+-=,.ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz${Array.from(
+  { length: 0x3c9 - 0x3b1 + 1 },
+  (_, i) => String.fromCodePoint(0x3b1 + i),
+).join('')}`;
+
+const ENTITIES = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'", nbsp: '\u00a0' };
+
+/**
+ * The characters KaTeX typesets in some HTML: the text of every `katex-html` part (what is drawn with KaTeX's
+ * fonts; the MathML beside it is for screen readers and uses none of them).
+ * @param {string} html
+ * @returns {Set<string>}
+ */
+export function formulaCharacters(html) {
+  const chars = new Set();
+  const tag = /<(\/?)span\b[^>]*>|<[^>]*>/g;
+  let from = 0;
+  for (;;) {
+    const start = html.indexOf('<span class="katex-html"', from);
+    if (start < 0) break;
+    // Up to the </span> that closes this part: count the spans opened and closed inside it.
+    tag.lastIndex = start;
+    let depth = 0;
+    let last = start;
+    let text = '';
+    for (let m = tag.exec(html); m; m = tag.exec(html)) {
+      text += html.slice(last, m.index);
+      last = tag.lastIndex;
+      if (m[0].startsWith('<span')) depth++;
+      else if (m[1] === '/') depth--;
+      if (depth === 0) break;
+    }
+    from = last;
+    const decoded = text.replace(/&(#x[0-9a-f]+|#[0-9]+|[a-z]+);/gi, (whole, name) => {
+      if (name[0] !== '#') return ENTITIES[name] ?? whole;
+      const hex = name[1] === 'x' || name[1] === 'X';
+      return String.fromCodePoint(parseInt(name.slice(hex ? 2 : 1), hex ? 16 : 10));
+    });
+    for (const char of decoded) chars.add(char);
+  }
+  return chars;
+}
+
+/**
+ * @param {Iterable<string>} chars
+ * @returns {string} a CSS unicode-range, consecutive code points merged (U+41-5A, U+3B8)
+ */
+export function unicodeRange(chars) {
+  const points = [...new Set([...chars].map((c) => c.codePointAt(0)))].sort((a, b) => a - b);
+  const ranges = [];
+  for (const p of points) {
+    const last = ranges[ranges.length - 1];
+    if (last && p === last[1] + 1) last[1] = p;
+    else ranges.push([p, p]);
+  }
+  const hex = (n) => n.toString(16).toUpperCase();
+  return ranges.map(([a, b]) => (a === b ? `U+${hex(a)}` : `U+${hex(a)}-${hex(b)}`)).join(', ');
+}
+
+/** @returns {{ family: string, style: string, weight: string, file: string }[]} KaTeX's own @font-face rules */
+export function katexFontFaces() {
+  const css = readFileSync(join(katexDist, 'katex.min.css'), 'utf8');
+  return [...css.matchAll(/@font-face\{([^}]*)\}/g)].map(([, body]) => {
+    const get = (name) => body.match(new RegExp(`${name}:([^;]+)`))[1].trim();
+    return {
+      family: get('font-family'),
+      style: get('font-style'),
+      weight: get('font-weight'),
+      file: body.match(/url\(fonts\/([^)]+\.woff2)\)/)[1],
+    };
+  });
+}
+
+/**
+ * Writes the subsets and their CSS.
+ * @param {string[]} htmls every page's rendered prose
+ * @param {string} [outDir]
+ * @returns {Promise<{ chars: number, fonts: number }>}
+ */
+export async function writeKatexSubsets(htmls, outDir = SUBSETS_DIR) {
+  const chars = new Set(ALWAYS);
+  for (const html of htmls) for (const c of formulaCharacters(html)) chars.add(c);
+  const text = [...chars].join('');
+  const range = unicodeRange(chars);
+  rmSync(outDir, { recursive: true, force: true });
+  mkdirSync(join(outDir, 'fonts'), { recursive: true });
+  const rules = [];
+  for (const face of katexFontFaces()) {
+    const subset = await subsetFont(readFileSync(join(katexDist, 'fonts', face.file)), text, {
+      targetFormat: 'woff2',
+    });
+    writeFileSync(join(outDir, 'fonts', face.file), subset);
+    rules.push(
+      `@font-face{font-display:block;font-family:${face.family};font-style:${face.style};` +
+        `font-weight:${face.weight};src:url(./fonts/${face.file}) format("woff2");unicode-range:${range}}`,
+    );
+  }
+  writeFileSync(
+    join(outDir, 'katex-subsets.css'),
+    `/* Generated by web/content/katex-font-subsets.js: KaTeX's fonts cut to the course's formulas. */\n${rules.join('\n')}\n`,
+  );
+  return { chars: chars.size, fonts: rules.length };
+}
+
+/** @returns {string[]} the names of the files written last time (for tests) */
+export const writtenFonts = (outDir = SUBSETS_DIR) => readdirSync(join(outDir, 'fonts'));
