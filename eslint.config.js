@@ -2,7 +2,7 @@ import js from '@eslint/js';
 import globals from 'globals';
 
 export default [
-  { ignores: ['node_modules/', 'dist/', 'build/', 'web/core/gen/', 'test-output/'] },
+  { ignores: ['node_modules/', 'dist/', 'build/', 'web/core/gen/', 'web/styles/gen/', 'test-output/'] },
   js.configs.recommended,
   {
     languageOptions: {
