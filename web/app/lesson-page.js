@@ -9,6 +9,8 @@ import { neighbours } from './lesson-nav.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
 import { escapeHtml as esc } from '../lib/html.js';
 import { WidgetHost } from './widget-host.js';
+import { WIDGETS, hasWidget } from '../widgets/registry.js';
+import { getCore } from './core.js';
 import { mountLessonExercises } from '../exercises/lesson-exercises.js';
 
 /**
@@ -56,7 +58,14 @@ function renderNotFound() {
 }
 
 async function build() {
+  // The first scene waits on the lesson's data, its prose, the widgets' code and the core's WebAssembly: fetch them
+  // side by side rather than one after the other (first draw, issue 11).
+  getCore();
+  prose(lang);
   const lesson = await loadLesson(lessonId);
+  for (const step of lesson.steps) {
+    for (const { widget } of step.widgets ?? []) if (hasWidget(widget)) WIDGETS[widget].load();
+  }
   const { index, prev, next } = neighbours(lessonId);
   main.innerHTML = `
     <div class="lesson-layout">
