@@ -60,9 +60,10 @@ function renderNotFound() {
 async function build() {
   // The first scene waits on the lesson's data, its prose, the widgets' code and the core's WebAssembly: fetch them
   // side by side rather than one after the other (first draw, issue 11).
+  // The prose is awaited before the page's frame goes in: empty steps drawn first, then pushed down by the
+  // introduction, were the page's whole layout shift (CLS 0.68).
   getCore();
-  prose(lang);
-  const lesson = await loadLesson(lessonId);
+  const [lesson] = await Promise.all([loadLesson(lessonId), prose(lang)]);
   for (const step of lesson.steps) {
     for (const { widget } of step.widgets ?? []) if (hasWidget(widget)) WIDGETS[widget].load();
   }
