@@ -37,7 +37,6 @@ const lessonsPromise = readyLessons();
 async function render(message) {
   applyDocumentLanguage(lang);
   document.title = `${manifest.course.title[lang]} — ${t('home.map', lang)}`;
-  renderSiteFooter(document.getElementById('site-footer'), lang);
   const lessons = await lessonsPromise;
 
   const items = await Promise.all(
@@ -93,6 +92,8 @@ async function render(message) {
       <ol class="lesson-list">${items.join('')}</ol>
     </section>
     <section id="state-panel"></section>`;
+  // After the page's content: a footer drawn first would be pushed down by it (a layout shift).
+  renderSiteFooter(document.getElementById('site-footer'), lang);
   const panel = renderStatePanel(main.querySelector('#state-panel'), {
     store,
     lang,
