@@ -60,5 +60,11 @@ describe('the subsets', () => {
     expect(ranges).toHaveLength(faces.length);
     expect(ranges[0]).toContain('U+2208');
     expect(ranges[0]).toContain('U+3B1-3C9');
+    // the same subsets again: nothing rewritten (a build running meanwhile never sees a file missing)
+    const stamp = (file) => statSync(join(out, file)).mtimeMs;
+    const before = stamp('katex-subsets.css');
+    await new Promise((r) => setTimeout(r, 20));
+    await writeKatexSubsets([html], out);
+    expect(stamp('katex-subsets.css')).toBe(before);
   }, 30_000);
 });
