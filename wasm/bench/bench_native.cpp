@@ -1,6 +1,8 @@
 // Native side of `npm run bench`: the same batch functions as the WebAssembly batch API
-// (rot/batch.hpp), over flat arrays of n items. Prints one JSON object per line:
-// {"name": …, "nsPerOp": …}; scripts/bench.mjs puts it beside the wasm and three.js figures.
+// (rot/batch.hpp), checked and unchecked, over flat arrays of n items, each timing running the batch
+// `passes` times over the same arrays (n = 10⁶, 1 pass: out of cache; n = 4096, many passes: in
+// cache, as a frame). Prints one JSON object per line: {"name": …, "nsPerOp": …}, the unchecked
+// ones named "<batch>/unchecked"; bench/core-bench.mjs puts them beside the wasm and three.js figures.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,13 +18,14 @@ using namespace rot;
 namespace {
 volatile double sink;  // keeps the optimizer from dropping the work
 
-double bestNsPerOp(size_t n, int repeats, const std::function<void()>& work) {
+double bestNsPerOp(size_t n, int repeats, int passes, const std::function<void()>& work) {
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    work();
+    for (int p = 0; p < passes; ++p) work();
     const auto t1 = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
+    best = std::min(
+        best, std::chrono::duration<double, std::nano>(t1 - t0).count() / (static_cast<double>(n) * passes));
   }
   return best;
 }
@@ -32,6 +35,7 @@ double bestNsPerOp(size_t n, int repeats, const std::function<void()>& work) {
 int main(int argc, char** argv) {
   const size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
+  const int passes = argc > 3 ? std::atoi(argv[3]) : 1;
   std::mt19937_64 rng(42);
   auto uni = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1; };
   std::vector<double> qa(4 * n), qb(4 * n), m(9 * n), angles(3 * n), v(3 * n), t(n), out(9 * n);
@@ -48,7 +52,7 @@ int main(int argc, char** argv) {
   }
 
   auto report = [&](const char* name, const std::function<void()>& work) {
-    std::printf("{\"name\": \"%s\", \"nsPerOp\": %.4f}\n", name, bestNsPerOp(n, repeats, work));
+    std::printf("{\"name\": \"%s\", \"nsPerOp\": %.4f}\n", name, bestNsPerOp(n, repeats, passes, work));
     sink = out[0];
   };
   // The very functions the WebAssembly batch API runs (rot/batch.hpp), on the same kind of data.
@@ -60,5 +64,13 @@ int main(int argc, char** argv) {
          [&] { batch::matrixFromEuler("ZYX", "intrinsic", angles.data(), out.data(), count); });
   report("slerp", [&] { batch::slerp(qa.data(), qb.data(), t.data(), out.data(), count); });
   report("quatRotate", [&] { batch::quatRotate(qa.data(), v.data(), out.data(), count); });
+  namespace u = batch::unchecked;
+  report("quatMultiply/unchecked", [&] { u::quatMultiply(qa.data(), qb.data(), out.data(), count); });
+  report("matrixFromQuat/unchecked", [&] { u::matrixFromQuat(qa.data(), out.data(), count); });
+  report("quatFromMatrix/unchecked", [&] { u::quatFromMatrix(m.data(), out.data(), count); });
+  report("matrixFromEuler/unchecked",
+         [&] { u::matrixFromEuler("ZYX", "intrinsic", angles.data(), out.data(), count); });
+  report("slerp/unchecked", [&] { u::slerp(qa.data(), qb.data(), t.data(), out.data(), count); });
+  report("quatRotate/unchecked", [&] { u::quatRotate(qa.data(), v.data(), out.data(), count); });
   return 0;
 }

@@ -16,19 +16,25 @@ const double* in(Address a) { return reinterpret_cast<const double*>(a); }
 double* outAt(Address a) { return reinterpret_cast<double*>(a); }
 }  // namespace
 
-void quatMultiply(Address a, Address b, Address out, int n) {
-  rot::batch::quatMultiply(in(a), in(b), outAt(out), n);
+void quatMultiply(Address a, Address b, Address out, int n, bool checked) {
+  (checked ? rot::batch::quatMultiply : rot::batch::unchecked::quatMultiply)(in(a), in(b), outAt(out), n);
 }
-void matrixFromQuat(Address q, Address out, int n) { rot::batch::matrixFromQuat(in(q), outAt(out), n); }
-void quatFromMatrix(Address m, Address out, int n) { rot::batch::quatFromMatrix(in(m), outAt(out), n); }
-void matrixFromEuler(const std::string& seq, const std::string& kind, Address angles, Address out, int n) {
-  rot::batch::matrixFromEuler(seq, kind, in(angles), outAt(out), n);
+void matrixFromQuat(Address q, Address out, int n, bool checked) {
+  (checked ? rot::batch::matrixFromQuat : rot::batch::unchecked::matrixFromQuat)(in(q), outAt(out), n);
 }
-void slerp(Address q0, Address q1, Address t, Address out, int n) {
-  rot::batch::slerp(in(q0), in(q1), in(t), outAt(out), n);
+void quatFromMatrix(Address m, Address out, int n, bool checked) {
+  (checked ? rot::batch::quatFromMatrix : rot::batch::unchecked::quatFromMatrix)(in(m), outAt(out), n);
 }
-void quatRotate(Address q, Address v, Address out, int n) {
-  rot::batch::quatRotate(in(q), in(v), outAt(out), n);
+void matrixFromEuler(const std::string& seq, const std::string& kind, Address angles, Address out, int n,
+                     bool checked) {
+  (checked ? rot::batch::matrixFromEuler : rot::batch::unchecked::matrixFromEuler)(seq, kind, in(angles),
+                                                                                   outAt(out), n);
+}
+void slerp(Address q0, Address q1, Address t, Address out, int n, bool checked) {
+  (checked ? rot::batch::slerp : rot::batch::unchecked::slerp)(in(q0), in(q1), in(t), outAt(out), n);
+}
+void quatRotate(Address q, Address v, Address out, int n, bool checked) {
+  (checked ? rot::batch::quatRotate : rot::batch::unchecked::quatRotate)(in(q), in(v), outAt(out), n);
 }
 
 namespace {

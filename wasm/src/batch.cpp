@@ -19,6 +19,8 @@ void requireCount(int n) {
   throw InvalidInput(std::string(what) + ", item " + std::to_string(i) + ": " + why);
 }
 
+// The exact checks, in order, run only once the fused pass has seen a bad item: they find the
+// first one and throw its message.
 void requireFiniteItems(const double* p, int n, int stride, const char* what) {
   for (int i = 0; i < n * stride; ++i)
     if (!std::isfinite(p[i]))
@@ -37,6 +39,20 @@ void requireUnitItems(const double* p, int n, const char* what) {
   }
 }
 
+// The fused pass's tests: cheap, branch-free, and never looser than the exact ones above.
+// x − x is 0 for every finite x and NaN for ±∞ and NaN, so a sum of them is 0 iff all are finite.
+inline bool finite3(double x, double y, double z) { return (x - x) + (y - y) + (z - z) == 0; }
+inline bool finite1(double x) { return x - x == 0; }
+// |q| within kUnitTolerance of 1, tested on |q|² (no square root) against a band a few ulps
+// narrower than the exact one, so an item this passes also passes requireUnitItems; an item at the
+// very edge goes to the exact check, which decides. NaN and ±∞ fail the comparison.
+constexpr double kLow = (1 - kUnitTolerance) * (1 - kUnitTolerance) * (1 + 1e-14);
+constexpr double kHigh = (1 + kUnitTolerance) * (1 + kUnitTolerance) * (1 - 1e-14);
+inline bool unitBand(const Quat& q) {
+  const double n2 = kernel::norm2(q);
+  return n2 >= kLow && n2 <= kHigh;
+}
+
 Mat3 matrixAt(const double* p, int i) {
   Array9 a;
   std::copy(p + 9 * i, p + 9 * i + 9, a.begin());
@@ -50,38 +66,119 @@ void put(double* out, int i, const Mat3& m) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out[9 * i + 3 * r + c] = m[c][r];
 }
+
+// Each operation once, with or without the checks (a compile-time flag, so the unchecked loops
+// carry no trace of them). A checked loop returns false if some item failed a check.
+
+template <bool Checked>
+bool quatMultiplyLoop(const double* a, const double* b, double* out, int n) {
+  bool ok = true;
+  for (int i = 0; i < n; ++i) {
+    const Quat x = quatAt(a, i), y = quatAt(b, i);
+    if constexpr (Checked) ok &= finite3(x.w, x.x, x.y) & finite3(x.z, y.w, y.x) & finite3(y.y, y.z, 0.0);
+    put(out, i, kernel::multiply(x, y));
+  }
+  return ok;
+}
+
+template <bool Checked>
+bool matrixFromQuatLoop(const double* q, double* out, int n) {
+  bool ok = true;
+  for (int i = 0; i < n; ++i) {
+    const Quat u = quatAt(q, i);
+    if constexpr (Checked) ok &= unitBand(u);
+    // Divided by its norm as the single call does, so both give the same bits.
+    const double norm = kernel::norm(u);
+    put(out, i, kernel::matrixFromUnitQuat(quat(u.w / norm, u.x / norm, u.y / norm, u.z / norm)));
+  }
+  return ok;
+}
+
+[[noreturn]] void notRotation(const double* m, int i) {
+  const RotationDefect d = rotationDefect(matrixAt(m, i), kUnitTolerance);
+  itemError("m", i,
+            "is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
+                ", det = " + formatNumber(d.determinant));
+}
+
+template <bool Checked>
+void quatFromMatrixLoop(const double* m, double* out, int n) {
+  for (int i = 0; i < n; ++i) {
+    const Mat3 r = matrixAt(m, i);
+    Quat q(std::nan(""), std::nan(""), std::nan(""), std::nan(""));
+    if constexpr (Checked) {
+      // A non-finite number makes the defect NaN, so it fails here too; its own message comes first.
+      if (!rotationDefect(r, kUnitTolerance).isRotation || !kernel::quatFromRotationMatrix(r, q)) {
+        requireFiniteItems(m, n, 9, "m");
+        notRotation(m, i);
+      }
+      q = quatCanonical(q);
+    } else if (kernel::quatFromRotationMatrix(r, q) && finite1(kernel::norm2(q))) {
+      q = quatCanonical(q);  // else q stays NaN: quatCanonical would throw on it
+    }
+    put(out, i, q);
+  }
+}
+
+template <bool Checked>
+bool matrixFromEulerLoop(const EulerSequence& seq, bool intrinsic, const double* a, double* out, int n) {
+  bool ok = true;
+  // Extrinsic ABC (a, b, c) is intrinsic CBA (c, b, a) (conventions.hpp, claim 8).
+  const EulerSequence s = intrinsic ? seq : seq.reversed();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 v =
+        intrinsic ? Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]) : Vec3(a[3 * i + 2], a[3 * i + 1], a[3 * i]);
+    if constexpr (Checked) ok &= finite3(v.x, v.y, v.z);
+    put(out, i, kernel::principalProduct(s.first, s.second, s.third, v));
+  }
+  return ok;
+}
+
+template <bool Checked>
+bool slerpLoop(const double* q0, const double* q1, const double* t, double* out, int n) {
+  bool ok = true;
+  for (int i = 0; i < n; ++i) {
+    const Quat a = quatAt(q0, i);
+    Quat b = quatAt(q1, i);
+    if constexpr (Checked) ok &= unitBand(a) & unitBand(b) & finite1(t[i]);
+    // The short path: to whichever of ±q1 is nearer q0.
+    if (kernel::dot(a, b) < 0) b = kernel::scaled(b, -1);
+    put(out, i, kernel::slerpArc(a, b, t[i]));
+  }
+  return ok;
+}
+
+template <bool Checked>
+bool quatRotateLoop(const double* q, const double* v, double* out, int n) {
+  bool ok = true;
+  for (int i = 0; i < n; ++i) {
+    const Quat u = quatAt(q, i);
+    const Vec3 p(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    if constexpr (Checked) ok &= unitBand(u) & finite3(p.x, p.y, p.z);
+    const Vec3 r = kernel::rotate(u, p);
+    out[3 * i] = r.x, out[3 * i + 1] = r.y, out[3 * i + 2] = r.z;
+  }
+  return ok;
+}
+
 }  // namespace
 
 void quatMultiply(const double* a, const double* b, double* out, int n) {
   requireCount(n);
-  requireFiniteItems(a, n, 4, "a");
-  requireFiniteItems(b, n, 4, "b");
-  for (int i = 0; i < n; ++i) put(out, i, kernel::multiply(quatAt(a, i), quatAt(b, i)));
+  if (!quatMultiplyLoop<true>(a, b, out, n)) {
+    requireFiniteItems(a, n, 4, "a");
+    requireFiniteItems(b, n, 4, "b");
+  }
 }
 
 void matrixFromQuat(const double* q, double* out, int n) {
   requireCount(n);
-  requireUnitItems(q, n, "q");
-  for (int i = 0; i < n; ++i) {
-    const Quat u = quatAt(q, i);
-    const double norm = kernel::norm(u);
-    put(out, i, kernel::matrixFromUnitQuat(quat(u.w / norm, u.x / norm, u.y / norm, u.z / norm)));
-  }
+  if (!matrixFromQuatLoop<true>(q, out, n)) requireUnitItems(q, n, "q");
 }
 
 void quatFromMatrix(const double* m, double* out, int n) {
   requireCount(n);
-  requireFiniteItems(m, n, 9, "m");
-  for (int i = 0; i < n; ++i) {
-    const Mat3 r = matrixAt(m, i);
-    const RotationDefect d = rotationDefect(r, kUnitTolerance);
-    Quat q;
-    if (!d.isRotation || !kernel::quatFromRotationMatrix(r, q))
-      itemError("m", i,
-                "is not a rotation: |RᵀR − I| = " + formatNumber(d.orthogonality) +
-                    ", det = " + formatNumber(d.determinant));
-    put(out, i, quatCanonical(q));
-  }
+  quatFromMatrixLoop<true>(m, out, n);
 }
 
 void matrixFromEuler(const std::string& seqName, const std::string& kindName, const double* angles,
@@ -89,41 +186,55 @@ void matrixFromEuler(const std::string& seqName, const std::string& kindName, co
   requireCount(n);
   const EulerSequence seq = parseEulerSequence(seqName);
   const bool intrinsic = parseEulerKind(kindName) == EulerKind::Intrinsic;
-  const double* a = angles;
-  requireFiniteItems(a, n, 3, "angles");
-  // Extrinsic ABC (a, b, c) is intrinsic CBA (c, b, a) (conventions.hpp, claim 8).
-  const EulerSequence s = intrinsic ? seq : seq.reversed();
-  for (int i = 0; i < n; ++i) {
-    const Vec3 v =
-        intrinsic ? Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]) : Vec3(a[3 * i + 2], a[3 * i + 1], a[3 * i]);
-    put(out, i, kernel::principalProduct(s.first, s.second, s.third, v));
-  }
+  if (!matrixFromEulerLoop<true>(seq, intrinsic, angles, out, n)) requireFiniteItems(angles, n, 3, "angles");
 }
 
 void slerp(const double* q0, const double* q1, const double* t, double* out, int n) {
   requireCount(n);
-  requireUnitItems(q0, n, "q0");
-  requireUnitItems(q1, n, "q1");
-  requireFiniteItems(t, n, 1, "t");
-  for (int i = 0; i < n; ++i) {
-    const Quat a = quatAt(q0, i);
-    Quat b = quatAt(q1, i);
-    // The short path: to whichever of ±q1 is nearer q0.
-    if (kernel::dot(a, b) < 0) b = kernel::scaled(b, -1);
-    put(out, i, kernel::slerpArc(a, b, t[i]));
+  if (!slerpLoop<true>(q0, q1, t, out, n)) {
+    requireUnitItems(q0, n, "q0");
+    requireUnitItems(q1, n, "q1");
+    requireFiniteItems(t, n, 1, "t");
   }
 }
 
 void quatRotate(const double* q, const double* v, double* out, int n) {
   requireCount(n);
-  requireUnitItems(q, n, "q");
-  requireFiniteItems(v, n, 3, "v");
-  const double* p = v;
-  double* o = out;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 r = kernel::rotate(quatAt(q, i), Vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]));
-    o[3 * i] = r.x, o[3 * i + 1] = r.y, o[3 * i + 2] = r.z;
+  if (!quatRotateLoop<true>(q, v, out, n)) {
+    requireUnitItems(q, n, "q");
+    requireFiniteItems(v, n, 3, "v");
   }
 }
+
+namespace unchecked {
+
+void quatMultiply(const double* a, const double* b, double* out, int n) {
+  requireCount(n);
+  quatMultiplyLoop<false>(a, b, out, n);
+}
+void matrixFromQuat(const double* q, double* out, int n) {
+  requireCount(n);
+  matrixFromQuatLoop<false>(q, out, n);
+}
+void quatFromMatrix(const double* m, double* out, int n) {
+  requireCount(n);
+  quatFromMatrixLoop<false>(m, out, n);
+}
+void matrixFromEuler(const std::string& seqName, const std::string& kindName, const double* angles,
+                     double* out, int n) {
+  requireCount(n);
+  const EulerSequence seq = parseEulerSequence(seqName);
+  matrixFromEulerLoop<false>(seq, parseEulerKind(kindName) == EulerKind::Intrinsic, angles, out, n);
+}
+void slerp(const double* q0, const double* q1, const double* t, double* out, int n) {
+  requireCount(n);
+  slerpLoop<false>(q0, q1, t, out, n);
+}
+void quatRotate(const double* q, const double* v, double* out, int n) {
+  requireCount(n);
+  quatRotateLoop<false>(q, v, out, n);
+}
+
+}  // namespace unchecked
 
 }  // namespace rot::batch

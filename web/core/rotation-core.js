@@ -123,12 +123,19 @@ function wrap(module, fn, signature) {
 
 /**
  * Batch entry points: one call for n operations over flat Float64Arrays (4 numbers a quaternion,
- * 9 a matrix, 3 a vector or an Euler triple, 1 a parameter t); results are fresh Float64Arrays.
- * Inputs are copied into buffers inside the module's memory, kept between calls and grown as
- * needed, and the core reads them in place.
+ * 9 a matrix, 3 a vector or an Euler triple, 1 a parameter t).
+ *
+ * - `batch.<name>(...leading, ...inputs, out?)` copies the inputs into buffers inside the module's
+ *   memory (kept between calls, grown as needed), runs the checked kernel and copies the result
+ *   into `out`, or into a fresh array when `out` is omitted. With `out` given it allocates nothing.
+ * - `batch.workspace(name, capacity, ...leading)` hands out views into the module's memory that the
+ *   caller fills in place: no copy either way. `run(count)` checks and computes, `runUnchecked(count)`
+ *   skips the checks, for data the core produced itself. Growing the module's memory (any call that
+ *   allocates in it may) detaches every old view: the getters hand out fresh ones, so read
+ *   `ws.inputs.q` and `ws.out` again after calling the core rather than keeping them.
  */
 function makeBatch(module) {
-  const buffers = []; // buffers[k] = { address, bytes }
+  const buffers = []; // buffers[k] = { address, bytes }, the copy API's scratch buffers
 
   function buffer(k, bytes) {
     const b = buffers[k];
@@ -140,53 +147,143 @@ function makeBatch(module) {
     return address;
   }
 
-  /**
-   * @param {string} fn the batch function
-   * @param {[string, Float64Array, number][]} inputs name, array and numbers per item of each input
-   * @param {number} outStride numbers per item of the result
-   * @param {unknown[]} leading arguments that come before the addresses (sequence, kind)
-   * @param {Float64Array} [into] where to write the result (a fresh array when omitted)
-   */
-  function run(fn, inputs, outStride, leading = [], into = undefined) {
-    let n;
-    for (const [name, array, stride] of inputs) {
-      if (!(array instanceof Float64Array)) throw new Error(`batch.${fn}: ${name} must be a Float64Array`);
-      if (array.length % stride !== 0)
-        throw new Error(
-          `batch.${fn}: ${name} must hold a multiple of ${stride} numbers, got ${array.length}`,
-        );
-      const items = array.length / stride;
-      if (n !== undefined && items !== n)
-        throw new Error(`batch.${fn}: the arrays hold different numbers of items (${n} and ${items})`);
-      n = items;
-    }
-    const addresses = inputs.map(([, array], k) => buffer(k, Math.max(8, array.byteLength)));
-    const out = buffer(inputs.length, Math.max(8, 8 * n * outStride));
-    // Copy after every allocation: growing the memory replaces module.HEAPF64.
-    inputs.forEach(([, array], k) => module.HEAPF64.set(array, addresses[k] / 8));
+  /** The item count of `array` for `fn`'s input `name`, or an Error saying what is wrong. */
+  function itemsOf(fn, name, array, stride) {
+    if (!(array instanceof Float64Array)) throw new Error(`batch.${fn}: ${name} must be a Float64Array`);
+    if (array.length % stride !== 0)
+      throw new Error(`batch.${fn}: ${name} must hold a multiple of ${stride} numbers, got ${array.length}`);
+    return array.length / stride;
+  }
+
+  // Calls the module's batch_<fn> with the leading arguments, the addresses and the count; no
+  // array is built on the way (this runs per frame).
+  function call(entry, l0, l1, a0, a1, a2, out, n, checked) {
+    const f = module[`batch_${entry.name}`];
     try {
-      module[`batch_${fn}`](...leading, ...addresses, out, n);
+      const k = entry.leading.length * 4 + entry.inputs.length;
+      if (k === 1) f(a0, out, n, checked);
+      else if (k === 2) f(a0, a1, out, n, checked);
+      else if (k === 3) f(a0, a1, a2, out, n, checked);
+      else if (k === 9) f(l0, l1, a0, out, n, checked);
+      else throw new Error(`internal: no call shape for batch.${entry.name}`);
     } catch (err) {
-      rethrow(`batch.${fn}`, err);
+      rethrow(`batch.${entry.name}`, err);
     }
-    const result = module.HEAPF64.subarray(out / 8, out / 8 + n * outStride);
-    if (into === undefined) return result.slice();
-    if (!(into instanceof Float64Array) || into.length !== result.length)
-      throw new Error(`batch.${fn}: out must be a Float64Array of ${result.length} numbers`);
-    into.set(result);
-    return into;
+  }
+
+  /** batch.<name>: copies in, checked kernel, copies out. */
+  function copying(entry) {
+    const { name, leading, inputs, out: outStride } = entry;
+    const nl = leading.length;
+    const ni = inputs.length;
+    const at = (i, p0, p1, p2, p3, p4, p5) =>
+      i === 0 ? p0 : i === 1 ? p1 : i === 2 ? p2 : i === 3 ? p3 : i === 4 ? p4 : p5;
+    return function (p0, p1, p2, p3, p4, p5) {
+      const l0 = nl > 0 ? checkArg(`batch.${name}`, leading[0][0], leading[0][1], p0) : undefined;
+      const l1 = nl > 1 ? checkArg(`batch.${name}`, leading[1][0], leading[1][1], p1) : undefined;
+      const x0 = at(nl, p0, p1, p2, p3, p4, p5);
+      const x1 = at(nl + 1, p0, p1, p2, p3, p4, p5);
+      const x2 = at(nl + 2, p0, p1, p2, p3, p4, p5);
+      let n = -1;
+      for (let k = 0; k < ni; k++) {
+        const items = itemsOf(name, inputs[k][0], k === 0 ? x0 : k === 1 ? x1 : x2, inputs[k][1]);
+        if (n >= 0 && items !== n)
+          throw new Error(`batch.${name}: the arrays hold different numbers of items (${n} and ${items})`);
+        n = items;
+      }
+      const into = at(nl + ni, p0, p1, p2, p3, p4, p5);
+      if (into !== undefined && (!(into instanceof Float64Array) || into.length !== n * outStride))
+        throw new Error(`batch.${name}: out must be a Float64Array of ${n * outStride} numbers`);
+      const a0 = buffer(0, Math.max(8, x0.byteLength));
+      const a1 = ni > 1 ? buffer(1, Math.max(8, x1.byteLength)) : 0;
+      const a2 = ni > 2 ? buffer(2, Math.max(8, x2.byteLength)) : 0;
+      const out = buffer(3, Math.max(8, 8 * n * outStride));
+      // Copy after every allocation: growing the memory replaces module.HEAPF64.
+      const heap = module.HEAPF64;
+      heap.set(x0, a0 / 8);
+      if (ni > 1) heap.set(x1, a1 / 8);
+      if (ni > 2) heap.set(x2, a2 / 8);
+      call(entry, l0, l1, a0, a1, a2, out, n, true);
+      const result = module.HEAPF64.subarray(out / 8, out / 8 + n * outStride);
+      if (into === undefined) return result.slice();
+      into.set(result);
+      return into;
+    };
+  }
+
+  /** A Float64Array view of `length` numbers at `address`, made anew only when memory has grown. */
+  function viewSlot(address, length) {
+    const slot = { address, length, view: new Float64Array(module.HEAPF64.buffer, address, length) };
+    return () => {
+      const heap = module.HEAPF64.buffer;
+      if (slot.view.buffer !== heap) slot.view = new Float64Array(heap, slot.address, slot.length);
+      return slot.view;
+    };
+  }
+
+  const entries = Object.fromEntries(BATCH_API.map((entry) => [entry.name, entry]));
+
+  /** batch.workspace(name, capacity, ...leading): buffers in the module's memory, filled in place. */
+  function workspace(name, capacity, seq, kind) {
+    const entry = entries[name];
+    if (!entry)
+      throw new Error(
+        `batch.workspace: unknown batch ${JSON.stringify(name)}: use ${BATCH_API.map((e) => e.name).join(', ')}`,
+      );
+    if (!Number.isInteger(capacity) || capacity < 0)
+      throw new Error(`batch.workspace: capacity must be a whole number of items, got ${describe(capacity)}`);
+    const fn = `batch.workspace(${name})`;
+    const given = [seq, kind];
+    const [l0, l1] = entry.leading.map(([argName, argKind], i) => checkArg(fn, argName, argKind, given[i]));
+    // The core checks seq and kind (its message lists the valid ones): a run of no items.
+    if (entry.leading.length > 0) call(entry, l0, l1, 0, 0, 0, 0, 0, true);
+    const addresses = [];
+    const take = (numbers) => {
+      const address = module._malloc(Math.max(8, 8 * numbers));
+      if (!address) {
+        addresses.forEach((a) => module._free(a));
+        throw new Error(`${fn}: the core is out of memory for ${capacity} items`);
+      }
+      addresses.push(address);
+      return address;
+    };
+    const ins = entry.inputs.map(([, stride]) => take(stride * capacity));
+    const outAddress = take(entry.out * capacity);
+    // Views only after every allocation, which may grow the memory.
+    const inputs = {};
+    entry.inputs.forEach(([argName, stride], k) =>
+      Object.defineProperty(inputs, argName, { get: viewSlot(ins[k], stride * capacity), enumerable: true }),
+    );
+    const outView = viewSlot(outAddress, entry.out * capacity);
+    let freed = false;
+    const runWith = (checked) => (count = capacity) => {
+      if (freed) throw new Error(`${fn}: this workspace was freed`);
+      if (!Number.isInteger(count) || count < 0 || count > capacity)
+        throw new Error(`${fn}: count must be a whole number from 0 to ${capacity}, got ${describe(count)}`);
+      call(entry, l0, l1, ins[0], ins[1] ?? 0, ins[2] ?? 0, outAddress, count, checked);
+      return outView();
+    };
+    return Object.freeze({
+      name,
+      capacity,
+      inputs: Object.freeze(inputs),
+      get out() {
+        return outView();
+      },
+      run: runWith(true),
+      runUnchecked: runWith(false),
+      free() {
+        if (!freed) addresses.forEach((a) => module._free(a));
+        freed = true;
+      },
+    });
   }
 
   // One function per entry of BATCH_API: leading plain arguments, then the arrays, then an optional `out`.
-  /** @type {Record<string, (...args: any[]) => Float64Array>} */
+  /** @type {Record<string, any>} */
   const batch = {};
-  for (const { name, leading, inputs, out } of BATCH_API) {
-    batch[name] = (...args) => {
-      const first = leading.map(([argName, kind], i) => checkArg(`batch.${name}`, argName, kind, args[i]));
-      const arrays = inputs.map(([argName, stride], i) => [argName, args[leading.length + i], stride]);
-      return run(name, arrays, out, first, args[leading.length + inputs.length]);
-    };
-  }
+  for (const entry of BATCH_API) batch[entry.name] = copying(entry);
+  batch.workspace = workspace;
   return batch;
 }
 

@@ -96,21 +96,21 @@ inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
 }
 
 /// SLERP along the great arc from unit q0 to unit q1 as given (the caller picks the sign of q1).
-/// Where the arc is too short for sin Ω to divide by, normalized LERP is exact to rounding.
+/// The slide's sin((1−t)Ω)/sin Ω q0 + sin(tΩ)/sin Ω q1 rewritten on the arc's own frame:
+/// q(t) = cos(tΩ) q0 + sin(tΩ) e/|e|, with e = q1 − (q0·q1) q0 the tangent at q0 towards q1 and
+/// |e| = sin Ω, so one atan2 and one sin/cos pair per item instead of an atan2 and three sines.
+/// The final renormalisation keeps the result on S³ to rounding whatever t is.
 inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
   const double d = dot(q0, q1);
   const Quat e = quat(q1.w - d * q0.w, q1.x - d * q0.x, q1.y - d * q0.y, q1.z - d * q0.z);
-  const double omega = std::atan2(norm(e), d);
-  const double s = std::sin(omega);
-  double a, b;
-  if (s < 1e-9) {
-    a = 1 - t;
-    b = t;
-  } else {
-    a = std::sin((1 - t) * omega) / s;
-    b = std::sin(t * omega) / s;
-  }
-  const Quat r = quat(a * q0.w + b * q1.w, a * q0.x + b * q1.x, a * q0.y + b * q1.y, a * q0.z + b * q1.z);
+  const double s = norm(e);  // sin Ω
+  const double omega = std::atan2(s, d);
+  const double a = std::cos(t * omega);
+  // sin(tΩ)/sin Ω = t (1 + (1 − t²) Ω²/6 + O(Ω⁴)): below Ω ≈ 1e-8 the Ω² term is under rounding,
+  // and at Ω = 0 (q1 = q0) the quotient is 0/0. Only on the short side: near the antipode
+  // (d < 0) sin Ω is small too but the quotient is large.
+  const double b = (s < 1e-8 && d > 0) ? t : std::sin(t * omega) / s;
+  const Quat r = quat(a * q0.w + b * e.w, a * q0.x + b * e.x, a * q0.y + b * e.y, a * q0.z + b * e.z);
   const double n = norm(r);
   return quat(r.w / n, r.x / n, r.y / n, r.z / n);
 }
