@@ -53,6 +53,21 @@ inline bool unitBand(const Quat& q) {
   return n2 >= kLow && n2 <= kHigh;
 }
 
+// m a rotation within kUnitTolerance (rotationDefect's test) without its square root: ‖mᵀm − I‖²
+// and |det m − 1| against bounds a few ulps tighter, so a matrix this passes rotationDefect passes;
+// one at the edge goes to rotationDefect. NaN and ±∞ fail the comparisons.
+inline bool rotationBand(const Mat3& m) {
+  const Mat3 g = glm::transpose(m) * m;
+  double e2 = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      const double e = g[c][r] - (r == c ? 1.0 : 0.0);
+      e2 += e * e;
+    }
+  constexpr double kTol2 = kUnitTolerance * kUnitTolerance * (1 - 1e-12);
+  return e2 <= kTol2 && std::abs(glm::determinant(m) - 1) <= kUnitTolerance * (1 - 1e-12);
+}
+
 Mat3 matrixAt(const double* p, int i) {
   Array9 a;
   std::copy(p + 9 * i, p + 9 * i + 9, a.begin());
@@ -75,7 +90,7 @@ bool quatMultiplyLoop(const double* a, const double* b, double* out, int n) {
   bool ok = true;
   for (int i = 0; i < n; ++i) {
     const Quat x = quatAt(a, i), y = quatAt(b, i);
-    if constexpr (Checked) ok &= finite3(x.w, x.x, x.y) & finite3(x.z, y.w, y.x) & finite3(y.y, y.z, 0.0);
+    if constexpr (Checked) ok &= finite3(x.w, x.x, x.y) && finite3(x.z, y.w, y.x) && finite3(y.y, y.z, 0.0);
     put(out, i, kernel::multiply(x, y));
   }
   return ok;
@@ -108,7 +123,8 @@ void quatFromMatrixLoop(const double* m, double* out, int n) {
     Quat q(std::nan(""), std::nan(""), std::nan(""), std::nan(""));
     if constexpr (Checked) {
       // A non-finite number makes the defect NaN, so it fails here too; its own message comes first.
-      if (!rotationDefect(r, kUnitTolerance).isRotation || !kernel::quatFromRotationMatrix(r, q)) {
+      const bool rotation = rotationBand(r) || rotationDefect(r, kUnitTolerance).isRotation;
+      if (!rotation || !kernel::quatFromRotationMatrix(r, q)) {
         requireFiniteItems(m, n, 9, "m");
         notRotation(m, i);
       }
@@ -140,7 +156,7 @@ bool slerpLoop(const double* q0, const double* q1, const double* t, double* out,
   for (int i = 0; i < n; ++i) {
     const Quat a = quatAt(q0, i);
     Quat b = quatAt(q1, i);
-    if constexpr (Checked) ok &= unitBand(a) & unitBand(b) & finite1(t[i]);
+    if constexpr (Checked) ok &= unitBand(a) && unitBand(b) && finite1(t[i]);
     // The short path: to whichever of ±q1 is nearer q0.
     if (kernel::dot(a, b) < 0) b = kernel::scaled(b, -1);
     put(out, i, kernel::slerpArc(a, b, t[i]));
@@ -154,7 +170,7 @@ bool quatRotateLoop(const double* q, const double* v, double* out, int n) {
   for (int i = 0; i < n; ++i) {
     const Quat u = quatAt(q, i);
     const Vec3 p(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-    if constexpr (Checked) ok &= unitBand(u) & finite3(p.x, p.y, p.z);
+    if constexpr (Checked) ok &= unitBand(u) && finite3(p.x, p.y, p.z);
     const Vec3 r = kernel::rotate(u, p);
     out[3 * i] = r.x, out[3 * i + 1] = r.y, out[3 * i + 2] = r.z;
   }

@@ -184,6 +184,32 @@ TEST(Batch, TheUnitToleranceIsTheSingleCallsToTheEdge) {
   }
 }
 
+TEST(Batch, TheRotationToleranceIsTheSingleCallsToTheEdge) {
+  // diag(1, 1, 1 + δ): ‖mᵀm − I‖ = |(1 + δ)² − 1|, at the tolerance for δ = √(1 + 1e-6) − 1.
+  const double edge = std::sqrt(1 + kUnitTolerance) - 1;
+  int rejected = 0;
+  for (const double f : {0.999, 0.9999999, 1.0, 1.0000001, 1.001}) {
+    std::vector<double> m = {1, 0, 0, 0, 1, 0, 0, 0, 1 + edge * f}, out(4);
+    Array9 a;
+    std::copy(m.begin(), m.end(), a.begin());
+    bool single = true, batched = true;
+    try {
+      quatFromMatrix(fromRowMajor(a));
+    } catch (const InvalidInput&) {
+      single = false;
+    }
+    try {
+      batch::quatFromMatrix(m.data(), out.data(), 1);
+    } catch (const InvalidInput&) {
+      batched = false;
+    }
+    EXPECT_EQ(single, batched) << "f " << f;
+    rejected += !batched;
+  }
+  EXPECT_GE(rejected, 2);
+  EXPECT_LE(rejected, 3);
+}
+
 TEST(Batch, UncheckedRunsOnGarbageWithoutThrowing) {
   const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
   std::vector<double> q = {nan, inf, 0, 0, 0, 0, 0, 0},

@@ -66,9 +66,9 @@ inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
       q = quat((m(1, 0) - m(0, 1)) * f, (m(0, 2) + m(2, 0)) * f, (m(1, 2) + m(2, 1)) * f, 0.5 * s);
   }
   // Exact rotations give |q| = 1 to rounding; renormalising keeps near-rotations on S³.
-  const double n = norm(q);
-  const double sign = q.w < 0 ? -1.0 : 1.0;
-  q = quat(sign * q.w / n, sign * q.x / n, sign * q.y / n, sign * q.z / n);
+  // One division, then products: a division costs several multiplications.
+  const double f1 = (q.w < 0 ? -1.0 : 1.0) / norm(q);
+  q = quat(f1 * q.w, f1 * q.x, f1 * q.y, f1 * q.z);
   return true;
 }
 
@@ -99,20 +99,25 @@ inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
 /// The slide's sin((1−t)Ω)/sin Ω q0 + sin(tΩ)/sin Ω q1 rewritten on the arc's own frame:
 /// q(t) = cos(tΩ) q0 + sin(tΩ) e/|e|, with e = q1 − (q0·q1) q0 the tangent at q0 towards q1 and
 /// |e| = sin Ω, so one atan2 and one sin/cos pair per item instead of an atan2 and three sines.
-/// The final renormalisation keeps the result on S³ to rounding whatever t is.
+/// It walks from the nearer end (from q1 back by 1 − t when t > ½), so t = 0 gives q0 and t = 1
+/// gives q1 as exactly as the renormalisation allows, and rounding is the same at both ends.
 inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
-  const double d = dot(q0, q1);
-  const Quat e = quat(q1.w - d * q0.w, q1.x - d * q0.x, q1.y - d * q0.y, q1.z - d * q0.z);
+  const bool back = t > 0.5;
+  const Quat& p = back ? q1 : q0;
+  const Quat& r = back ? q0 : q1;
+  const double tau = back ? 1 - t : t;  // exact for t in [½, 2] (Sterbenz)
+  const double d = dot(p, r);
+  const Quat e = quat(r.w - d * p.w, r.x - d * p.x, r.y - d * p.y, r.z - d * p.z);
   const double s = norm(e);  // sin Ω
   const double omega = std::atan2(s, d);
-  const double a = std::cos(t * omega);
-  // sin(tΩ)/sin Ω = t (1 + (1 − t²) Ω²/6 + O(Ω⁴)): below Ω ≈ 1e-8 the Ω² term is under rounding,
+  const double a = std::cos(tau * omega);
+  // sin(τΩ)/sin Ω = τ (1 + (1 − τ²) Ω²/6 + O(Ω⁴)): below Ω ≈ 1e-8 the Ω² term is under rounding,
   // and at Ω = 0 (q1 = q0) the quotient is 0/0. Only on the short side: near the antipode
   // (d < 0) sin Ω is small too but the quotient is large.
-  const double b = (s < 1e-8 && d > 0) ? t : std::sin(t * omega) / s;
-  const Quat r = quat(a * q0.w + b * e.w, a * q0.x + b * e.x, a * q0.y + b * e.y, a * q0.z + b * e.z);
-  const double n = norm(r);
-  return quat(r.w / n, r.x / n, r.y / n, r.z / n);
+  const double b = (s < 1e-8 && d > 0) ? tau : std::sin(tau * omega) / s;
+  const Quat q = quat(a * p.w + b * e.w, a * p.x + b * e.x, a * p.y + b * e.y, a * p.z + b * e.z);
+  const double f = 1 / norm(q);
+  return quat(f * q.w, f * q.x, f * q.y, f * q.z);
 }
 
 }  // namespace rot::kernel
