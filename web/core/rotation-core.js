@@ -155,32 +155,39 @@ function makeBatch(module) {
     return array.length / stride;
   }
 
-  // Calls the module's batch_<fn> with the leading arguments, the addresses and the count; no
-  // array is built on the way (this runs per frame).
-  function call(entry, l0, l1, a0, a1, a2, out, n, checked) {
+  // A caller of the module's batch_<name> with the leading arguments, the addresses and the count;
+  // nothing is built per call (this runs per frame): no array, no string.
+  function caller(entry) {
     const f = module[`batch_${entry.name}`];
-    try {
-      const k = entry.leading.length * 4 + entry.inputs.length;
-      if (k === 1) f(a0, out, n, checked);
-      else if (k === 2) f(a0, a1, out, n, checked);
-      else if (k === 3) f(a0, a1, a2, out, n, checked);
-      else if (k === 9) f(l0, l1, a0, out, n, checked);
-      else throw new Error(`internal: no call shape for batch.${entry.name}`);
-    } catch (err) {
-      rethrow(`batch.${entry.name}`, err);
-    }
+    if (typeof f !== 'function')
+      throw new Error(`the WebAssembly core has no function batch_${entry.name}: rebuild it`);
+    const fn = `batch.${entry.name}`;
+    const shape = entry.leading.length * 4 + entry.inputs.length;
+    return (l0, l1, a0, a1, a2, out, n, checked) => {
+      try {
+        if (shape === 1) f(a0, out, n, checked);
+        else if (shape === 2) f(a0, a1, out, n, checked);
+        else if (shape === 3) f(a0, a1, a2, out, n, checked);
+        else if (shape === 9) f(l0, l1, a0, out, n, checked);
+        else throw new Error(`internal: no call shape for ${fn}`);
+      } catch (err) {
+        rethrow(fn, err);
+      }
+    };
   }
 
   /** batch.<name>: copies in, checked kernel, copies out. */
   function copying(entry) {
     const { name, leading, inputs, out: outStride } = entry;
+    const call = caller(entry);
+    const fnName = `batch.${name}`;
     const nl = leading.length;
     const ni = inputs.length;
     const at = (i, p0, p1, p2, p3, p4, p5) =>
       i === 0 ? p0 : i === 1 ? p1 : i === 2 ? p2 : i === 3 ? p3 : i === 4 ? p4 : p5;
     return function (p0, p1, p2, p3, p4, p5) {
-      const l0 = nl > 0 ? checkArg(`batch.${name}`, leading[0][0], leading[0][1], p0) : undefined;
-      const l1 = nl > 1 ? checkArg(`batch.${name}`, leading[1][0], leading[1][1], p1) : undefined;
+      const l0 = nl > 0 ? checkArg(fnName, leading[0][0], leading[0][1], p0) : undefined;
+      const l1 = nl > 1 ? checkArg(fnName, leading[1][0], leading[1][1], p1) : undefined;
       const x0 = at(nl, p0, p1, p2, p3, p4, p5);
       const x1 = at(nl + 1, p0, p1, p2, p3, p4, p5);
       const x2 = at(nl + 2, p0, p1, p2, p3, p4, p5);
@@ -203,11 +210,17 @@ function makeBatch(module) {
       heap.set(x0, a0 / 8);
       if (ni > 1) heap.set(x1, a1 / 8);
       if (ni > 2) heap.set(x2, a2 / 8);
-      call(entry, l0, l1, a0, a1, a2, out, n, true);
-      const result = module.HEAPF64.subarray(out / 8, out / 8 + n * outStride);
-      if (into === undefined) return result.slice();
-      into.set(result);
-      return into;
+      call(l0, l1, a0, a1, a2, out, n, true);
+      const count = n * outStride;
+      const result = into ?? new Float64Array(count);
+      const from = out / 8;
+      // A few items (a frame's, a drag's) are copied number by number: a subarray would be a new
+      // object per call. Many are copied in one go.
+      if (count <= 64) {
+        const heapAfter = module.HEAPF64;
+        for (let i = 0; i < count; i++) result[i] = heapAfter[from + i];
+      } else result.set(module.HEAPF64.subarray(from, from + count));
+      return result;
     };
   }
 
@@ -236,7 +249,8 @@ function makeBatch(module) {
     const given = [seq, kind];
     const [l0, l1] = entry.leading.map(([argName, argKind], i) => checkArg(fn, argName, argKind, given[i]));
     // The core checks seq and kind (its message lists the valid ones): a run of no items.
-    if (entry.leading.length > 0) call(entry, l0, l1, 0, 0, 0, 0, 0, true);
+    const call = caller(entry);
+    if (entry.leading.length > 0) call(l0, l1, 0, 0, 0, 0, 0, true);
     const addresses = [];
     const take = (numbers) => {
       const address = module._malloc(Math.max(8, 8 * numbers));
@@ -255,14 +269,19 @@ function makeBatch(module) {
       Object.defineProperty(inputs, argName, { get: viewSlot(ins[k], stride * capacity), enumerable: true }),
     );
     const outView = viewSlot(outAddress, entry.out * capacity);
+    const [a0, a1 = 0, a2 = 0] = ins;
     let freed = false;
-    const runWith = (checked) => (count = capacity) => {
-      if (freed) throw new Error(`${fn}: this workspace was freed`);
-      if (!Number.isInteger(count) || count < 0 || count > capacity)
-        throw new Error(`${fn}: count must be a whole number from 0 to ${capacity}, got ${describe(count)}`);
-      call(entry, l0, l1, ins[0], ins[1] ?? 0, ins[2] ?? 0, outAddress, count, checked);
-      return outView();
-    };
+    const runWith =
+      (checked) =>
+      (count = capacity) => {
+        if (freed) throw new Error(`${fn}: this workspace was freed`);
+        if (!Number.isInteger(count) || count < 0 || count > capacity)
+          throw new Error(
+            `${fn}: count must be a whole number from 0 to ${capacity}, got ${describe(count)}`,
+          );
+        call(l0, l1, a0, a1, a2, outAddress, count, checked);
+        return outView();
+      };
     return Object.freeze({
       name,
       capacity,
