@@ -71,6 +71,31 @@ export function generateDts() {
     lines.push(`  ${name}(${args.filter(Boolean).join(', ')}): Float64Array;`);
   }
   lines.push(
+    "  /** Buffers in the module's memory for `capacity` items of one batch, filled in place (no copies). */",
+  );
+  for (const { name, leading, inputs } of BATCH_API) {
+    const args = [`name: '${name}'`, 'capacity: number', tsArgs(leading)].filter(Boolean).join(', ');
+    const names = inputs.map(([input]) => `'${input}'`).join(' | ');
+    lines.push(`  workspace(${args}): BatchWorkspace<${names}>;`);
+  }
+  lines.push(
+    '}',
+    '',
+    '/**',
+    " * A batch's buffers inside the module's memory. Views go stale when the memory grows (any call",
+    ' * into the core may grow it): read `inputs.x` and `out` again rather than keeping them.',
+    ' */',
+    'export interface BatchWorkspace<Input extends string> {',
+    '  readonly name: string;',
+    '  readonly capacity: number;',
+    '  readonly inputs: { readonly [name in Input]: Float64Array };',
+    '  readonly out: Float64Array;',
+    '  /** checks the first `count` items (default: all), computes them into `out` and returns it */',
+    '  run(count?: number): Float64Array;',
+    '  /** the same without the checks, for data the core produced itself */',
+    '  runUnchecked(count?: number): Float64Array;',
+    '  /** gives the buffers back to the module; the workspace is unusable after */',
+    '  free(): void;',
     '}',
     '',
     'export interface RotationCore {',
@@ -133,9 +158,15 @@ export function generateDocTables() {
     '## Batch entry points (`core.batch`)',
     '',
     'For work repeated per frame or per student: one call for n items over flat `Float64Array`s, with an optional',
-    '`out` array to write into (else a fresh one is returned). The whole input is checked first; an error names the',
-    'item (`batch.quatRotate: q, item 12: must be a unit quaternion (its norm is 2)`). Each gives exactly the bits of',
-    'the single-item function.',
+    '`out` array to write into (else a fresh one is returned; with `out` nothing is allocated per call). Every item',
+    'is checked; an error names the first bad one (`batch.quatRotate: q, item 12: must be a unit quaternion (its norm',
+    'is 2)`). Each gives exactly the bits of the single-item function.',
+    '',
+    "`batch.workspace(name, capacity, ...leading)` gives buffers inside the module's memory instead: fill",
+    '`ws.inputs.<input>` in place, then `ws.run(count?)` (checked) or `ws.runUnchecked(count?)` (no checks, for data',
+    'the core produced itself) returns `ws.out`, a view of the results; nothing is copied either way. Growing the',
+    "module's memory detaches old views: read `ws.inputs.<input>` and `ws.out` again after other calls into the core.",
+    '`ws.free()` gives the buffers back.',
     '',
     '| function | inputs (numbers per item) | result per item |',
     '| --- | --- | --- |',

@@ -67,6 +67,30 @@ export interface RotationBatch {
   slerp(q0: Float64Array, q1: Float64Array, t: Float64Array, out?: Float64Array): Float64Array;
   /** q 4, v 3 numbers per item → 3 */
   quatRotate(q: Float64Array, v: Float64Array, out?: Float64Array): Float64Array;
+  /** Buffers in the module's memory for `capacity` items of one batch, filled in place (no copies). */
+  workspace(name: 'quatMultiply', capacity: number): BatchWorkspace<'a' | 'b'>;
+  workspace(name: 'matrixFromQuat', capacity: number): BatchWorkspace<'q'>;
+  workspace(name: 'quatFromMatrix', capacity: number): BatchWorkspace<'m'>;
+  workspace(name: 'matrixFromEuler', capacity: number, seq: EulerSequence, kind: EulerKind): BatchWorkspace<'angles'>;
+  workspace(name: 'slerp', capacity: number): BatchWorkspace<'q0' | 'q1' | 't'>;
+  workspace(name: 'quatRotate', capacity: number): BatchWorkspace<'q' | 'v'>;
+}
+
+/**
+ * A batch's buffers inside the module's memory. Views go stale when the memory grows (any call
+ * into the core may grow it): read `inputs.x` and `out` again rather than keeping them.
+ */
+export interface BatchWorkspace<Input extends string> {
+  readonly name: string;
+  readonly capacity: number;
+  readonly inputs: { readonly [name in Input]: Float64Array };
+  readonly out: Float64Array;
+  /** checks the first `count` items (default: all), computes them into `out` and returns it */
+  run(count?: number): Float64Array;
+  /** the same without the checks, for data the core produced itself */
+  runUnchecked(count?: number): Float64Array;
+  /** gives the buffers back to the module; the workspace is unusable after */
+  free(): void;
 }
 
 export interface RotationCore {
