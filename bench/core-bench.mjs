@@ -28,13 +28,20 @@ const WORKLOADS = [
 let sink = 0;
 const core = await loadRotationCore();
 
+// CPU time of this process in ns, as the native benchmark measures its own: on a machine shared
+// with other work, time spent waiting for the processor is not charged to the batch.
+const cpuNs = () => {
+  const { user, system } = process.cpuUsage();
+  return (user + system) * 1000;
+};
+
 function bestOf(n, passes, work) {
   let best = Infinity;
   for (let r = 0; r < REPEATS; r++) {
-    const t0 = process.hrtime.bigint();
+    const t0 = cpuNs();
     for (let p = 0; p < passes; p++) work();
-    const t1 = process.hrtime.bigint();
-    best = Math.min(best, Number(t1 - t0) / (n * passes));
+    const t1 = cpuNs();
+    best = Math.min(best, (t1 - t0) / (n * passes));
   }
   return best;
 }
@@ -177,6 +184,24 @@ const figures = (command, args) =>
       .map((line) => JSON.parse(line))
       .map(({ name, nsPerOp }) => [name, nsPerOp]),
   );
+const libm = [];
+function mathFigures(n, passes) {
+  const a = new Float64Array(3 * n).map((_, i) => Math.sin(i) * 3);
+  const v = new Float64Array(3 * n).map((_, i) => Math.cos(i));
+  return {
+    'libm sin+cos': bestOf(n, passes, () => {
+      let acc = 0;
+      for (let i = 0; i < n; i++) acc += Math.sin(a[3 * i]) + Math.cos(a[3 * i + 1]);
+      sink += acc;
+    }),
+    'libm atan2': bestOf(n, passes, () => {
+      let acc = 0;
+      for (let i = 0; i < n; i++) acc += Math.atan2(v[3 * i], v[3 * i + 1]);
+      sink += acc;
+    }),
+  };
+}
+
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
 console.log(`machine: ${cpu}, ${os.cpus().length} cores, node ${process.version}; best of ${REPEATS}`);
 const columns = [
@@ -200,6 +225,7 @@ for (const { label, n, passes } of WORKLOADS) {
   // The same C++ compiled to wasm, run inside the module: the batches without the JS boundary.
   const inside = figures(process.execPath, ['build/wasm/rotcore_bench_wasm.cjs', ...args]);
   const rows = await measure(n, passes);
+  libm.push({ label, native, inside, js: mathFigures(n, passes) });
   console.log(`\n${label}, ns per item`);
   console.log(`| ${columns.join(' | ')} |`);
   for (const r of rows) {
@@ -221,6 +247,15 @@ for (const { label, n, passes } of WORKLOADS) {
     );
   }
 }
+
+// The C library's sin, cos and atan2 (glibc natively, musl compiled into the wasm module) beside
+// JS's Math: the floor under the SLERP and Euler batches.
+console.log('\nlibm alone, ns per item | native | wasm inside | JS Math');
+for (const { label, native, inside, js } of libm)
+  for (const name of ['libm sin+cos', 'libm atan2'])
+    console.log(
+      `| ${name} (${label}) | ${[native[name], inside[name], js[name]].map((x) => x.toFixed(2)).join(' | ')} |`,
+    );
 
 // What one call allocates on the JS heap, on a drag's path (one item per call, as per pointer event):
 // heap growth over chunks of calls, the median chunk (a chunk with a scavenge in it shrinks, so

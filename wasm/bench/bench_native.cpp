@@ -4,6 +4,7 @@
 // cache, as a frame). Prints one JSON object per line: {"name": …, "nsPerOp": …}, the unchecked
 // ones named "<batch>/unchecked"; bench/core-bench.mjs puts them beside the wasm and three.js figures.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -72,5 +73,17 @@ int main(int argc, char** argv) {
          [&] { u::matrixFromEuler("ZYX", "intrinsic", angles.data(), out.data(), count); });
   report("slerp/unchecked", [&] { u::slerp(qa.data(), qb.data(), t.data(), out.data(), count); });
   report("quatRotate/unchecked", [&] { u::quatRotate(qa.data(), v.data(), out.data(), count); });
+  // The libm calls the SLERP and Euler kernels make, alone: what the C library costs here (glibc
+  // natively, musl compiled to wasm inside the module), beside JS's Math in bench/core-bench.mjs.
+  report("libm sin+cos", [&] {
+    double acc = 0;
+    for (size_t i = 0; i < n; ++i) acc += std::sin(angles[3 * i]) + std::cos(angles[3 * i + 1]);
+    out[0] = acc;
+  });
+  report("libm atan2", [&] {
+    double acc = 0;
+    for (size_t i = 0; i < n; ++i) acc += std::atan2(v[3 * i], v[3 * i + 1]);
+    out[0] = acc;
+  });
   return 0;
 }

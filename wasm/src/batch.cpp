@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rot/kernels.hpp"
 #include "rot/rot.hpp"
@@ -120,7 +121,8 @@ template <bool Checked>
 void quatFromMatrixLoop(const double* m, double* out, int n) {
   for (int i = 0; i < n; ++i) {
     const Mat3 r = matrixAt(m, i);
-    Quat q(std::nan(""), std::nan(""), std::nan(""), std::nan(""));
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    Quat q(nan, nan, nan, nan);
     if constexpr (Checked) {
       // A non-finite number makes the defect NaN, so it fails here too; its own message comes first.
       const bool rotation = rotationBand(r) || rotationDefect(r, kUnitTolerance).isRotation;
