@@ -9,9 +9,6 @@ import os from 'node:os';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
 import { loadRotationCore } from '../web/core/rotation-core.js';
 
-import v8 from 'node:v8';
-import vm from 'node:vm';
-
 const BIG = Number(process.argv[2] ?? 1_000_000);
 const REPEATS = Number(process.argv[3] ?? 5);
 const SMALL = 4096;
@@ -258,21 +255,19 @@ for (const { label, native, inside, js } of libm)
     );
 
 // What one call allocates on the JS heap, on a drag's path (one item per call, as per pointer event):
-// heap growth over chunks of calls, the median chunk (a chunk with a scavenge in it shrinks, so
-// the median of many is the steady rate). 0 means nothing is allocated per call.
-v8.setFlagsFromString('--expose-gc');
-const gc = vm.runInNewContext('gc');
+// heap growth over chunks of 1000 calls. A chunk with a collection in it shrinks the heap, so only
+// the chunks that grew count, and the median of those is the steady rate (0: nothing per call).
 function bytesPerCall(call) {
   for (let i = 0; i < 20000; i++) call(); // warmed up and optimized first
-  gc();
-  const deltas = [];
-  for (let chunk = 0; chunk < 41; chunk++) {
+  const grew = [];
+  for (let chunk = 0; chunk < 61; chunk++) {
     const h0 = process.memoryUsage().heapUsed;
     for (let i = 0; i < 1000; i++) call();
-    deltas.push((process.memoryUsage().heapUsed - h0) / 1000);
+    const delta = (process.memoryUsage().heapUsed - h0) / 1000;
+    if (delta >= 0) grew.push(delta);
   }
-  deltas.sort((x, y) => x - y);
-  return Math.max(0, deltas[20]);
+  grew.sort((x, y) => x - y);
+  return grew[grew.length >> 1] ?? NaN;
 }
 const one = {
   q: new Float64Array([1, 0, 0, 0]),
@@ -296,6 +291,6 @@ const allocation = {
   'single call matrixFromEuler(seq, kind, [3])': () => core.matrixFromEuler('ZYX', 'intrinsic', euler),
   'single call quatMultiply([4], [4])': () => core.quatMultiply([1, 0, 0, 0], [0, 0.6, 0.8, 0]),
 };
-console.log('\nJS heap allocated per call (bytes, median of 41 chunks of 1000 calls)');
+console.log('\nJS heap allocated per call (bytes; median over the chunks of 1000 calls with no collection)');
 for (const [name, call] of Object.entries(allocation))
   console.log(`| ${name} | ${bytesPerCall(call).toFixed(0)} |`);

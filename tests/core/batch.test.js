@@ -131,9 +131,9 @@ test('a workspace says what is wrong with its arguments', () => {
 
 test('the per-frame paths allocate nothing on the JS heap', () => {
   // A frame's work: the copying API into a given `out`, and a workspace run. Heap growth over chunks
-  // of 1000 calls: a chunk with a collection in it shrinks, one where the JIT (re)compiles grows,
-  // and both are rare, so the lower quartile of 61 chunks is the steady rate. Any per-call object
-  // (an array, a subarray view, a built string) is ≥ 16 bytes.
+  // of 1000 calls: a chunk with a collection in it shrinks the heap, so only the chunks that grew
+  // count, and the median of those is the steady rate. Any per-call object (an array, a subarray
+  // view, a built string) is ≥ 16 bytes.
   const a = new Float64Array([1, 0, 0, 0]);
   const b = new Float64Array([0, 0.6, 0.8, 0]);
   const into = new Float64Array(4);
@@ -142,13 +142,14 @@ test('the per-frame paths allocate nothing on the JS heap', () => {
   ws.inputs.b.set(b);
   const bytesPerCall = (call) => {
     for (let i = 0; i < 20000; i++) call(); // optimized first
-    const deltas = [];
+    const grew = [];
     for (let chunk = 0; chunk < 61; chunk++) {
       const h0 = process.memoryUsage().heapUsed;
       for (let i = 0; i < 1000; i++) call();
-      deltas.push((process.memoryUsage().heapUsed - h0) / 1000);
+      const delta = (process.memoryUsage().heapUsed - h0) / 1000;
+      if (delta >= 0) grew.push(delta);
     }
-    return deltas.sort((x, y) => x - y)[15];
+    return grew.sort((x, y) => x - y)[grew.length >> 1];
   };
   expect(bytesPerCall(() => c.batch.quatMultiply(a, b, into))).toBeLessThan(4);
   expect(bytesPerCall(() => ws.run())).toBeLessThan(4);
