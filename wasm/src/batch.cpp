@@ -130,10 +130,12 @@ void quatFromMatrixLoop(const double* m, double* out, int n) {
         requireFiniteItems(m, n, 9, "m");
         notRotation(m, i);
       }
-      q = quatCanonical(q);
-    } else if (kernel::quatFromRotationMatrix(r, q) && finite1(kernel::norm2(q))) {
-      q = quatCanonical(q);  // else q stays NaN: quatCanonical would throw on it
+    } else {
+      kernel::quatFromRotationMatrix(r, q);
     }
+    // Shepperd's q has w ≥ 0, which is already canonical unless w = 0 (a half turn: then the first
+    // non-zero part decides). quatCanonical only there: it is a call, and it throws on NaN.
+    if (q.w == 0) q = quatCanonical(q);
     put(out, i, q);
   }
 }

@@ -45,12 +45,15 @@ inline Mat3 matrixFromUnitQuat(const Quat& q) {
 inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
   auto m = [&](int r, int c) { return mm[c][r]; };
   const double t = m(0, 0) + m(1, 1) + m(2, 2);
-  const double d[4] = {1 + t, 1 + 2 * m(0, 0) - t, 1 + 2 * m(1, 1) - t, 1 + 2 * m(2, 2) - t};
+  // The largest of the four, in scalars (an array here lives in memory in WebAssembly).
   int k = 0;
-  for (int i = 1; i < 4; ++i)
-    if (d[i] > d[k]) k = i;
-  if (!(d[k] > 0)) return false;
-  const double s = std::sqrt(d[k]);  // = 2 |component k|
+  double dk = 1 + t;
+  const double d1 = 1 + 2 * m(0, 0) - t, d2 = 1 + 2 * m(1, 1) - t, d3 = 1 + 2 * m(2, 2) - t;
+  if (d1 > dk) k = 1, dk = d1;
+  if (d2 > dk) k = 2, dk = d2;
+  if (d3 > dk) k = 3, dk = d3;
+  if (!(dk > 0)) return false;
+  const double s = std::sqrt(dk);  // = 2 |component k|
   const double f = 0.5 / s;
   switch (k) {
     case 0:
