@@ -151,11 +151,14 @@ test('the per-frame paths allocate nothing on the JS heap', () => {
     }
     return grew.sort((x, y) => x - y)[grew.length >> 1];
   };
-  expect(bytesPerCall(() => c.batch.quatMultiply(a, b, into))).toBeLessThan(4);
-  expect(bytesPerCall(() => ws.run())).toBeLessThan(4);
-  expect(bytesPerCall(() => ws.runUnchecked())).toBeLessThan(4);
+  // A real per-call allocation shows in every measure; the JIT or a collector's bookkeeping only in
+  // some: the least of three.
+  const leastOfThree = (call) => Math.min(bytesPerCall(call), bytesPerCall(call), bytesPerCall(call));
+  expect(leastOfThree(() => c.batch.quatMultiply(a, b, into))).toBeLessThan(4);
+  expect(leastOfThree(() => ws.run())).toBeLessThan(4);
+  expect(leastOfThree(() => ws.runUnchecked())).toBeLessThan(4);
   // The measure sees an allocation: a fresh result array per call.
-  expect(bytesPerCall(() => c.batch.quatMultiply(a, b))).toBeGreaterThan(16);
+  expect(leastOfThree(() => c.batch.quatMultiply(a, b))).toBeGreaterThan(16);
   expect(Array.from(into)).toEqual([0, 0.6, 0.8, 0]);
   ws.free();
 });
