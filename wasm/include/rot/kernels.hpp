@@ -123,9 +123,7 @@ inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
   const double d = dot(p, r);
   const Quat e = quat(r.w - d * p.w, r.x - d * p.x, r.y - d * p.y, r.z - d * p.z);
   const double s = norm(e);  // sin Ω
-  // On the short side (d ≥ 0, Ω ≤ π/2) tan(Ω/2) = sin Ω / (1 + cos Ω) lies in [0, 1], where atan is
-  // cheaper than atan2's quadrant work and as exact; towards the antipode 1 + d cancels: atan2.
-  const double omega = d >= 0 ? 2 * std::atan(s / (1 + d)) : std::atan2(s, d);
+  const double omega = std::atan2(s, d);
   const double a = std::cos(tau * omega);
   // sin(τΩ)/sin Ω = τ (1 + (1 − τ²) Ω²/6 + O(Ω⁴)): below Ω ≈ 1e-8 the Ω² term is under rounding,
   // and at Ω = 0 (q1 = q0) the quotient is 0/0. Only on the short side: near the antipode
