@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "reference.hpp"
+#include "rot/kernels.hpp"
 #include "rot/rot.hpp"
 
 using namespace rot;
@@ -268,7 +269,8 @@ TEST(SlerpKernel, TheLongWayNearTheAntipode) {
   // small and the kernel must not take the short-side fallback. The tangent's direction is only
   // known to about 1e-16 / sin Ω: the tolerance says so.
   ref::Random rng(12);
-  for (const double angle : {1e-3, 1e-5, 1e-7}) {
+  // 1e-8: sin Ω ≈ 5e-9, under the short side's fallback threshold, which must not apply here.
+  for (const double angle : {1e-3, 1e-5, 1e-7, 1e-8}) {
     for (int k = 0; k < 30; ++k) {
       const ref::Q4 q0 = rng.quaternion();
       const ref::V3 u = rng.unitVector();
@@ -304,4 +306,17 @@ TEST(SlerpKernel, SeededRandomPairsInTheBatch) {
     const ref::Q4 got = {out[4 * i], out[4 * i + 1], out[4 * i + 2], out[4 * i + 3]};
     EXPECT_LT(ref::diffUpToSign(got, want[i]), 1e-14) << "item " << i;
   }
+}
+
+TEST(SlerpKernel, GivesTheEndsExactly) {
+  // Quaternions whose norm is exactly 1 in floating point: t = 0 and t = 1 must give them back
+  // bit for bit, the kernel walking from the nearer end.
+  const Quat ends[] = {quat(1, 0, 0, 0), quat(0.5, 0.5, 0.5, 0.5), quat(0.5, -0.5, 0.5, 0.5),
+                       quat(0, 1, 0, 0), quat(0.5, 0.5, -0.5, 0.5)};
+  for (const Quat& a : ends)
+    for (const Quat& b : ends) {
+      if (kernel::dot(a, b) < 0) continue;
+      EXPECT_EQ(ref::fromCore(slerp(a, b, 0, Path::Short)), ref::fromCore(a));
+      EXPECT_EQ(ref::fromCore(slerp(a, b, 1, Path::Short)), ref::fromCore(b));
+    }
 }
