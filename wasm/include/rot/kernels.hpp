@@ -91,22 +91,11 @@ inline Mat3 principal(int axis, double c, double s) {
   return m;
 }
 
-/// m R_axis(θ), given cos θ and sin θ: R's column i is c e_i + s e_j and column j is −s e_i + c e_j
-/// (principal above), so the product only mixes m's columns i and j; the rest is the products
-/// with 0 and 1 that a full 3×3 product would compute exactly.
-inline void timesPrincipal(Mat3& m, int axis, double c, double s) {
-  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-  const glm::dvec3 mi = m[i], mj = m[j];
-  m[i] = c * mi + s * mj;
-  m[j] = c * mj - s * mi;
-}
-
 /// R_a(x) R_b(y) R_c(z) for principal axes a, b, c (the intrinsic Euler product).
 inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
-  Mat3 m = principal(a, std::cos(angles.x), std::sin(angles.x));
-  timesPrincipal(m, b, std::cos(angles.y), std::sin(angles.y));
-  timesPrincipal(m, c, std::cos(angles.z), std::sin(angles.z));
-  return m;
+  return principal(a, std::cos(angles.x), std::sin(angles.x)) *
+         principal(b, std::cos(angles.y), std::sin(angles.y)) *
+         principal(c, std::cos(angles.z), std::sin(angles.z));
 }
 
 /// SLERP along the great arc from unit q0 to unit q1 as given (the caller picks the sign of q1).
