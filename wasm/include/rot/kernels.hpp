@@ -45,12 +45,15 @@ inline Mat3 matrixFromUnitQuat(const Quat& q) {
 inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
   auto m = [&](int r, int c) { return mm[c][r]; };
   const double t = m(0, 0) + m(1, 1) + m(2, 2);
-  const double d[4] = {1 + t, 1 + 2 * m(0, 0) - t, 1 + 2 * m(1, 1) - t, 1 + 2 * m(2, 2) - t};
+  // The largest of the four, in scalars (an array here lives in memory in WebAssembly).
   int k = 0;
-  for (int i = 1; i < 4; ++i)
-    if (d[i] > d[k]) k = i;
-  if (!(d[k] > 0)) return false;
-  const double s = std::sqrt(d[k]);  // = 2 |component k|
+  double dk = 1 + t;
+  const double d1 = 1 + 2 * m(0, 0) - t, d2 = 1 + 2 * m(1, 1) - t, d3 = 1 + 2 * m(2, 2) - t;
+  if (d1 > dk) k = 1, dk = d1;
+  if (d2 > dk) k = 2, dk = d2;
+  if (d3 > dk) k = 3, dk = d3;
+  if (!(dk > 0)) return false;
+  const double s = std::sqrt(dk);  // = 2 |component k|
   const double f = 0.5 / s;
   switch (k) {
     case 0:
@@ -66,9 +69,9 @@ inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
       q = quat((m(1, 0) - m(0, 1)) * f, (m(0, 2) + m(2, 0)) * f, (m(1, 2) + m(2, 1)) * f, 0.5 * s);
   }
   // Exact rotations give |q| = 1 to rounding; renormalising keeps near-rotations on S³.
-  const double n = norm(q);
-  const double sign = q.w < 0 ? -1.0 : 1.0;
-  q = quat(sign * q.w / n, sign * q.x / n, sign * q.y / n, sign * q.z / n);
+  // One division, then products: a division costs several multiplications.
+  const double f1 = (q.w < 0 ? -1.0 : 1.0) / norm(q);
+  q = quat(f1 * q.w, f1 * q.x, f1 * q.y, f1 * q.z);
   return true;
 }
 
@@ -96,23 +99,28 @@ inline Mat3 principalProduct(int a, int b, int c, const Vec3& angles) {
 }
 
 /// SLERP along the great arc from unit q0 to unit q1 as given (the caller picks the sign of q1).
-/// Where the arc is too short for sin Ω to divide by, normalized LERP is exact to rounding.
+/// The slide's sin((1−t)Ω)/sin Ω q0 + sin(tΩ)/sin Ω q1 rewritten on the arc's own frame:
+/// q(t) = cos(tΩ) q0 + sin(tΩ) e/|e|, with e = q1 − (q0·q1) q0 the tangent at q0 towards q1 and
+/// |e| = sin Ω, so one atan2 and one sin/cos pair per item instead of an atan2 and three sines.
+/// It walks from the nearer end (from q1 back by 1 − t when t > ½), so t = 0 gives q0 and t = 1
+/// gives q1 as exactly as the renormalisation allows, and rounding is the same at both ends.
 inline Quat slerpArc(const Quat& q0, const Quat& q1, double t) {
-  const double d = dot(q0, q1);
-  const Quat e = quat(q1.w - d * q0.w, q1.x - d * q0.x, q1.y - d * q0.y, q1.z - d * q0.z);
-  const double omega = std::atan2(norm(e), d);
-  const double s = std::sin(omega);
-  double a, b;
-  if (s < 1e-9) {
-    a = 1 - t;
-    b = t;
-  } else {
-    a = std::sin((1 - t) * omega) / s;
-    b = std::sin(t * omega) / s;
-  }
-  const Quat r = quat(a * q0.w + b * q1.w, a * q0.x + b * q1.x, a * q0.y + b * q1.y, a * q0.z + b * q1.z);
-  const double n = norm(r);
-  return quat(r.w / n, r.x / n, r.y / n, r.z / n);
+  const bool back = t > 0.5;
+  const Quat& p = back ? q1 : q0;
+  const Quat& r = back ? q0 : q1;
+  const double tau = back ? 1 - t : t;  // exact for t in [½, 2] (Sterbenz)
+  const double d = dot(p, r);
+  const Quat e = quat(r.w - d * p.w, r.x - d * p.x, r.y - d * p.y, r.z - d * p.z);
+  const double s = norm(e);  // sin Ω
+  const double omega = std::atan2(s, d);
+  const double a = std::cos(tau * omega);
+  // sin(τΩ)/sin Ω = τ (1 + (1 − τ²) Ω²/6 + O(Ω⁴)): below Ω ≈ 1e-8 the Ω² term is under rounding,
+  // and at Ω = 0 (q1 = q0) the quotient is 0/0. Only on the short side: near the antipode
+  // (d < 0) sin Ω is small too but the quotient is large.
+  const double b = (s < 1e-8 && d > 0) ? tau : std::sin(tau * omega) / s;
+  const Quat q = quat(a * p.w + b * e.w, a * p.x + b * e.x, a * p.y + b * e.y, a * p.z + b * e.z);
+  const double f = 1 / norm(q);
+  return quat(f * q.w, f * q.x, f * q.y, f * q.z);
 }
 
 }  // namespace rot::kernel
