@@ -85,6 +85,8 @@ else()
   file(GLOB ROT_TESTS CONFIGURE_DEPENDS tests/*_test.cpp)
   add_executable(rotcore_tests ${ROT_TESTS} ${EXERCISE_SPECS})
   target_include_directories(rotcore_tests PRIVATE tests)
+  # exercise_variants_test.cpp draws the variants of the lessons' own exercises (lessons/*/lesson.json).
+  target_compile_definitions(rotcore_tests PRIVATE ROT_LESSONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../lessons")
   target_link_libraries(rotcore_tests PRIVATE rotexercise GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(rotcore_tests DISCOVERY_TIMEOUT 60)

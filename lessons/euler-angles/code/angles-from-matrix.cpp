@@ -8,6 +8,9 @@
 #include <glm/gtc/constants.hpp>     // glm::pi
 #include <glm/gtx/euler_angles.hpp>  // glm::eulerAngleZYZ, glm::extractEulerAngleZYZ
 
+// The core's lock tolerance on sin(theta): 1e-8 rad from the lock is not locked, 1e-10 is.
+constexpr double kGimbalLockTolerance = 1e-9;
+
 struct Zyz {
   double phi, theta, psi;
   bool gimbalLock;
@@ -18,7 +21,7 @@ Zyz zyzFromMatrix(const glm::dmat3& m) {
   auto r = [&](int row, int col) { return m[col][row]; };
   const double s = std::hypot(r(0, 2), r(1, 2));  // = sin(theta) >= 0
   const double theta = std::atan2(s, r(2, 2));
-  if (s > 1e-12) return {std::atan2(r(1, 2), r(0, 2)), theta, std::atan2(r(2, 1), -r(2, 0)), false};
+  if (s >= kGimbalLockTolerance) return {std::atan2(r(1, 2), r(0, 2)), theta, std::atan2(r(2, 1), -r(2, 0)), false};
   if (r(2, 2) > 0) return {std::atan2(r(1, 0), r(0, 0)), 0.0, 0.0, true};  // R = Rz(phi + psi)
   return {std::atan2(-r(1, 0), r(1, 1)), glm::pi<double>(), 0.0, true};    // R = Rz(phi - psi) Ry(pi)
 }

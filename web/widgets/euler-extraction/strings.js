@@ -24,8 +24,8 @@ export const STRINGS = {
   },
   'extract.rebuilds': { fr: 'redonne M à {error} rad près', en: 'rebuilds M within {error} rad' },
   'extract.twoSolutions': {
-    fr: 'Hors blocage : exactement deux triplets dans les intervalles, le noyau donne les deux.',
-    en: 'Away from the lock: exactly two triples in range, and the core gives both.',
+    fr: 'Hors blocage : exactement deux triplets redonnent M ; les intervalles en choisissent un (angles), l’autre (alternative) a son angle du milieu hors de l’intervalle.',
+    en: 'Away from the lock: exactly two triples rebuild M; the ranges pick one (angles), the other (alternative) has its middle angle out of range.',
   },
   'extract.locked': {
     fr: 'Blocage de cardan (gimbalLock) : une famille infinie de triplets, tous avec {relation} = {value}. Le noyau choisit {free} = 0.',

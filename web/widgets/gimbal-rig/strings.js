@@ -21,8 +21,8 @@ export const STRINGS = {
     en: 'Close to the lock: the outer and inner rings are almost coplanar.',
   },
   'gimbal.locked': {
-    fr: 'Blocage de cardan : les anneaux {outer} et {inner} (en orange) sont coplanaires. Les 1er et 3e angles font le même mouvement ; aucun curseur ne fait tourner autour de {lost} (flèche grise).',
-    en: 'Gimbal lock: the rings {outer} and {inner} (orange) are coplanar. Angles 1 and 3 make the same motion; no slider turns about {lost} (grey arrow).',
+    fr: 'Blocage de cardan : les anneaux {outer} et {inner} (en orange) sont coplanaires. Les 1er et 3e angles tournent autour de la même droite, dans le même sens ou en sens contraires : seule leur somme ou leur différence compte ; aucun curseur ne fait tourner autour de {lost} (flèche grise).',
+    en: 'Gimbal lock: the rings {outer} and {inner} (orange) are coplanar. Angles 1 and 3 turn about the same line, in the same sense or in opposite senses: only their sum or their difference counts; no slider turns about {lost} (grey arrow).',
   },
   'gimbal.detProper': {
     fr: 'det[{axes}] = {det} (au signe près |sin θ|) : nul au blocage.',
@@ -45,7 +45,7 @@ export const STRINGS = {
     en: 'The angles the core reads back from the matrix (eulerFromMatrix)',
   },
   'gimbal.nudge': {
-    fr: 'Ajouter d’abord une rotation de {angle} autour de x₀',
-    en: 'First add a rotation of {angle} about x₀',
+    fr: 'Appliquer ensuite une rotation de {angle} autour de l’axe fixe x₀ (après R : Rx·R)',
+    en: 'Then apply a rotation of {angle} about the fixed axis x₀ (after R: Rx·R)',
   },
 };

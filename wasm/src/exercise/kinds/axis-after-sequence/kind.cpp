@@ -10,7 +10,7 @@ class AxisAfterSequence : public Kind {
   std::string name() const override { return "axis-after-sequence"; }
   std::vector<std::string> misconceptions() const override { return {"intrinsic-extrinsic", "transposed"}; }
   Value defaults() const override {
-    return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 90}, {"tolerance", 0.01}};
+    return {{"sequence", "any"}, {"kind", "any"}, {"angleStepDeg", 30}, {"tolerance", 0.01}};
   }
   Variant generate(const Value& p, Rng& rng) const override {
     EulerSequence s{};
@@ -21,11 +21,21 @@ class AxisAfterSequence : public Kind {
         [&] {
           s = pickSequence(p, rng);
           k = pickKind(p, rng);
-          for (int i = 0; i < 3; ++i) deg[i] = niceAngleDeg(rng, intParam(p, "angleStepDeg"));
+          // The middle angle stays in its sequence's range, away from the lock (where the answer would
+          // depend on a sum of angles only).
+          deg = niceEulerDeg(rng, s, intParam(p, "angleStepDeg"));
           axis = rng.integer(0, 2);
           return 0;
         },
         [&](const int&) {
+          if (deg.y == 0 && intParam(p, "angleStepDeg") <= 45) return false;  // off 0 when the step allows
+          // Every angle of the triple must move the answer: the body axis that the last rotation
+          // turns about would ignore that angle.
+          for (int i = 0; i < 3; ++i) {
+            Vec3 moved = deg;
+            moved[i] += 37;
+            if (maxDiff(image(s, k, moved, axis), image(s, k, deg, axis)) < 0.1) return false;
+          }
           return pairwiseApart(std::vector<Vec3>{image(s, k, deg, axis), image(s, otherKind(k), deg, axis),
                                                  row(s, k, deg, axis)},
                                maxDiff, 0.1);

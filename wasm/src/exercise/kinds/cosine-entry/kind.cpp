@@ -1,6 +1,6 @@
 // One entry of ⁰R₁ as a cosine: entry (row r, column c) is the cosine of
 // the angle between axis r of frame 0 and axis c of frame 1. Reading (c, r) instead is the
-// transposed convention.
+// transposed convention. Variants whose answer is 0°, 90° or 180° are redrawn (at most 200 tries).
 #include <cmath>
 
 #include "../kinds.hpp"
@@ -28,7 +28,13 @@ class CosineEntry : public Kind {
           c = rng.integer(0, 2);
           return 0;
         },
-        [&](const int&) { return r != c && std::abs(angleDeg(R[c][r]) - angleDeg(R[r][c])) > 1; });
+        [&](const int&) {
+          // The entry must tell (r, c) from (c, r), and its angle must not be 0°, 90° or 180°: an entry
+          // 0 or ±1 is answered by looking, not by reading a cosine.
+          const double answer = angleDeg(R[c][r]);
+          const bool trivial = std::abs(std::remainder(answer, 90.0)) < 1;
+          return r != c && !trivial && std::abs(answer - angleDeg(R[r][c])) > 1;
+        });
     const double deg = angleDeg(R[c][r]);
     return {{{"R", matrixValue(R)}, {"axis0", textValue(kFrame0[r])}, {"axis1", textValue(kFrame1[c])}},
             {{"type", "number"}, {"fields", 1}, {"unit", "deg"}},

@@ -18,8 +18,12 @@ class EulerToMatrix : public Kind {
   Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
     const EulerKind k = pickKind(p, rng);
-    const Vec3 deg = generateDistinct<Vec3>([&] { return niceEulerDeg(rng, s, intParam(p, "angleStepDeg")); },
+    const int step = intParam(p, "angleStepDeg");
+    const Vec3 deg = generateDistinct<Vec3>([&] { return niceEulerDeg(rng, s, step); },
                                             [&](const Vec3& d) {
+                                              // A zero middle angle would leave only two rotations to
+                                              // multiply: redrawn whenever the step allows another.
+                                              if (d.y == 0 && step <= 45) return false;
                                               std::vector<Mat3> all = mistakes(s, k, d);
                                               all.push_back(eulerMatrixDeg(s, k, d));
                                               return pairwiseApart(all, maxEntryDiff, 0.05);

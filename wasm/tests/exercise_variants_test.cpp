@@ -1,0 +1,190 @@
+// The quality of the variants the lessons actually draw: every exercise of every lesson.json, with its
+// own params, over thousands of seeds. A variant must exercise what the exercise claims to: every
+// angle of a triple takes several values, the middle angle is never at the lock unless the exercise
+// is about the lock, an axis's image depends on all three angles, a cosine entry is not a bare 0 or
+// ±1. The checks use the engine's JSON output and the reference maths (reference.hpp) only.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <set>
+
+#include "exercise_spec.hpp"
+
+using namespace rot::exercise;
+using namespace rot::exercise::spec;
+
+namespace {
+constexpr int kSeeds = 3000;
+
+struct LessonExercise {
+  std::string lesson, id, kind;
+  Json params;
+};
+
+std::vector<LessonExercise> lessonExercises() {
+  std::vector<LessonExercise> out;
+  for (const auto& entry : std::filesystem::directory_iterator(ROT_LESSONS_DIR)) {
+    const auto file = entry.path() / "lesson.json";
+    if (!std::filesystem::exists(file)) continue;
+    std::ifstream in(file);
+    const Json lesson = Json::parse(in);
+    for (const Json& e : lesson.value("exercises", Json::array()))
+      out.push_back({lesson["id"], e["id"], e["kind"], e.value("params", Json::object())});
+  }
+  return out;
+}
+
+const Json* exerciseOf(const std::vector<LessonExercise>& all, const std::string& id, LessonExercise* found) {
+  for (const auto& e : all)
+    if (e.id == id) {
+      *found = e;
+      return &e.params;
+    }
+  return nullptr;
+}
+
+struct Triple {
+  std::string sequence, kind;
+  ref::V3 deg;
+};
+
+// The Euler triple a variant shows (values.euler), or the one it expects (matrix-to-euler), or the
+// angles of which-sequence with the expected sequence; none for other kinds.
+std::optional<Triple> tripleOf(const Json& v) {
+  const Json& values = v["values"];
+  if (values.contains("euler")) {
+    const auto d = values["euler"]["value"].get<std::vector<double>>();
+    return Triple{values["euler"]["sequence"], values["euler"]["kind"], {d[0], d[1], d[2]}};
+  }
+  if (v["answer"].value("type", "") == "euler") {
+    const auto d = numbersOf(v["expected"]);
+    return Triple{v["answer"]["sequence"], v["answer"]["kind"], {d[0], d[1], d[2]}};
+  }
+  if (values.contains("angles") && v["expected"].contains("choice")) {
+    const auto d = values["angles"]["value"].get<std::vector<double>>();
+    return Triple{v["expected"]["choice"], values["kind"]["value"], {d[0], d[1], d[2]}};
+  }
+  return std::nullopt;
+}
+
+bool atLock(const Triple& t) {
+  const double b = t.deg[1] * kDegToRad;
+  const bool proper = t.sequence[0] == t.sequence[2];
+  return std::abs(proper ? std::sin(b) : std::cos(b)) < 1e-9;
+}
+
+Json variantOf(const LessonExercise& e, int n) {
+  const std::string seed = seedToHex(deriveSeed("variant-quality", "student-" + std::to_string(n), e.id, 0));
+  return generate(e.kind, e.params, seed);
+}
+}  // namespace
+
+TEST(ExerciseVariants, TheLessonsAreFound) {
+  const auto all = lessonExercises();
+  std::set<std::string> lessons;
+  for (const auto& e : all) lessons.insert(e.lesson);
+  EXPECT_TRUE(lessons.count("frames-cosine"));
+  EXPECT_TRUE(lessons.count("euler-angles"));
+  EXPECT_GE(all.size(), 12u);
+}
+
+// Every triple an exercise shows or expects: each angle takes more than two values, and the middle
+// angle sits at the lock only in the exercises about the lock (always for matrix-to-euler-lock, in a
+// fair share of gimbal-lock's variants, never elsewhere).
+TEST(ExerciseVariants, EveryAngleOfATripleIsExercisedAndTheLockOnlyWhereAskedFor) {
+  for (const auto& e : lessonExercises()) {
+    std::set<double> seen[3];
+    int triples = 0, locks = 0;
+    for (int n = 0; n < kSeeds; ++n) {
+      const auto t = tripleOf(variantOf(e, n));
+      if (!t) break;
+      ++triples;
+      for (int i = 0; i < 3; ++i) seen[i].insert(t->deg[i]);
+      locks += atLock(*t);
+    }
+    if (triples == 0) continue;
+    ASSERT_EQ(triples, kSeeds) << e.id;
+    for (int i = 0; i < 3; ++i) EXPECT_GT(seen[i].size(), 2u) << e.id << ": angle " << i + 1;
+    const double lockShare = double(locks) / triples;
+    if (e.kind == "gimbal-lock") {
+      EXPECT_GT(lockShare, 0.2) << e.id;
+      EXPECT_LT(lockShare, 0.8) << e.id;
+    } else if (e.kind == "matrix-to-euler") {
+      const double p = e.params.value("lockProbability", 0.25);
+      if (p >= 1) EXPECT_EQ(locks, triples) << e.id;
+      if (p <= 0) EXPECT_EQ(locks, 0) << e.id;
+    } else {
+      EXPECT_EQ(locks, 0) << e.id << ": a middle angle at the lock in an exercise not about it";
+    }
+  }
+}
+
+// euler-to-matrix: the middle rotation is a real one (never 0°), and takes at least four values.
+TEST(ExerciseVariants, EulerToMatrixExercisesItsMiddleRotation) {
+  LessonExercise e;
+  ASSERT_TRUE(exerciseOf(lessonExercises(), "euler-to-matrix", &e));
+  std::set<double> middles;
+  for (int n = 0; n < kSeeds; ++n) {
+    const auto t = tripleOf(variantOf(e, n));
+    ASSERT_TRUE(t);
+    EXPECT_NE(t->deg[1], 0) << "a middle angle of 0 leaves two rotations";
+    middles.insert(t->deg[1]);
+  }
+  EXPECT_GE(middles.size(), 4u);
+}
+
+// axis-after-sequence (both exercises, the aircraft's too): moving any one angle moves the answer,
+// and the middle angle (the aircraft's pitch) takes at least four values, for Tait–Bryan none of them
+// ±90° or 180°.
+TEST(ExerciseVariants, AnAxisImageDependsOnAllThreeAngles) {
+  const auto all = lessonExercises();
+  int exercises = 0;
+  for (const auto& e : all) {
+    if (e.kind != "axis-after-sequence") continue;
+    ++exercises;
+    std::set<double> middles;
+    for (int n = 0; n < kSeeds; ++n) {
+      const Json v = variantOf(e, n);
+      const auto t = tripleOf(v);
+      ASSERT_TRUE(t);
+      middles.insert(t->deg[1]);
+      const std::string axis = v["values"]["axis"]["value"];
+      const int k = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+      const bool intrinsic = t->kind == "intrinsic";
+      auto image = [&](const ref::V3& deg) {
+        const ref::M3 R = ref::eulerMatrix(t->sequence, intrinsic, radians(deg));
+        return ref::V3{R[0][k], R[1][k], R[2][k]};
+      };
+      for (int i = 0; i < 3; ++i) {
+        ref::V3 moved = t->deg;
+        moved[i] += 30;
+        EXPECT_GT(ref::maxDiff(image(moved), image(t->deg)), 0.1)
+            << e.id << " " << v["values"].dump() << ": angle " << i + 1 << " does not move the answer";
+      }
+      if (t->sequence[0] !=
+          t->sequence[2])  // Tait–Bryan: the middle angle (the aircraft's pitch) in (−90°, 90°)
+        EXPECT_LT(std::abs(t->deg[1]), 90) << e.id << " middle angle " << t->deg[1];
+    }
+    EXPECT_GE(middles.size(), 4u) << e.id;
+  }
+  EXPECT_EQ(exercises, 2);
+}
+
+// cosine-entry: the answer is never 0°, 90° or 180° (an entry 0 or ±1 is read, not computed) and takes
+// several values.
+TEST(ExerciseVariants, ACosineEntryIsNotABareZeroOrOne) {
+  LessonExercise e;
+  ASSERT_TRUE(exerciseOf(lessonExercises(), "cosine-entry", &e));
+  std::set<long> answers;
+  int trivial = 0;
+  for (int n = 0; n < kSeeds; ++n) {
+    const double deg = numbersOf(variantOf(e, n)["expected"])[0];
+    answers.insert(std::lround(deg * 1000));
+    trivial += std::abs(std::remainder(deg, 90.0)) < 1;
+  }
+  EXPECT_EQ(trivial, 0);
+  EXPECT_GE(answers.size(), 4u);
+}
