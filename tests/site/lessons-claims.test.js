@@ -1,0 +1,317 @@
+// What lessons 1 and 2 state, recomputed: each claim of the prose, of a worked solution or of a
+// widget's words is checked against the core (loaded as the site loads it) or against the
+// independent reference maths of tests/core/reference.js.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { core as loadCore, engine as loadEngine } from '../core/load.js';
+import { readLesson, readLessonFile } from './course-files.js';
+import { Rx, Ry, Rz, apply, eulerMatrix, maxDiff, mul, transpose } from '../core/reference.js';
+import { STRINGS as GIMBAL } from '../../web/widgets/gimbal-rig/strings.js';
+import { STRINGS as EXTRACT } from '../../web/widgets/euler-extraction/strings.js';
+
+const deg = Math.PI / 180;
+const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
+const prose = (lesson) => ({ fr: readLessonFile(lesson, 'fr.md'), en: readLessonFile(lesson, 'en.md') });
+const exercise = (lesson, id) => readLesson(lesson).exercises.find((e) => e.id === id);
+const CYCLIC = ['XYZ', 'YZX', 'ZXY'];
+const ANTICYCLIC = ['XZY', 'YXZ', 'ZYX'];
+const PROPER = ['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
+const det = (m) =>
+  m[0] * (m[4] * m[8] - m[5] * m[7]) -
+  m[1] * (m[3] * m[8] - m[5] * m[6]) +
+  m[2] * (m[3] * m[7] - m[4] * m[6]);
+
+let core;
+let engine;
+beforeAll(async () => {
+  core = await loadCore();
+  engine = await loadEngine();
+});
+
+describe('euler-angles: the angle zeroed at the lock', () => {
+  const lock = exercise('euler-angles', 'matrix-to-euler-lock');
+
+  it('is ψ for intrinsic variants and φ for extrinsic ones, as the worked solution says, over 400 seeds', () => {
+    const kinds = { intrinsic: 0, extrinsic: 0 };
+    for (let i = 0; i < 400; i++) {
+      const seed = engine.deriveSeed('claims', `student-${i}`, lock.id, 0);
+      const v = engine.generate(lock.kind, lock.params, seed);
+      const [phi, , psi] = v.expected.fields.map(Number);
+      kinds[v.answer.kind]++;
+      if (v.answer.kind === 'intrinsic') expect(psi, JSON.stringify(v)).toBe(0);
+      else expect(phi, JSON.stringify(v)).toBe(0);
+    }
+    expect(kinds.intrinsic).toBeGreaterThan(100);
+    expect(kinds.extrinsic).toBeGreaterThan(100);
+    expect(lock.solution.fr).toContain('$\\psi = 0$ en intrinsèque');
+    expect(lock.solution.fr).toContain('$\\varphi = 0$ en extrinsèque');
+    expect(lock.solution.en).toContain('$\\psi = 0$ when intrinsic');
+    expect(lock.solution.en).toContain('$\\varphi = 0$ when extrinsic');
+  });
+
+  it('is stated the same way in the prose, never as "the last angle"', () => {
+    const { fr, en } = prose('euler-angles');
+    expect(fr).not.toMatch(/dernier angle à zéro|le dernier angle nul/);
+    expect(en).not.toMatch(/last angle to zero|sets the last angle/);
+    expect(fr).toContain("c'est $\\varphi$, le premier angle de la séquence écrite, qui vaut $0$");
+    expect(en).toContain('$\\varphi$, the first angle of the sequence as written, is $0$');
+  });
+
+  it('follows the core for the examples the prose reads back', () => {
+    const read = (seq, kind, angles) =>
+      core.eulerFromMatrix(
+        seq,
+        kind,
+        core.matrixFromEuler(
+          seq,
+          kind,
+          angles.map((a) => a * deg),
+        ),
+      );
+    const cases = [
+      ['ZYZ', 'intrinsic', [30, 0, 40], [70, 0, 0]],
+      ['ZYZ', 'intrinsic', [30, 180, 40], [-10, 180, 0]],
+      ['ZYX', 'intrinsic', [30, 90, 40], [-10, 90, 0]],
+      ['ZYX', 'intrinsic', [30, -90, 40], [70, -90, 0]],
+      ['ZYZ', 'intrinsic', [30, -45, 60], [-150, 45, -120]],
+    ];
+    for (const [seq, kind, given, shown] of cases) {
+      const angles = read(seq, kind, given).angles.map((a) => Math.round(a / deg));
+      expect(angles, `${seq} ${given}`).toEqual(shown);
+    }
+  });
+});
+
+describe('euler-angles: the lock rule for all twelve sequences', () => {
+  const atLock = (seq, kind, a, b, c) => eulerMatrix(seq, kind, [a * deg, b * deg, c * deg]);
+  it('cyclic Tait–Bryan sequences add at +90° and subtract at −90°; anticyclic ones the reverse', () => {
+    for (const seq of CYCLIC) {
+      expect(maxDiff(atLock(seq, 'intrinsic', 30, 90, 40), atLock(seq, 'intrinsic', 70, 90, 0))).toBeLessThan(
+        1e-12,
+      );
+      expect(
+        maxDiff(atLock(seq, 'intrinsic', 30, -90, 40), atLock(seq, 'intrinsic', -10, -90, 0)),
+      ).toBeLessThan(1e-12);
+    }
+    for (const seq of ANTICYCLIC) {
+      expect(
+        maxDiff(atLock(seq, 'intrinsic', 30, 90, 40), atLock(seq, 'intrinsic', -10, 90, 0)),
+      ).toBeLessThan(1e-12);
+      expect(
+        maxDiff(atLock(seq, 'intrinsic', 30, -90, 40), atLock(seq, 'intrinsic', 70, -90, 0)),
+      ).toBeLessThan(1e-12);
+    }
+    for (const seq of PROPER) {
+      expect(maxDiff(atLock(seq, 'intrinsic', 30, 0, 40), atLock(seq, 'intrinsic', 70, 0, 0))).toBeLessThan(
+        1e-12,
+      );
+      expect(
+        maxDiff(atLock(seq, 'intrinsic', 30, 180, 40), atLock(seq, 'intrinsic', -10, 180, 0)),
+      ).toBeLessThan(1e-12);
+    }
+    // extrinsic XYZ is intrinsic ZYX: it subtracts at +90°
+    expect(
+      maxDiff(atLock('XYZ', 'extrinsic', 30, 90, 40), atLock('XYZ', 'extrinsic', 0, 90, 10)),
+    ).toBeLessThan(1e-12);
+  });
+
+  it('agrees with what the gimbal-lock exercise grades as right', () => {
+    const gimbal = exercise('euler-angles', 'gimbal-lock');
+    let locked = 0;
+    for (let i = 0; i < 600; i++) {
+      const seed = engine.deriveSeed('claims', `student-${i}`, gimbal.id, 0);
+      const v = engine.generate(gimbal.kind, gimbal.params, seed);
+      const { sequence, kind, value } = v.values.euler;
+      const b = value[1];
+      const proper = sequence[0] === sequence[2];
+      let rule = 'free';
+      if (proper && (b === 0 || Math.abs(b) === 180)) rule = b === 0 ? 'sum' : 'difference';
+      if (!proper && Math.abs(b) === 90) {
+        const intrinsicSeq = kind === 'intrinsic' ? sequence : [...sequence].reverse().join('');
+        rule = CYCLIC.includes(intrinsicSeq) === b > 0 ? 'sum' : 'difference';
+      }
+      if (rule !== 'free') locked++;
+      expect(v.expected.choice, `${sequence} ${kind} ${value}`).toBe(rule);
+    }
+    expect(locked).toBeGreaterThan(100);
+  });
+
+  it('is written in the prose with the sequences the core confirms', () => {
+    const { fr, en } = prose('euler-angles');
+    expect(fr).toContain('**circulaire**, XYZ, YZX ou ZXY : la somme en $b = +\\pi/2$');
+    expect(fr).toContain('**anticirculaire**, XZY, YXZ ou ZYX : la différence en $b = +\\pi/2$');
+    expect(en).toContain('**cyclic** Tait–Bryan sequence, XYZ, YZX or ZXY: the sum at $b = +\\pi/2$');
+    expect(en).toContain(
+      '**anticyclic** Tait–Bryan sequence, XZY, YXZ or ZYX: the difference at $b = +\\pi/2$',
+    );
+  });
+});
+
+describe('euler-angles: the extraction recipe for any sequence', () => {
+  const index = { X: 0, Y: 1, Z: 2 };
+  it('column C ignores c, row A ignores a, entry (A, C) is cos b or ±sin b (+ when cyclic)', () => {
+    for (const seq of [...PROPER, ...CYCLIC, ...ANTICYCLIC]) {
+      const [A, , C] = seq;
+      const i = index[A];
+      const k = index[C];
+      const m = (a, b, c) => eulerMatrix(seq, 'intrinsic', [a, b, c]);
+      const column = (M) => [0, 1, 2].map((r) => M[3 * r + k]);
+      const row = (M) => [0, 1, 2].map((c) => M[3 * i + c]);
+      for (const [a, b, c] of [
+        [0.3, 0.7, -1.1],
+        [-2.0, 1.2, 0.4],
+        [1.5, -0.5, 2.5],
+      ]) {
+        expect(maxDiff(column(m(a, b, c)), column(m(a, b, c + 0.9))), seq).toBeLessThan(1e-12);
+        expect(maxDiff(row(m(a, b, c)), row(m(a + 0.9, b, c))), seq).toBeLessThan(1e-12);
+        const entry = m(a, b, c)[3 * i + k];
+        const expected = A === C ? Math.cos(b) : CYCLIC.includes(seq) ? Math.sin(b) : -Math.sin(b);
+        expect(entry, seq).toBeCloseTo(expected, 12);
+      }
+    }
+  });
+});
+
+describe('euler-angles: other numbers the prose states', () => {
+  it('R_y(90°)R_x(90°) and R_x(90°)R_y(90°): axes (1, 1, −1) and (1, 1, 1), trace 0, hence 120°', () => {
+    const a = mul(Ry(90 * deg), Rx(90 * deg));
+    const b = mul(Rx(90 * deg), Ry(90 * deg));
+    expect(maxDiff(apply(a, [1, 1, -1]), [1, 1, -1])).toBeLessThan(1e-12);
+    expect(maxDiff(apply(b, [1, 1, 1]), [1, 1, 1])).toBeLessThan(1e-12);
+    for (const m of [a, b]) {
+      const trace = m[0] + m[4] + m[8];
+      expect(trace).toBeCloseTo(0, 12);
+      expect(Math.acos((trace - 1) / 2) / deg).toBeCloseTo(120, 9);
+    }
+  });
+
+  it('the slide’s mat4_cast of the non-unit quaternion: the matrix shown, determinant 3, stretch √3 off the axis', () => {
+    // GLM's mat3_cast formula (it assumes |q| = 1), applied to angleAxis(90°, (1, 1, 0)) unnormalized.
+    const s = Math.sin(Math.PI / 4);
+    const [w, x, y, z] = [Math.cos(Math.PI / 4), s, s, 0];
+    const M = [
+      1 - 2 * (y * y + z * z),
+      2 * (x * y - w * z),
+      2 * (x * z + w * y),
+      2 * (x * y + w * z),
+      1 - 2 * (x * x + z * z),
+      2 * (y * z - w * x),
+      2 * (x * z - w * y),
+      2 * (y * z + w * x),
+      1 - 2 * (x * x + y * y),
+    ];
+    expect(maxDiff(M, [0, 1, 1, 1, 0, -1, -1, 1, -1])).toBeLessThan(1e-12);
+    expect(det(M)).toBeCloseTo(3, 12);
+    const length = (v) => Math.hypot(...apply(M, v)) / Math.hypot(...v);
+    expect(length([1, 1, 0])).toBeCloseTo(1, 12);
+    expect(length([1, -1, 0])).toBeCloseTo(Math.sqrt(3), 12);
+    expect(length([0, 0, 1])).toBeCloseTo(Math.sqrt(3), 12);
+    const { fr, en } = prose('euler-angles');
+    for (const text of [fr, en])
+      expect(text).toContain('\\begin{bmatrix} 0 & 1 & 1 \\\\ 1 & 0 & -1 \\\\ -1 & 1 & -1 \\end{bmatrix}');
+    expect(fr).toContain('de déterminant $3$');
+    expect(en).toContain('of determinant $3$');
+  });
+
+  it('with y to the right wing and z down, pitch and yaw flip sense and roll keeps it', () => {
+    // The aeronautic body frame is the course's turned by π about x: F = Rx(π).
+    const F = Rx(Math.PI);
+    const inCourse = (axisRotation, t) => mul(mul(F, axisRotation(t)), transpose(F));
+    expect(maxDiff(inCourse(Rx, 0.4), Rx(0.4))).toBeLessThan(1e-12);
+    expect(maxDiff(inCourse(Ry, 0.4), Ry(-0.4))).toBeLessThan(1e-12);
+    expect(maxDiff(inCourse(Rz, 0.4), Rz(-0.4))).toBeLessThan(1e-12);
+  });
+
+  it('Θ turns about the wing axis only at zero roll (the widget starts at 20° of roll)', () => {
+    // Pitch turns about y' = Rz(Φ) j; the wing axis is the body's y, R j.
+    const wing = (roll, pitch, yaw) => apply(mul(mul(Rz(yaw), Ry(pitch)), Rx(roll)), [0, 1, 0]);
+    const pitchAxis = (yaw) => apply(Rz(yaw), [0, 1, 0]);
+    expect(maxDiff(wing(0, 15 * deg, 30 * deg), pitchAxis(30 * deg))).toBeLessThan(1e-12);
+    expect(maxDiff(wing(20 * deg, 15 * deg, 30 * deg), pitchAxis(30 * deg))).toBeGreaterThan(0.1);
+  });
+});
+
+describe('lesson 2 widget words', () => {
+  it('gimbal.nudge says the extra rotation comes after R, as the widget computes Rx·R', () => {
+    const widget = repoFile('web/widgets/gimbal-rig/widget.js');
+    expect(widget).toContain('core.matMul(core.rotationX(degToRad(NUDGE_DEGREES)), R)');
+    expect(GIMBAL['gimbal.nudge'].fr).toMatch(/ensuite.*après R : Rx·R/);
+    expect(GIMBAL['gimbal.nudge'].en).toMatch(/Then.*after R: Rx·R/);
+    expect(GIMBAL['gimbal.nudge'].en).not.toMatch(/first/i);
+  });
+
+  it('gimbal.locked: at θ = π angles 1 and 3 turn about the same line in opposite senses', () => {
+    const zyz = (a, b, c) => eulerMatrix('ZYZ', 'intrinsic', [a, b, c]);
+    // same sense at θ = 0 (sum kept), opposite senses at θ = π (difference kept)
+    expect(maxDiff(zyz(0.3 + 0.2, 0, 0.5 - 0.2), zyz(0.3, 0, 0.5))).toBeLessThan(1e-12);
+    expect(maxDiff(zyz(0.3 + 0.2, Math.PI, 0.5 + 0.2), zyz(0.3, Math.PI, 0.5))).toBeLessThan(1e-12);
+    expect(GIMBAL['gimbal.locked'].en).toContain('in the same sense or in opposite senses');
+    expect(GIMBAL['gimbal.locked'].fr).toContain('dans le même sens ou en sens contraires');
+    expect(GIMBAL['gimbal.locked'].en).not.toContain('same motion');
+  });
+
+  it('extract.twoSolutions: the second triple rebuilds M with its middle angle out of range', () => {
+    for (const seq of [...PROPER, ...CYCLIC, ...ANTICYCLIC])
+      for (const kind of ['intrinsic', 'extrinsic']) {
+        const M = core.matrixFromEuler(seq, kind, [0.4, 0.9, -1.3]);
+        const e = core.eulerFromMatrix(seq, kind, M);
+        const b = e.alternative[1];
+        const inRange = seq[0] === seq[2] ? b >= 0 && b <= Math.PI : Math.abs(b) <= Math.PI / 2;
+        expect(inRange, `${seq} ${kind}`).toBe(false);
+        expect(maxDiff(eulerMatrix(seq, kind, e.alternative), M), `${seq} ${kind}`).toBeLessThan(1e-12);
+      }
+    expect(EXTRACT['extract.twoSolutions'].en).not.toMatch(/two triples in range/);
+    expect(EXTRACT['extract.twoSolutions'].fr).not.toMatch(/deux triplets dans les intervalles/);
+    expect(repoFile('docs/conventions.md')).not.toMatch(/exactly two triples in range/);
+  });
+
+  it('the code view tests the lock with the core’s tolerance, and the core agrees with its comment', () => {
+    const header = repoFile('wasm/include/rot/conventions.hpp');
+    const code = readLessonFile('euler-angles', 'code/angles-from-matrix.cpp');
+    const tolerance = (text) => Number(/kGimbalLockTolerance = ([0-9.e-]+);/.exec(text)?.[1]);
+    expect(tolerance(header)).toBe(1e-9);
+    expect(tolerance(code)).toBe(tolerance(header));
+    expect(code).toContain('s >= kGimbalLockTolerance');
+    // "1e-8 rad from the lock is not locked, 1e-10 is"
+    const near = (offset) =>
+      core.eulerFromMatrix('ZYZ', 'intrinsic', core.matrixFromEuler('ZYZ', 'intrinsic', [0.3, offset, 0.2]));
+    expect(near(1e-8).gimbalLock).toBe(false);
+    expect(near(1e-10).gimbalLock).toBe(true);
+  });
+});
+
+describe('frames-cosine: the erratum on the rows matrix', () => {
+  it('sends (1, 0, 0) to (0, 0, 1) = k₀ = j₁, not to i₁ = j₀', () => {
+    const example = [0, 0, 1, 1, 0, 0, 0, 1, 0]; // ⁰R₁ with columns i₁ = j₀, j₁ = k₀, k₁ = i₀
+    const slide = transpose(example);
+    const image = apply(slide, [1, 0, 0]);
+    expect(image).toEqual([0, 0, 1]);
+    const j1 = apply(example, [0, 1, 0]);
+    const i1 = apply(example, [1, 0, 0]);
+    expect(j1).toEqual(image);
+    expect(i1).toEqual([0, 1, 0]);
+    const { fr, en } = prose('frames-cosine');
+    expect(fr).toContain("ce vecteur est $\\vec{k}_0$, c'est-à-dire $\\vec{j}_1$");
+    expect(en).toContain('that vector is $\\vec{k}_0$, that is $\\vec{j}_1$');
+    expect(fr).not.toContain("c'est-à-dire sur $\\vec{k}_1$");
+  });
+});
+
+describe('exercise statements state what they grade against', () => {
+  it('cosine-entry states the range 0°–180° and its tolerance, equal to the kind’s', () => {
+    const e = exercise('frames-cosine', 'cosine-entry');
+    const tolerance =
+      e.params.toleranceDeg ?? engine.kinds().find((k) => k.kind === e.kind).params.toleranceDeg;
+    expect(e.statement.fr).toContain(`entre 0° et 180°, à ${String(tolerance).replace('.', ',')}° près`);
+    expect(e.statement.en).toContain(`between 0° and 180°, within ${tolerance}°`);
+  });
+
+  it('euler-to-matrix hints at its tolerance and its 30° step, equal to the kind’s and the params', () => {
+    const e = exercise('euler-angles', 'euler-to-matrix');
+    const tolerance = e.params.tolerance ?? engine.kinds().find((k) => k.kind === e.kind).params.tolerance;
+    expect(e.params.angleStepDeg).toBe(30);
+    expect(e.hints[1].fr).toContain(`à ${String(tolerance).replace('.', ',')} près`);
+    expect(e.hints[1].en).toContain(`within ${tolerance}`);
+    expect(e.hints[1].en).toContain('multiples of 30°');
+  });
+});
