@@ -8,6 +8,7 @@ import { readLesson, readLessonFile } from './course-files.js';
 import { Rx, Ry, Rz, apply, eulerMatrix, maxDiff, mul, transpose } from '../core/reference.js';
 import { STRINGS as GIMBAL } from '../../web/widgets/gimbal-rig/strings.js';
 import { STRINGS as EXTRACT } from '../../web/widgets/euler-extraction/strings.js';
+import { STRINGS as MATRIX_EDITOR } from '../../web/widgets/matrix-editor/strings.js';
 
 const deg = Math.PI / 180;
 const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
@@ -313,5 +314,36 @@ describe('exercise statements state what they grade against', () => {
     expect(e.hints[1].fr).toContain(`à ${String(tolerance).replace('.', ',')} près`);
     expect(e.hints[1].en).toContain(`within ${tolerance}`);
     expect(e.hints[1].en).toContain('multiples of 30°');
+  });
+});
+
+describe('frames-cosine: the matrix editor’s nearest rotation', () => {
+  it('is M(MᵀM)^(−1/2), as the button says; the slide’s M(MᵀM)^(1/2) is not orthogonal', () => {
+    // A symmetric positive M = diag(1.1, 1, 0.9) turned by Rz(0.5): (MᵀM)^(±1/2) is exact on the diagonal.
+    const D = [1.1, 0, 0, 0, 1, 0, 0, 0, 0.9];
+    const M = mul(Rz(0.5), D);
+    const power = (p) => [1.1 ** (2 * p), 0, 0, 0, 1, 0, 0, 0, 0.9 ** (2 * p)]; // (MᵀM)^p = D^(2p)
+    const right = mul(M, power(-0.5));
+    const slide = mul(M, power(0.5));
+    const defect = (m) => maxDiff(mul(transpose(m), m), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    expect(maxDiff(core.nearestRotation(M), right)).toBeLessThan(1e-12);
+    expect(defect(right)).toBeLessThan(1e-12);
+    expect(defect(slide)).toBeGreaterThan(0.4);
+    expect(MATRIX_EDITOR['editor.nearestDone'].fr).toContain(
+      'La diapositive écrit M(MᵀM)^(1/2) : c’est faux',
+    );
+    expect(MATRIX_EDITOR['editor.nearestDone'].en).toContain('The slide writes M(MᵀM)^(1/2): that is wrong');
+  });
+});
+
+describe('frames-cosine: one notation for coordinates in a frame', () => {
+  it('writes p⁰, p¹ (frame as a superscript) in the prose, as the exercises and widgets do', () => {
+    const { fr, en } = prose('frames-cosine');
+    for (const text of [fr, en]) {
+      expect(text).not.toMatch(/\bp_[01]\b/);
+      expect(text).toContain('p^0 = {}^0R_1');
+    }
+    const exercises = JSON.stringify(readLesson('frames-cosine').exercises);
+    expect(exercises).not.toMatch(/\bp_[01]\b/);
   });
 });

@@ -16,8 +16,8 @@ export const STRINGS = {
   'editor.presetScaling': { fr: 'homothétie 2I', en: 'scaling 2I' },
   'editor.nearest': { fr: 'Rotation la plus proche', en: 'Nearest rotation' },
   'editor.nearestDone': {
-    fr: 'M est remplacée par M(MᵀM)^(−1/2), la rotation la plus proche.',
-    en: 'M was replaced by M(MᵀM)^(−1/2), the nearest rotation.',
+    fr: 'M est remplacée par M(MᵀM)^(−1/2), la rotation la plus proche. La diapositive écrit M(MᵀM)^(1/2) : c’est faux, cette matrice n’est pas orthogonale (exposant −1/2, pas 1/2).',
+    en: 'M was replaced by M(MᵀM)^(−1/2), the nearest rotation. The slide writes M(MᵀM)^(1/2): that is wrong, that matrix is not orthogonal (exponent −1/2, not 1/2).',
   },
   'editor.nearestSingular': {
     fr: 'M est singulière (det = 0) : elle n’a pas de rotation la plus proche unique.',
