@@ -54,7 +54,7 @@ describe('euler-angles: the angle zeroed at the lock', () => {
     const { fr, en } = prose('euler-angles');
     expect(fr).not.toMatch(/dernier angle à zéro|le dernier angle nul/);
     expect(en).not.toMatch(/last angle to zero|sets the last angle/);
-    expect(fr).toContain("c'est $\\varphi$, le premier angle de la séquence écrite, qui vaut $0$");
+    expect(fr).toContain('c’est $\\varphi$, le premier angle de la séquence écrite, qui vaut $0$');
     expect(en).toContain('$\\varphi$, the first angle of the sequence as written, is $0$');
   });
 
@@ -139,8 +139,8 @@ describe('euler-angles: the lock rule for all twelve sequences', () => {
 
   it('is written in the prose with the sequences the core confirms', () => {
     const { fr, en } = prose('euler-angles');
-    expect(fr).toContain('**circulaire**, XYZ, YZX ou ZXY : la somme en $b = +\\pi/2$');
-    expect(fr).toContain('**anticirculaire**, XZY, YXZ ou ZYX : la différence en $b = +\\pi/2$');
+    expect(fr).toContain('**circulaire**, XYZ, YZX ou ZXY\u00a0: la somme en $b = +\\pi/2$');
+    expect(fr).toContain('**anticirculaire**, XZY, YXZ ou ZYX\u00a0: la différence en $b = +\\pi/2$');
     expect(en).toContain('**cyclic** Tait–Bryan sequence, XYZ, YZX or ZXY: the sum at $b = +\\pi/2$');
     expect(en).toContain(
       '**anticyclic** Tait–Bryan sequence, XZY, YXZ or ZYX: the difference at $b = +\\pi/2$',
@@ -292,9 +292,9 @@ describe('frames-cosine: the erratum on the rows matrix', () => {
     expect(j1).toEqual(image);
     expect(i1).toEqual([0, 1, 0]);
     const { fr, en } = prose('frames-cosine');
-    expect(fr).toContain("ce vecteur est $\\vec{k}_0$, c'est-à-dire $\\vec{j}_1$");
+    expect(fr).toContain('ce vecteur est $\\vec{k}_0$, c’est-à-dire $\\vec{j}_1$');
     expect(en).toContain('that vector is $\\vec{k}_0$, that is $\\vec{j}_1$');
-    expect(fr).not.toContain("c'est-à-dire sur $\\vec{k}_1$");
+    expect(fr).not.toContain('c’est-à-dire sur $\\vec{k}_1$');
   });
 });
 
