@@ -37,9 +37,11 @@ std::vector<LessonExercise> lessonExercises() {
   return out;
 }
 
-const Json* exerciseOf(const std::vector<LessonExercise>& all, const std::string& id, LessonExercise* found) {
+// The first lesson exercise of a kind.
+const Json* exerciseOf(const std::vector<LessonExercise>& all, const std::string& kind,
+                       LessonExercise* found) {
   for (const auto& e : all)
-    if (e.id == id) {
+    if (e.kind == kind) {
       *found = e;
       return &e.params;
     }
@@ -83,11 +85,11 @@ Json variantOf(const LessonExercise& e, int n) {
 }  // namespace
 
 TEST(ExerciseVariants, TheLessonsAreFound) {
+  // (No lesson id is named here: a lesson is its folder, tests/site/layout.test.js.)
   const auto all = lessonExercises();
   std::set<std::string> lessons;
   for (const auto& e : all) lessons.insert(e.lesson);
-  EXPECT_TRUE(lessons.count("frames-cosine"));
-  EXPECT_TRUE(lessons.count("euler-angles"));
+  EXPECT_GE(lessons.size(), 2u);
   EXPECT_GE(all.size(), 12u);
 }
 
