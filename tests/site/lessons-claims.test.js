@@ -292,8 +292,8 @@ describe('frames-cosine: the erratum on the rows matrix', () => {
     expect(j1).toEqual(image);
     expect(i1).toEqual([0, 1, 0]);
     const { fr, en } = prose('frames-cosine');
-    expect(fr).toContain('ce vecteur est $\\vec{k}_0$, c’est-à-dire $\\vec{j}_1$');
-    expect(en).toContain('that vector is $\\vec{k}_0$, that is $\\vec{j}_1$');
+    expect(fr).toContain('c’est-à-dire sur $\\vec{k}_0 = \\vec{j}_1$ et non sur $\\vec{i}_1 = \\vec{j}_0$');
+    expect(en).toContain('that is to $\\vec{k}_0 = \\vec{j}_1$ instead of $\\vec{i}_1 = \\vec{j}_0$');
     expect(fr).not.toContain('c’est-à-dire sur $\\vec{k}_1$');
   });
 });
