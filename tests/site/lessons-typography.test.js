@@ -4,6 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { lessonFileExists, lessonFolders, readLesson, readLessonFile } from './course-files.js';
 import misconceptions from '../../lessons/misconceptions.json';
+import manifest from '../../lessons/manifest.json';
 
 const PROTECTED = /(\$\$[\s\S]*?\$\$|\$[^$\n]*?\$|`[^`\n]*`|\{#[^}]*\}|\{\{[^}]*\}\}|\]\([^)]*\))/;
 /** The text of `s` outside maths, code, placeholders, heading ids and link targets. */
@@ -57,6 +58,13 @@ describe.each(lessons)('lesson %s', (id) => {
 
 it('the French strings of misconceptions.json follow French typography', () => {
   const faults = frStrings(misconceptions, 'misconceptions').flatMap(([where, s]) =>
+    frenchTypographyFaults(s).map((f) => `${where}: ${f}`),
+  );
+  expect(faults).toEqual([]);
+});
+
+it('the French strings of manifest.json (course and lesson titles) follow French typography', () => {
+  const faults = frStrings(manifest, 'manifest').flatMap(([where, s]) =>
     frenchTypographyFaults(s).map((f) => `${where}: ${f}`),
   );
   expect(faults).toEqual([]);
