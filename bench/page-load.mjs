@@ -14,25 +14,14 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { serveStatic } from './static-server.mjs';
 import { measurePageLoad } from './page-load-measure.mjs';
+// The flags that work headless on this machine, as the end-to-end tests use them.
+import { CHROMIUM_ARGS } from '../tests/e2e/browser.js';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const dist = process.env.PAGE_LOAD_DIST ?? join(root, 'dist');
 const RUNS = Number(process.env.PAGE_LOAD_RUNS ?? 5);
 const BUDGET_KB = 350; // issue 11: a lesson page, first loaded, transfers at most this (gzipped)
 const showResources = process.argv.includes('--resources');
-
-// The flags that work on this machine (the same as tests/e2e/browser.js).
-const CHROMIUM_ARGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--enable-unsafe-swiftshader',
-];
 
 if (!existsSync(join(dist, 'lesson.html'))) {
   console.error(`No built site in ${dist}: run \`npx vite build\` first (npm run bench does).`);
