@@ -97,7 +97,11 @@ export class StepPlayer {
   refresh() {
     const done = Math.floor(this.progress + 1e-9);
     const moving = this.playing;
-    this.element.dataset.progress = String(Math.round(this.progress * 1000) / 1000);
+    // A whole step reads as such only once it is reached: rounded, 1.9996 would read "2" while the owner still
+    // draws the last frame before it (a test waiting for "2" then read that frame).
+    this.element.dataset.progress = Number.isInteger(this.progress)
+      ? String(this.progress)
+      : this.progress.toFixed(4);
     this.element.dataset.playing = String(moving);
     this.buttons.play.setAttribute('aria-pressed', String(moving));
     this.buttons.play.textContent = `${moving ? '❚❚' : '▶'} ${t(moving ? 'stepPlayer.pause' : 'stepPlayer.play', this.lang)}`;
