@@ -81,7 +81,7 @@ describe('the angle between two axes, from the core', () => {
           R,
           [0, 1, 2].map((i) => (i === c ? 1 : 0)),
         );
-        const { angle, axis } = angleBetween(core, a, b, R[3 * r + c], [0, 0, 1]);
+        const { angle, axis } = angleBetween(core, a, b, [0, 0, 1]);
         expect(Math.cos(angle)).toBeCloseTo(R[3 * r + c], 12);
         const turned = core.matApply(core.matrixFromAxisAngle(axis, angle), a);
         turned.forEach((value, i) => expect(value).toBeCloseTo(b[i], 12));
@@ -90,8 +90,8 @@ describe('the angle between two axes, from the core', () => {
   });
 
   it('is 0 for the same axis and 180° (about the fallback axis) for opposite ones', () => {
-    expect(angleBetween(core, [0, 0, 1], [0, 0, 1], 1, [1, 0, 0]).angle).toBeCloseTo(0, 12);
-    const opposite = angleBetween(core, [1, 0, 0], [-1, 0, 0], -1, [0, 1, 0]);
+    expect(angleBetween(core, [0, 0, 1], [0, 0, 1], [1, 0, 0]).angle).toBeCloseTo(0, 12);
+    const opposite = angleBetween(core, [1, 0, 0], [-1, 0, 0], [0, 1, 0]);
     expect(opposite.angle).toBeCloseTo(Math.PI, 12);
     expect(opposite.axis.map(Math.abs)).toEqual([0, 1, 0]);
   });

@@ -5,10 +5,9 @@
  * @param {import('../core/rotation-core.js').RotationCore} core the rotation core
  * @param {import('../core/rotation-core.js').Vec3} a unit vector
  * @param {import('../core/rotation-core.js').Vec3} b unit vector
- * @param {number} _dot a · b: no longer needed (the core computes it), kept so that callers need not change
  * @param {import('../core/rotation-core.js').Vec3} fallbackAxis a vector orthogonal to a (made so if it is not)
  * @returns {{ angle: number, axis: number[] }} angle in radians, in [0, π]
  */
-export function angleBetween(core, a, b, _dot, fallbackAxis) {
+export function angleBetween(core, a, b, fallbackAxis) {
   return core.axisAngleFromQuat(core.quatShortestArc(a, b, fallbackAxis));
 }

@@ -195,8 +195,10 @@ export class Store {
 
   /** @param {string} lessonId @param {string} key @param {object} value plain JSON */
   setWidgetState(lessonId, key, value) {
-    const copy = structuredClone(value); // the widget may keep mutating its own object
-    this.updateLesson(lessonId, (lesson) => (lesson.widgets[key] = structuredClone(copy)));
+    // One copy, taken now: the widget may keep mutating its own object; the store never mutates a saved value, so
+    // the state in memory and a replay on another tab's state may share it.
+    const copy = structuredClone(value);
+    this.updateLesson(lessonId, (lesson) => (lesson.widgets[key] = copy));
   }
 
   /** @returns {{ id: string|null, name: string|null, localId: string|null }} who the exercises are for */

@@ -9,6 +9,7 @@ import {
   pictureChanges,
   setAngle,
   widgetTestbed,
+  expectSameAngles,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -21,24 +22,21 @@ const PROPS = { sequence: 'ZYZ', kind: 'intrinsic' };
 const core = await loadRotationCore();
 const bed = widgetTestbed(NAME, PROPS);
 const open = bed.open;
-/** Angles compared modulo 360° (the core wraps into (−180°, 180°]). */
-const expectSameAngles = (actualRad, expectedDeg) =>
-  actualRad.forEach((a, i) => expect(core.wrapAngle(a - deg(expectedDeg[i]))).toBeCloseTo(0, 6));
 
 describe('step 7, angles-from-matrix: reading the angles back', () => {
   it('shows both solutions away from the lock and moves along the family at the lock', async () => {
     const { page, errors, widget, canvas } = await open();
     const readback = widget.locator('.readback');
     const M = (angles) => core.matrixFromEuler('ZYZ', 'intrinsic', angles.map(deg));
-    expectSameAngles(await json(readback, 'data-angles'), [30, 45, 60]);
+    expectSameAngles(core, await json(readback, 'data-angles'), [30, 45, 60]);
 
     const before = await canvasPixels(canvas);
     await setAngle(widget, 'angle-2', -45);
     const read = core.eulerFromMatrix('ZYZ', 'intrinsic', M([30, -45, 60]));
     expectClose(await json(readback, 'data-angles'), read.angles);
     expectClose(await json(readback, 'data-alternative'), read.alternative);
-    expectSameAngles(read.angles, [-150, 45, -120]);
-    expectSameAngles(read.alternative, [30, -45, 60]);
+    expectSameAngles(core, read.angles, [-150, 45, -120]);
+    expectSameAngles(core, read.alternative, [30, -45, 60]);
     expect(await widget.locator('[data-readout=angles]').textContent()).toBe('(−150° ; 45° ; −120°)');
     expect(await widget.locator('[data-solution=alternative]').isVisible()).toBe(true);
     await pictureChanges(canvas, before);
@@ -47,13 +45,13 @@ describe('step 7, angles-from-matrix: reading the angles back', () => {
     await setAngle(widget, 'angle-2', 0);
     await setAngle(widget, 'angle-3', 40);
     expect(await readback.getAttribute('data-gimbal-lock')).toBe('true');
-    expectSameAngles(await json(readback, 'data-angles'), [70, 0, 0]);
+    expectSameAngles(core, await json(readback, 'data-angles'), [70, 0, 0]);
     const family = widget.locator('.family');
     expect(await family.isVisible()).toBe(true);
     await widget.locator('[data-angle="free"] input[type=range]').focus();
     for (let i = 0; i < 25; i++) await page.keyboard.press('ArrowRight');
     const member = await json(family, 'data-angles');
-    expectSameAngles(member, [45, 0, 25]);
+    expectSameAngles(core, member, [45, 0, 25]);
     expect(
       core.geodesicAngleMatrices(core.matrixFromEuler('ZYZ', 'intrinsic', member), M([30, 0, 40])),
     ).toBeLessThan(1e-12);
@@ -63,7 +61,7 @@ describe('step 7, angles-from-matrix: reading the angles back', () => {
     await widget.locator('select[name=sequence]').selectOption('ZYX');
     await setAngle(widget, 'angle-2', 90);
     await setAngle(widget, 'angle-1', 30);
-    expectSameAngles(await json(readback, 'data-angles'), [-10, 90, 0]);
+    expectSameAngles(core, await json(readback, 'data-angles'), [-10, 90, 0]);
 
     // a random rotation: a new matrix, read back by the core
     const shown = await json(widget.locator('table.matrix'));

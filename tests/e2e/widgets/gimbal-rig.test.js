@@ -9,6 +9,7 @@ import {
   pictureChanges,
   setAngle,
   widgetTestbed,
+  expectSameAngles,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
 
@@ -30,9 +31,6 @@ const PROPS = {
 const core = await loadRotationCore();
 const bed = widgetTestbed(NAME, PROPS);
 const open = bed.open;
-/** Angles compared modulo 360° (the core wraps into (−180°, 180°]). */
-const expectSameAngles = (actualRad, expectedDeg) =>
-  actualRad.forEach((a, i) => expect(core.wrapAngle(a - deg(expectedDeg[i]))).toBeCloseTo(0, 6));
 
 describe('step 6, gimbal-lock: the rig', () => {
   it('locks at θ = 0: coplanar rings, Rz(φ + ψ), φ and ψ the same motion, the read-back flags gimbalLock', async () => {
@@ -59,7 +57,7 @@ describe('step 6, gimbal-lock: the rig', () => {
       core.matrixFromEuler('ZYZ', 'intrinsic', [30, 0, 40].map(deg)),
     );
     expectClose(await json(readback, 'data-angles'), read.angles);
-    expectSameAngles(read.angles, [70, 0, 0]);
+    expectSameAngles(core, read.angles, [70, 0, 0]);
     expect(await widget.locator('[data-readout=collapsed]').textContent()).toMatch(/φ\s*\+\s*ψ/);
     await pictureChanges(canvas, before);
 

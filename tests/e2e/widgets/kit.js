@@ -20,6 +20,10 @@ import { STRINGS } from '../../../web/i18n/strings.js';
 
 export const deg = (d) => (d * Math.PI) / 180;
 
+/** Angles (radians) compared with angles in degrees modulo 360° (the core wraps into (−180°, 180°]). */
+export const expectSameAngles = (core, actualRad, expectedDeg) =>
+  actualRad.forEach((a, i) => expect(core.wrapAngle(a - deg(expectedDeg[i]))).toBeCloseTo(0, 6));
+
 /**
  * What every widget's test file sets up: one browser for the file (a fresh French profile), and `open(options)`, the
  * widget alone on its page with the props a lesson gives it (options.props replaces them).

@@ -123,7 +123,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const a = UNIT[r]; // e⁰_r in frame 0
     const b = core.matApply(R, UNIT[c]); // e¹_c in frame 0: column c of ⁰R₁
     const entry = R[3 * r + c];
-    const { angle, axis } = angleBetween(core, a, b, entry, UNIT[(r + 1) % 3]);
+    const { angle, axis } = angleBetween(core, a, b, UNIT[(r + 1) % 3]);
     const degrees = radToDeg(angle);
 
     for (const child of [...highlight.children]) {
