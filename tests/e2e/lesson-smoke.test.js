@@ -132,10 +132,25 @@ describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson %s', (id,
     if (await canvas.count()) {
       await canvas.scrollIntoViewIfNeeded();
       await waitForFrameAfter(canvas, 0);
-      const pixels = await canvasPixels(canvas);
-      const cssWidth = await canvas.evaluate((c) => Math.round(c.clientWidth * window.devicePixelRatio));
-      expect(pixels.width, 'the drawing buffer follows the new size').toBe(cssWidth);
-      expect(pixels.drawn / (pixels.width * pixels.height)).toBeGreaterThan(0.01);
+      // The ResizeObserver answers in a later rendering step, and the next frame redraws the resized buffer; a loaded
+      // machine may delay both, so the test waits for them rather than for a fixed time. A scene that gave its context
+      // back has a fresh canvas, which must not be read before its renderer exists.
+      const fitAndDrawn = async () => {
+        if ((await canvas.getAttribute('data-context')) !== 'live')
+          return { followsWidth: false, drawn: false };
+        const pixels = await canvasPixels(canvas);
+        const cssWidth = await canvas.evaluate((c) => Math.round(c.clientWidth * window.devicePixelRatio));
+        return {
+          followsWidth: pixels.width === cssWidth,
+          drawn: pixels.drawn / (pixels.width * pixels.height) > 0.01,
+        };
+      };
+      await expect
+        .poll(fitAndDrawn, {
+          message: 'the drawing buffer follows the new size and is drawn',
+          timeout: 5_000,
+        })
+        .toEqual({ followsWidth: true, drawn: true });
     }
     await page.evaluate(() => window.scrollTo(0, 0));
     await screenshot(page, `${id}-390x844`);
