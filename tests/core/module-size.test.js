@@ -8,7 +8,9 @@ import { statSync } from 'node:fs';
  */
 const gen = new URL('../../web/core/gen/', import.meta.url);
 const bytes = (name) => statSync(new URL(name, gen)).size;
-const CORE_BUDGET = 160_000;
+// 160,000 B, raised by 6,229 B: what rodriguesParts, rodriguesTerms, axisAngleByTrace and axisAngleByAtan2 (lesson 3)
+// measured when they were added (rotcore.wasm 154,894 → 161,123 B).
+const CORE_BUDGET = 166_229;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -74,6 +74,21 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   value_object<glue::AxisAngleJS>("AxisAngle")
       .field("axis", &glue::AxisAngleJS::axis)
       .field("angle", &glue::AxisAngleJS::angle);
+  value_object<glue::RodriguesPartsJS>("RodriguesParts")
+      .field("along", &glue::RodriguesPartsJS::along)
+      .field("across", &glue::RodriguesPartsJS::across)
+      .field("turned", &glue::RodriguesPartsJS::turned)
+      .field("image", &glue::RodriguesPartsJS::image);
+  value_object<glue::RodriguesTermsJS>("RodriguesTerms")
+      .field("cross", &glue::RodriguesTermsJS::cross)
+      .field("crossSquared", &glue::RodriguesTermsJS::crossSquared)
+      .field("sinTerm", &glue::RodriguesTermsJS::sinTerm)
+      .field("cosTerm", &glue::RodriguesTermsJS::cosTerm)
+      .field("matrix", &glue::RodriguesTermsJS::matrix);
+  value_object<glue::AxisAngleByTraceJS>("AxisAngleByTrace")
+      .field("angle", &glue::AxisAngleByTraceJS::angle)
+      .field("axis", &glue::AxisAngleByTraceJS::axis)
+      .field("axisDefined", &glue::AxisAngleByTraceJS::axisDefined);
   value_object<glue::EulerJS>("EulerAngles")
       .field("angles", &glue::EulerJS::angles)
       .field("alternative", &glue::EulerJS::alternative)
@@ -116,6 +131,10 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(eulerLockFamilyMember);
   BIND(matrixFromAxisAngle);
   BIND(axisAngleFromMatrix);
+  BIND(rodriguesParts);
+  BIND(rodriguesTerms);
+  BIND(axisAngleByTrace);
+  BIND(axisAngleByAtan2);
   BIND(matrixFromRotationVector);
   BIND(rotationVectorFromMatrix);
   BIND(quatFromRotationVector);

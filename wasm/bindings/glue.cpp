@@ -93,6 +93,19 @@ Array9 matrixFromAxisAngle(const Array3& axis, double angle) {
   return A(rot::matrixFromAxisAngle(V(axis), angle));
 }
 AxisAngleJS axisAngleFromMatrix(const Array9& m) { return AA(rot::axisAngleFromMatrix(M(m))); }
+RodriguesPartsJS rodriguesParts(const Array3& axis, double angle, const Array3& v) {
+  const RodriguesParts p = rot::rodriguesParts(V(axis), angle, V(v));
+  return {toArray(p.along), toArray(p.across), toArray(p.turned), toArray(p.image)};
+}
+RodriguesTermsJS rodriguesTerms(const Array3& axis, double angle) {
+  const RodriguesTerms t = rot::rodriguesTerms(V(axis), angle);
+  return {A(t.cross), A(t.crossSquared), A(t.sinTerm), A(t.cosTerm), A(t.matrix)};
+}
+AxisAngleByTraceJS axisAngleByTrace(const Array9& m) {
+  const AxisAngleByTrace a = rot::axisAngleByTrace(M(m));
+  return {a.angle, toArray(a.axis), a.axisDefined};
+}
+AxisAngleJS axisAngleByAtan2(const Array9& m) { return AA(rot::axisAngleByAtan2(M(m))); }
 Array9 matrixFromRotationVector(const Array3& v) { return A(rot::matrixFromRotationVector(V(v))); }
 Array3 rotationVectorFromMatrix(const Array9& m) { return toArray(rot::rotationVectorFromMatrix(M(m))); }
 Array4 quatFromRotationVector(const Array3& v) { return toArray(rot::quatFromRotationVector(V(v))); }

@@ -23,6 +23,17 @@ struct AxisAngleJS {
   Array3 axis;
   double angle;
 };
+struct RodriguesPartsJS {
+  Array3 along, across, turned, image;
+};
+struct RodriguesTermsJS {
+  Array9 cross, crossSquared, sinTerm, cosTerm, matrix;
+};
+struct AxisAngleByTraceJS {
+  double angle;
+  Array3 axis;
+  bool axisDefined;
+};
 struct EulerJS {
   Array3 angles;
   Array3 alternative;
@@ -83,6 +94,10 @@ LockFamilyMemberJS eulerLockFamilyMember(const std::string& seq, const std::stri
 // Axis–angle and vectors
 Array9 matrixFromAxisAngle(const Array3& axis, double angle);
 AxisAngleJS axisAngleFromMatrix(const Array9& m);
+RodriguesPartsJS rodriguesParts(const Array3& axis, double angle, const Array3& v);
+RodriguesTermsJS rodriguesTerms(const Array3& axis, double angle);
+AxisAngleByTraceJS axisAngleByTrace(const Array9& m);
+AxisAngleJS axisAngleByAtan2(const Array9& m);
 Array9 matrixFromRotationVector(const Array3& v);
 Array3 rotationVectorFromMatrix(const Array9& m);
 Array4 quatFromRotationVector(const Array3& v);

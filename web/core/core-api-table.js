@@ -49,6 +49,9 @@ export const TYPE_FIELDS = Object.freeze({
   EulerAngles: { angles: 'Vec3', alternative: 'Vec3', gimbalLock: 'boolean' },
   EulerReading: { sequence: 'EulerSequence', kind: 'EulerKind', angles: 'Vec3' },
   LockFamilyMember: { angles: 'Vec3', relation: "'sum' | 'difference'", error: 'number' },
+  RodriguesParts: { along: 'Vec3', across: 'Vec3', turned: 'Vec3', image: 'Vec3' },
+  RodriguesTerms: { cross: 'Mat3', crossSquared: 'Mat3', sinTerm: 'Mat3', cosTerm: 'Mat3', matrix: 'Mat3' },
+  AxisAngleByTrace: { angle: 'number', axis: 'Vec3', axisDefined: 'boolean' },
   DualQuat: { real: 'Quat', dual: 'Quat' },
   DriftReport: {
     floatMatrixDefect: 'number',
@@ -247,6 +250,37 @@ export const CORE_API = [
         args: [['m', 'm']],
         returns: 'AxisAngle',
         doc: '`angle` in $[0,\\pi]$, precise near 0 and π; axis `[1, 0, 0]` for the identity',
+      },
+      {
+        name: 'rodriguesParts',
+        args: [
+          ['axis', 'v3'],
+          ['angle', 'rad'],
+          ['v', 'v3'],
+        ],
+        returns: 'RodriguesParts',
+        doc: 'the pieces of $Rv = Pv + \\cos\\theta\\,(I-P)v + \\sin\\theta\\,u\\times v$: `along` $= u(u^Tv)$ (fixed), `across` $= v -$ `along` (turns in the plane $\\perp u$), `turned` $= u\\times v$ (`across` turned by 90°), `image` $= Rv$',
+      },
+      {
+        name: 'rodriguesTerms',
+        args: [
+          ['axis', 'v3'],
+          ['angle', 'rad'],
+        ],
+        returns: 'RodriguesTerms',
+        doc: 'the matrix form term by term: `cross` $U$, `crossSquared` $U^2 = uu^T - I$, `sinTerm` $\\sin\\theta\\,U$, `cosTerm` $(1-\\cos\\theta)U^2$, `matrix` $I +$ `sinTerm` $+$ `cosTerm`',
+      },
+      {
+        name: 'axisAngleByTrace',
+        args: [['m', 'm']],
+        returns: 'AxisAngleByTrace',
+        doc: 'the naive recipe, kept naive: $\\theta = \\arccos\\frac{\\operatorname{tr} m - 1}{2}$ (clamped), `axis` $= \\operatorname{vee}(m - m^T)/(2\\sin\\theta)$ unnormalized; loses digits near 0 and π; `axisDefined` false (axis `[0, 0, 0]`) when $\\sin\\theta = 0$',
+      },
+      {
+        name: 'axisAngleByAtan2',
+        args: [['m', 'm']],
+        returns: 'AxisAngle',
+        doc: 'the robust recipe: $\\theta = \\operatorname{atan2}(\\lVert w\\rVert, \\frac{\\operatorname{tr} m - 1}{2})$, $w = \\operatorname{vee}(m - m^T)/2$; axis $w/\\lVert w\\rVert$, or from the symmetric part beyond $\\pi/2$ (either sign at π); `[1, 0, 0]` for the identity',
       },
       {
         name: 'matrixFromRotationVector',

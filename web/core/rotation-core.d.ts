@@ -38,6 +38,24 @@ export interface LockFamilyMember {
   relation: 'sum' | 'difference';
   error: number;
 }
+export interface RodriguesParts {
+  along: Vec3;
+  across: Vec3;
+  turned: Vec3;
+  image: Vec3;
+}
+export interface RodriguesTerms {
+  cross: Mat3;
+  crossSquared: Mat3;
+  sinTerm: Mat3;
+  cosTerm: Mat3;
+  matrix: Mat3;
+}
+export interface AxisAngleByTrace {
+  angle: number;
+  axis: Vec3;
+  axisDefined: boolean;
+}
 export interface DualQuat {
   real: Quat;
   dual: Quat;
@@ -147,6 +165,14 @@ export interface RotationCore {
   matrixFromAxisAngle(axis: Vec3, angle: number): Mat3;
   /** `angle` in $[0,\pi]$, precise near 0 and π; axis `[1, 0, 0]` for the identity */
   axisAngleFromMatrix(m: Mat3): AxisAngle;
+  /** the pieces of $Rv = Pv + \cos\theta\,(I-P)v + \sin\theta\,u\times v$: `along` $= u(u^Tv)$ (fixed), `across` $= v -$ `along` (turns in the plane $\perp u$), `turned` $= u\times v$ (`across` turned by 90°), `image` $= Rv$ */
+  rodriguesParts(axis: Vec3, angle: number, v: Vec3): RodriguesParts;
+  /** the matrix form term by term: `cross` $U$, `crossSquared` $U^2 = uu^T - I$, `sinTerm` $\sin\theta\,U$, `cosTerm` $(1-\cos\theta)U^2$, `matrix` $I +$ `sinTerm` $+$ `cosTerm` */
+  rodriguesTerms(axis: Vec3, angle: number): RodriguesTerms;
+  /** the naive recipe, kept naive: $\theta = \arccos\frac{\operatorname{tr} m - 1}{2}$ (clamped), `axis` $= \operatorname{vee}(m - m^T)/(2\sin\theta)$ unnormalized; loses digits near 0 and π; `axisDefined` false (axis `[0, 0, 0]`) when $\sin\theta = 0$ */
+  axisAngleByTrace(m: Mat3): AxisAngleByTrace;
+  /** the robust recipe: $\theta = \operatorname{atan2}(\lVert w\rVert, \frac{\operatorname{tr} m - 1}{2})$, $w = \operatorname{vee}(m - m^T)/2$; axis $w/\lVert w\rVert$, or from the symmetric part beyond $\pi/2$ (either sign at π); `[1, 0, 0]` for the identity */
+  axisAngleByAtan2(m: Mat3): AxisAngle;
   /** the rotation of angle $\lVert v\rVert$ about $v$; Taylor terms near 0 */
   matrixFromRotationVector(v: Vec3): Mat3;
   /** the rotation vector $\theta u$, $\theta\in[0,\pi]$ */
