@@ -17,6 +17,25 @@ int niceAngleDeg(Rng& rng, int stepDeg, bool allowZero) {
   }
 }
 
+Vec3 niceDirection(Rng& rng) {
+  static const std::vector<Vec3> kLengthIsAnInteger = {Vec3(1, 2, 2), Vec3(2, 3, 6), Vec3(1, 4, 8),
+                                                       Vec3(4, 4, 7), Vec3(2, 6, 9)};
+  const Vec3 base = rng.pick(kLengthIsAnInteger);
+  static const int kOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  const int* order = kOrders[rng.integer(0, 5)];
+  Vec3 d;
+  for (int i = 0; i < 3; ++i) d[i] = base[order[i]] * (rng.integer(0, 1) ? 1.0 : -1.0);
+  return d;
+}
+
+int niceTurnDeg(Rng& rng, int stepDeg) {
+  if (stepDeg >= 180) throw InvalidInput("angleStepDeg must be below 180 for a turn that is not a half turn");
+  for (;;) {
+    const int deg = std::abs(niceAngleDeg(rng, stepDeg));
+    if (deg != 180) return deg;
+  }
+}
+
 Mat3 niceRotation(Rng& rng, int stepDeg) {
   const int first = rng.integer(0, 2);
   const int second = (first + rng.integer(1, 2)) % 3;

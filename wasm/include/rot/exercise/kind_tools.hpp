@@ -24,6 +24,13 @@ Mat3 niceAsymmetricRotation(Rng& rng, int stepDeg);
 /// A non-zero multiple of `stepDeg` in (−180°, 180°], in degrees.
 int niceAngleDeg(Rng& rng, int stepDeg, bool allowZero = false);
 
+/// A direction with non-zero integer coordinates and an integer length, signs and order at random:
+/// (1, 2, 2)/3, (2, 3, 6)/7, (1, 4, 8)/9, (4, 4, 7)/9, (2, 6, 9)/11 and their permutations. Never
+/// along a coordinate axis nor in a coordinate plane, and its unit vector is exact by hand.
+Vec3 niceDirection(Rng& rng);
+/// A multiple of `stepDeg` strictly between 0° and 180° (neither the identity nor a half turn).
+int niceTurnDeg(Rng& rng, int stepDeg);
+
 /// Rounds to 12 digits so that cos 90° shows as 0, not 6.1e-17.
 double clean(double x);
 

@@ -1,7 +1,10 @@
-// The axis and angle of a rotation matrix: any (θ, u) that builds the matrix is
-// right — (−θ, −u) and θ + 360°k included — judged by the rotation it builds, not by its numbers.
-// Mistakes: the inverse rotation (the angle's sign, or the transposed matrix read), an axis that is
-// not a unit vector, radians typed for degrees.
+// The axis and angle of a rotation matrix: any (θ, u) that builds the matrix is right — (−θ, −u)
+// and θ + 360°k included — judged by the rotation it builds, not by its numbers. The matrix turns
+// about a nice skew axis ((1, 2, 2)/3, (2, 3, 6)/7…) by a multiple of the step; with "halfTurn" it
+// is a half turn, R = 2uuᵀ − I, where u and −u are both right and the axis comes from the symmetric
+// part. Mistakes: θ from acos with the axis's sign not taken from R − Rᵀ = 2 sin θ U (the inverse
+// rotation; it cannot happen at a half turn, which is its own inverse), an axis that is not a unit
+// vector, radians typed for degrees.
 #include <cmath>
 
 #include "../kinds.hpp"
@@ -13,18 +16,18 @@ class AxisAngleFromMatrix : public Kind {
  public:
   std::string name() const override { return "axis-angle-from-matrix"; }
   std::vector<std::string> misconceptions() const override {
-    return {"angle-sign", "unnormalized", "degrees-radians"};
+    return {"acos-axis-sign", "unnormalized", "degrees-radians"};
   }
-  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
+  Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}, {"halfTurn", false}}; }
   Variant generate(const Value& p, Rng& rng) const override {
-    // Not a half turn: there the inverse is the same rotation and the sign mistake cannot be told.
-    const Mat3 R =
-        generateDistinct<Mat3>([&] { return niceRotation(rng, intParam(p, "angleStepDeg")); },
-                               [](const Mat3& m) { return axisAngleFromMatrix(m).angle < kPi - 0.1; });
-    const AxisAngle aa = axisAngleFromMatrix(R);
+    const bool half = p["halfTurn"].get<bool>();
+    const Vec3 d = niceDirection(rng);
+    const int deg = half ? 180 : niceTurnDeg(rng, intParam(p, "angleStepDeg"));
+    const Mat3 R = matrixFromAxisAngle(d, deg * kDeg);
+    const Vec3 u = glm::normalize(d);
     return {{{"R", matrixValue(R)}},
             {{"type", "axis-angle"}, {"fields", 4}, {"unit", "deg"}},
-            fieldsOf(std::vector<double>{aa.axis.x, aa.axis.y, aa.axis.z, aa.angle / kDeg}),
+            fieldsOf(std::vector<double>{u.x, u.y, u.z, double(deg)}),
             {{"R", rowMajorValue(R)}}};
   }
   Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
@@ -42,7 +45,7 @@ class AxisAngleFromMatrix : public Kind {
       if (std::abs(length - 1) > 0.02) return {false, "unnormalized"};
       return {true, ""};
     }
-    if (builds(deg * kDeg, glm::transpose(R))) return {false, "angle-sign"};
+    if (builds(deg * kDeg, glm::transpose(R))) return {false, "acos-axis-sign"};
     if (builds(deg, R)) return {false, "degrees-radians"};
     return {false, ""};
   }
