@@ -1,0 +1,64 @@
+import { makeCoordinateInput } from '../coordinate-input/coordinate-input.js';
+import { renderTex } from '../../content/tex.js';
+import { t } from '../../i18n/i18n.js';
+import './axis-input.css';
+
+const NAMES = ['x', 'y', 'z'];
+
+/**
+ * An axis of rotation typed as three coordinates (any non-zero vector: the core normalizes it, and the widget shows
+ * the unit axis it used). The zero vector is no axis: it gets a message and changes nothing, the last good axis
+ * stays in force.
+ * @param {{ lang: 'fr'|'en', value: number[], name?: string, letter?: string, onChange: (axis: number[]) => void }}
+ *   options name: prefix of the fields' data-angle names (`${name}-x` …); letter: the axis' name in TeX (u, u_1 …)
+ */
+export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChange }) {
+  let axis = [...value];
+  const element = document.createElement('fieldset');
+  element.className = 'axis-input';
+  element.dataset.axis = name;
+  element.innerHTML = `<legend></legend><div class="axis-input-fields"></div><p class="axis-input-error" hidden></p>`;
+  const legend = element.querySelector('legend');
+  const error = element.querySelector('.axis-input-error');
+  let language = lang;
+  const inputs = NAMES.map((c, i) =>
+    makeCoordinateInput({
+      labelHtml: renderTex(`${letter}_${c}`),
+      labelText: `${letter}${c}`,
+      lang,
+      value: axis[i],
+      name: `${name}-${c}`,
+      onChange: (x) => {
+        const next = axis.map((old, j) => (j === i ? x : old));
+        if (next.every((component) => component === 0)) {
+          error.textContent = t('axisInput.zero', language);
+          error.hidden = false;
+          return;
+        }
+        error.hidden = true;
+        axis = next;
+        onChange([...axis]);
+      },
+    }),
+  );
+  element.querySelector('.axis-input-fields').append(...inputs.map((input) => input.element));
+  return {
+    element,
+    get value() {
+      return [...axis];
+    },
+    /** Shows `next` without calling back. @param {number[]} next */
+    show(next) {
+      axis = [...next];
+      inputs.forEach((input, i) => input.show(axis[i]));
+      error.hidden = true;
+    },
+    /** @param {'fr'|'en'} next */
+    setLanguage(next) {
+      language = next;
+      legend.innerHTML = `${t('axisInput.legend', next)} ${renderTex(`\\mathbf{${letter[0]}}${letter.slice(1)}`)}`;
+      inputs.forEach((input) => input.setLanguage(next));
+      if (!error.hidden) error.textContent = t('axisInput.zero', next);
+    },
+  };
+}
