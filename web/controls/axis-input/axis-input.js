@@ -8,12 +8,13 @@ const NAMES = ['x', 'y', 'z'];
 /**
  * An axis of rotation typed as three coordinates (any non-zero vector: the core normalizes it, and the widget shows
  * the unit axis it used). The zero vector is no axis: it gets a message and changes nothing, the last good axis
- * stays in force.
+ * stays in force until the fields hold a non-zero vector again.
  * @param {{ lang: 'fr'|'en', value: number[], name?: string, letter?: string, onChange: (axis: number[]) => void }}
  *   options name: prefix of the fields' data-angle names (`${name}-x` …); letter: the axis' name in TeX (u, u_1 …)
  */
 export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChange }) {
-  let axis = [...value];
+  let axis = [...value]; // the axis in force: the last non-zero one
+  let typed = [...value]; // what the fields hold, zero included
   const element = document.createElement('fieldset');
   element.className = 'axis-input';
   element.dataset.axis = name;
@@ -29,14 +30,14 @@ export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChan
       value: axis[i],
       name: `${name}-${c}`,
       onChange: (x) => {
-        const next = axis.map((old, j) => (j === i ? x : old));
-        if (next.every((component) => component === 0)) {
+        typed = typed.map((old, j) => (j === i ? x : old));
+        if (typed.every((component) => component === 0)) {
           error.textContent = t('axisInput.zero', language);
           error.hidden = false;
           return;
         }
         error.hidden = true;
-        axis = next;
+        axis = [...typed];
         onChange([...axis]);
       },
     }),
@@ -50,6 +51,7 @@ export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChan
     /** Shows `next` without calling back. @param {number[]} next */
     show(next) {
       axis = [...next];
+      typed = [...next];
       inputs.forEach((input, i) => input.show(axis[i]));
       error.hidden = true;
     },
