@@ -9,10 +9,10 @@ const NAMES = ['x', 'y', 'z'];
  * An axis of rotation typed as three coordinates (any non-zero vector: the core normalizes it, and the widget shows
  * the unit axis it used). The zero vector is no axis: it gets a message and changes nothing, the last good axis
  * stays in force until the fields hold a non-zero vector again.
- * @param {{ lang: 'fr'|'en', value: number[], name?: string, letter?: string, onChange: (axis: number[]) => void }}
- *   options name: prefix of the fields' data-angle names (`${name}-x` …); letter: the axis' name in TeX (u, u_1 …)
+ * @param {{ lang: 'fr'|'en', value: number[], name?: string, index?: string, onChange: (axis: number[]) => void }}
+ *   options name: prefix of the fields' data-angle names (`${name}-x` …); index: the axis' index (u₁, u₂), if any
  */
-export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChange }) {
+export function makeAxisInput({ lang, value, name = 'axis', index = '', onChange }) {
   let axis = [...value]; // the axis in force: the last non-zero one
   let typed = [...value]; // what the fields hold, zero included
   const element = document.createElement('fieldset');
@@ -24,8 +24,8 @@ export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChan
   let language = lang;
   const inputs = NAMES.map((c, i) =>
     makeCoordinateInput({
-      labelHtml: renderTex(`${letter}_${c}`),
-      labelText: `${letter}${c}`,
+      labelHtml: renderTex(`u_{${index}${c}}`),
+      labelText: `u${index}${c}`,
       lang,
       value: axis[i],
       name: `${name}-${c}`,
@@ -58,7 +58,7 @@ export function makeAxisInput({ lang, value, name = 'axis', letter = 'u', onChan
     /** @param {'fr'|'en'} next */
     setLanguage(next) {
       language = next;
-      legend.innerHTML = `${t('axisInput.legend', next)} ${renderTex(`\\mathbf{${letter[0]}}${letter.slice(1)}`)}`;
+      legend.innerHTML = `${t('axisInput.legend', next)} ${renderTex(index ? `\\mathbf{u}_{${index}}` : '\\mathbf{u}')}`;
       inputs.forEach((input) => input.setLanguage(next));
       if (!error.hidden) error.textContent = t('axisInput.zero', next);
     },
