@@ -27,7 +27,19 @@ const PRESETS = {
   halves: { axis1: [1, 0, 0], angle1: 180, axis2: [1, Math.sqrt(3), 0], angle2: 180 },
   sameAxis: { axis1: [1, 2, 2], angle1: 50, axis2: [1, 2, 2], angle2: 70 },
 };
-const CHOICES = ['u1', 'u2', 'plane', 'out'];
+/** the answers and their words */
+const CHOICE_LABELS = {
+  u1: 'composition.choice.u1',
+  u2: 'composition.choice.u2',
+  plane: 'composition.choice.plane',
+  out: 'composition.choice.out',
+};
+const CHOICES = Object.keys(CHOICE_LABELS);
+const PRESET_LABELS = {
+  quarters: 'composition.preset.quarters',
+  halves: 'composition.preset.halves',
+  sameAxis: 'composition.preset.sameAxis',
+};
 
 const norm = (v) => Math.hypot(v[0], v[1], v[2]);
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -110,7 +122,7 @@ export function mount(host, { core, props, lang, save }) {
     lang,
     name: 'composed-axis',
     question: 'composition.question',
-    choices: CHOICES.map((value) => ({ value, label: `composition.choice.${value}` })),
+    choices: CHOICES.map((value) => ({ value, label: CHOICE_LABELS[value] })),
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -224,7 +236,7 @@ export function mount(host, { core, props, lang, save }) {
     shell.$('[data-label="second"]').textContent = t('composition.second', next);
     shell.$('[data-label="presets"]').textContent = t('composition.presets', next);
     for (const button of shell.$$('[data-preset]'))
-      button.textContent = t(`composition.preset.${button.dataset.preset}`, next);
+      button.textContent = t(PRESET_LABELS[button.dataset.preset], next);
     inputs.forEach(({ axis, angle }) => {
       axis.setLanguage(next);
       angle.setLanguage(next);

@@ -11,7 +11,6 @@ export const STRINGS = {
     fr: 'l’objet tourné par R(θ, u), son axe, et la copie tournée par le second couple',
     en: 'the body turned by R(θ, u), its axis, and the copy turned by the second pair',
   },
-  'axisAnglePairs.angle': { fr: 'Angle θ', en: 'Angle θ' },
   'axisAnglePairs.change': { fr: 'Former un second couple (θ′, u′) :', en: 'Make a second pair (θ′, u′):' },
   'axisAnglePairs.op.flipBoth': { fr: '(−θ, −u)', en: '(−θ, −u)' },
   'axisAnglePairs.op.flipAxis': { fr: '(θ, −u)', en: '(θ, −u)' },

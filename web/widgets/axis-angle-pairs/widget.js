@@ -22,6 +22,12 @@ const SECOND = 0x6a3d9a;
 const SAME = 1e-9;
 
 /** The second pairs the student can form, from (θ in degrees, u). */
+const OPERATION_LABELS = {
+  flipBoth: 'axisAnglePairs.op.flipBoth',
+  flipAxis: 'axisAnglePairs.op.flipAxis',
+  addTurn: 'axisAnglePairs.op.addTurn',
+  subtractTurn: 'axisAnglePairs.op.subtractTurn',
+};
 const OPERATIONS = {
   flipBoth: (angle, axis) => [-angle, axis.map((c) => -c)],
   flipAxis: (angle, axis) => [angle, axis.map((c) => -c)],
@@ -64,6 +70,7 @@ export function mount(host, { core, props, lang, save }) {
         <div class="pair-special">
           <button type="button" data-preset="0"></button><button type="button" data-preset="180"></button>
         </div>
+        <p class="readout-line" data-readout="pick"></p>
         <div class="prediction-box"></div>
         <div class="readout first-matrix"></div>
         <div class="revealed" data-reveal="hidden">
@@ -118,7 +125,7 @@ export function mount(host, { core, props, lang, save }) {
       ask(null);
     });
 
-  const pairText = (op, lang) => t(`axisAnglePairs.op.${op}`, lang);
+  const pairText = (op, lang) => t(OPERATION_LABELS[op], lang);
 
   /** Opens the question about `op` (null: none), hiding the second rotation until it is answered. */
   function ask(op) {
@@ -149,6 +156,9 @@ export function mount(host, { core, props, lang, save }) {
     setObjectRotation(body, R);
     first.update(R);
     const shown = Boolean(prediction?.revealed);
+    const pick = shell.$('[data-readout="pick"]');
+    pick.hidden = operation !== null;
+    pick.textContent = t('axisAnglePairs.pick', language);
     revealed.dataset.reveal = shown ? 'shown' : 'hidden';
     copy.visible = shown;
     for (const child of [...drawn.children]) {

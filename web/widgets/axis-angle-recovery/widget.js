@@ -22,7 +22,30 @@ const PRESETS = {
   nearHalf: Math.PI - 1e-7,
   half: Math.PI,
 };
-const RECIPES = ['trace', 'atan2'];
+const RECIPE_LABELS = { trace: 'recovery.trace', atan2: 'recovery.atan2' };
+const RECIPES = Object.keys(RECIPE_LABELS);
+const PRESET_LABELS = {
+  tiny: 'recovery.preset.tiny',
+  small: 'recovery.preset.small',
+  generic: 'recovery.preset.generic',
+  nearHalf: 'recovery.preset.nearHalf',
+  half: 'recovery.preset.half',
+};
+const CHOICE_LABELS = {
+  trace: 'recovery.choice.trace',
+  atan2: 'recovery.choice.atan2',
+  same: 'recovery.choice.same',
+};
+/** the words of the data-label elements */
+const LABELS = {
+  presets: 'recovery.presets',
+  typed: 'recovery.typed',
+  recipe: 'recovery.recipe',
+  angle: 'recovery.angle',
+  axis: 'recovery.axis',
+  error: 'recovery.error',
+  residual: 'recovery.residual',
+};
 
 const maxAbs = (m) => Math.max(...m.map(Math.abs));
 
@@ -121,7 +144,7 @@ export function mount(host, { core, props, lang, save }) {
     lang,
     name: 'worse-recipe',
     question: 'recovery.question',
-    choices: ['trace', 'atan2', 'same'].map((value) => ({ value, label: `recovery.choice.${value}` })),
+    choices: Object.entries(CHOICE_LABELS).map(([value, label]) => ({ value, label })),
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -198,11 +221,11 @@ export function mount(host, { core, props, lang, save }) {
     language = next;
     shell.setLanguage(next);
     for (const element of shell.$$('[data-label]'))
-      element.textContent = t(`recovery.${element.dataset.label}`, next);
+      element.textContent = t(LABELS[element.dataset.label], next);
     for (const button of shell.$$('[data-preset]'))
-      button.textContent = t(`recovery.preset.${button.dataset.preset}`, next);
+      button.textContent = t(PRESET_LABELS[button.dataset.preset], next);
     for (const recipe of RECIPES)
-      shell.$(`[data-recipe="${recipe}"] th`).textContent = t(`recovery.${recipe}`, next);
+      shell.$(`[data-recipe="${recipe}"] th`).textContent = t(RECIPE_LABELS[recipe], next);
     matrixInput.setLanguage(next);
     axisInput.setLanguage(next);
     prediction.setLanguage(next);

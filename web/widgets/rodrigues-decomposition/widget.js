@@ -63,7 +63,13 @@ const LINES = [
     hidden: true,
   },
 ];
-const CHOICES = ['along', 'across', 'turned', 'none'];
+const CHOICE_LABELS = {
+  along: 'decomposition.choice.along',
+  across: 'decomposition.choice.across',
+  turned: 'decomposition.choice.turned',
+  none: 'decomposition.choice.none',
+};
+const CHOICES = Object.keys(CHOICE_LABELS);
 const scratchHit = new Vector3();
 const horizontal = new Plane(new Vector3(0, 0, 1), 0);
 
@@ -162,7 +168,7 @@ export function mount(host, { core, props, lang, save }) {
     lang,
     name: 'fixed-part',
     question: 'decomposition.question',
-    choices: CHOICES.map((value) => ({ value, label: `decomposition.choice.${value}` })),
+    choices: CHOICES.map((value) => ({ value, label: CHOICE_LABELS[value] })),
     onCommit: () => update(),
     onReset: () => update(),
   });
