@@ -80,6 +80,11 @@ describe('expected answers in solutions', () => {
   it('renders every answer type', () => {
     expect(answerMarkdown({ type: 'number', unit: 'deg' }, { fields: ['30'] }, 'en')).toBe('$30^\\circ$');
     expect(
+      answerMarkdown({ type: 'axis-angle', unit: 'deg' }, { fields: ['0.5', '0', '-0.5', '120'] }, 'en'),
+    ).toBe(
+      '$\\theta = 120^\\circ,\\ \\mathbf{u} = {\\def\\arraystretch{1.15}\\begin{pmatrix}\\dfrac{1}{2} \\\\[0.6em] 0 \\\\[0.6em] -\\dfrac{1}{2}\\end{pmatrix}}$',
+    );
+    expect(
       answerMarkdown({ type: 'principal-rotation', unit: 'deg' }, { choice: 'z', fields: ['-45'] }, 'en'),
     ).toBe('$R_{z}(-45^\\circ)$');
     expect(

@@ -214,6 +214,8 @@ export function answerMarkdown(answer, expected, lang, optionWords) {
       return `$${quaternionTex(numbers, lang)}$`;
     case 'number':
       return `$${unitTex(numbers[0], answer.unit, lang)}$`;
+    case 'axis-angle':
+      return `$\\theta = ${unitTex(numbers[3], answer.unit ?? 'deg', lang)},\\ \\mathbf{u} = ${columnTex(numbers.slice(0, 3), lang)}$`;
     case 'principal-rotation':
       return `$R_{${expected.choice}}(${unitTex(numbers[0], answer.unit ?? 'deg', lang)})$`;
     case 'euler': {

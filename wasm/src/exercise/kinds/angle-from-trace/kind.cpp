@@ -18,7 +18,8 @@ class AngleFromTrace : public Kind {
     const Vec3 d = niceDirection(rng);
     const int deg = niceTurnDeg(rng, intParam(p, "angleStepDeg"));
     const Mat3 R = matrixFromAxisAngle(d, deg * kDeg);
-    return {{{"R", matrixValue(R)}},
+    const double trace = R[0][0] + R[1][1] + R[2][2];
+    return {{{"R", matrixValue(R)}, {"trace", numberValue(trace)}, {"cosine", numberValue((trace - 1) / 2)}},
             {{"type", "number"}, {"fields", 1}, {"unit", "deg"}},
             fieldsOf(std::vector<double>{double(deg)}),
             {{"deg", deg}}};

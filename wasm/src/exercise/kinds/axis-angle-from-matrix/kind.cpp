@@ -25,7 +25,16 @@ class AxisAngleFromMatrix : public Kind {
     const int deg = half ? 180 : niceTurnDeg(rng, intParam(p, "angleStepDeg"));
     const Mat3 R = matrixFromAxisAngle(d, deg * kDeg);
     const Vec3 u = glm::normalize(d);
-    return {{{"R", matrixValue(R)}},
+    // For the worked solution: the trace, sin θ u from the antisymmetric part, (R + I)/2 = uuᵀ at a half
+    // turn.
+    const double trace = R[0][0] + R[1][1] + R[2][2];
+    const Vec3 w = 0.5 * Vec3(R[1][2] - R[2][1], R[2][0] - R[0][2], R[0][1] - R[1][0]);
+    return {{{"R", matrixValue(R)},
+             {"trace", numberValue(trace)},
+             {"cosine", numberValue((trace - 1) / 2)},
+             {"w", vectorValue(w)},
+             {"sine", numberValue(glm::length(w))},
+             {"uuT", matrixValue(0.5 * (R + Mat3(1.0)))}},
             {{"type", "axis-angle"}, {"fields", 4}, {"unit", "deg"}},
             fieldsOf(std::vector<double>{u.x, u.y, u.z, double(deg)}),
             {{"R", rowMajorValue(R)}}};

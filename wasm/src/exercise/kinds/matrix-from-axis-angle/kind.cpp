@@ -31,7 +31,14 @@ class MatrixFromAxisAngle : public Kind {
           for (const auto& c : candidates(d, deg)) all.push_back(c.second);
           return pairwiseApart(all, maxEntryDiff, 0.05);
         });
-    return {{{"direction", vectorValue(d)}, {"angle", numberValue(deg, "deg")}},
+    // u and U are for the worked solution; the statement shows d and θ.
+    const RodriguesTerms t = rodriguesTerms(d, deg * kDeg);
+    return {{{"direction", vectorValue(d)},
+             {"angle", numberValue(deg, "deg")},
+             {"length", numberValue(glm::length(d))},
+             {"u", vectorValue(glm::normalize(d))},
+             {"U", matrixValue(t.cross)},
+             {"U2", matrixValue(t.crossSquared)}},
             {{"type", "matrix"}, {"fields", 9}},
             fieldsOf(candidates(d, deg)[0].second),
             {{"dir", {d.x, d.y, d.z}}, {"deg", deg}}};

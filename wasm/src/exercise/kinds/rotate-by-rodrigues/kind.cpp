@@ -35,7 +35,16 @@ class RotateByRodrigues : public Kind {
           return pairwiseApart(
               all, [](const Vec3& a, const Vec3& b) { return maxDiff(a, b); }, 0.05);
         });
-    return {{{"direction", vectorValue(d)}, {"angle", numberValue(deg, "deg")}, {"v", vectorValue(v)}},
+    // The pieces are for the worked solution; the statement shows d, θ and v.
+    const RodriguesParts parts = rodriguesParts(d, deg * kDeg, v);
+    return {{{"direction", vectorValue(d)},
+             {"angle", numberValue(deg, "deg")},
+             {"v", vectorValue(v)},
+             {"length", numberValue(glm::length(d))},
+             {"u", vectorValue(glm::normalize(d))},
+             {"along", vectorValue(parts.along)},
+             {"across", vectorValue(parts.across)},
+             {"turned", vectorValue(parts.turned)}},
             {{"type", "vector"}, {"fields", 3}},
             fieldsOf(candidates(d, deg, v)[0].second),
             {{"dir", {d.x, d.y, d.z}}, {"deg", deg}, {"v", {v.x, v.y, v.z}}}};

@@ -35,12 +35,14 @@ class SameRotation : public Kind {
     if (pair == "half-turn") deg1 = 180, deg2 = 180, d2 = -d2;
     if (pair == "axis-only") d2 = -d2;
     if (pair == "angle-only") deg2 = -deg;
-    const bool same =
-        maxEntryDiff(matrixFromAxisAngle(d, deg1 * kDeg), matrixFromAxisAngle(d2, deg2 * kDeg)) < 1e-9;
+    const Mat3 R1 = matrixFromAxisAngle(d, deg1 * kDeg), R2 = matrixFromAxisAngle(d2, deg2 * kDeg);
+    const bool same = maxEntryDiff(R1, R2) < 1e-9;
     return {{{"angle1", numberValue(deg1, "deg")},
              {"direction1", vectorValue(d)},
              {"angle2", numberValue(deg2, "deg")},
-             {"direction2", vectorValue(d2)}},
+             {"direction2", vectorValue(d2)},
+             {"R1", matrixValue(R1)},
+             {"R2", matrixValue(R2)}},
             {{"type", "choice"}, {"options", {"same", "different"}}},
             {{"choice", same ? "same" : "different"}},
             {{"same", same}, {"pair", pair}}};
