@@ -5,6 +5,7 @@
 // ±1. The checks use the engine's JSON output and the reference maths (reference.hpp) only.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -189,4 +190,100 @@ TEST(ExerciseVariants, ACosineEntryIsNotABareZeroOrOne) {
   }
   EXPECT_EQ(trivial, 0);
   EXPECT_GE(answers.size(), 4u);
+}
+
+// Lesson 3's kinds (axis, angle, Rodrigues): the axis is a skew direction with integer coordinates
+// and an integer length (so u has exact coordinates), never along a coordinate axis nor in a
+// coordinate plane; the angle is never 0° and never 180° except in the half-turn exercise, where it
+// always is; a vector to rotate is neither along the axis nor across it; both answers of
+// same-rotation come up, and so do its half turns. Every check reads the statement's values (or the
+// axis the shown matrix turns about, by the reference maths), never the kind's own choices.
+namespace {
+const std::set<std::string> kAxisAngleKinds = {"matrix-from-axis-angle", "cross-matrix",
+                                               "rotate-by-rodrigues",    "angle-from-trace",
+                                               "axis-angle-from-matrix", "same-rotation"};
+
+double length(const ref::V3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+// Integer coordinates, none zero, and an integer length.
+bool niceSkewDirection(const ref::V3& d) {
+  for (double x : d)
+    if (x == 0 || x != std::round(x)) return false;
+  return std::abs(length(d) - std::round(length(d))) < 1e-12;
+}
+
+// The unit axis of a rotation matrix (θ in (0°, 180°]): from R − Rᵀ, or from (R + I)/2 at a half turn.
+ref::V3 axisOfMatrix(const ref::M3& R) {
+  const ref::V3 w = {R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};
+  if (length(w) > 1e-6) return {w[0] / length(w), w[1] / length(w), w[2] / length(w)};
+  int j = 0;
+  for (int k = 1; k < 3; ++k)
+    if (R[k][k] > R[j][j]) j = k;
+  const ref::V3 c = {(R[0][j] + (j == 0)) / 2, (R[1][j] + (j == 1)) / 2, (R[2][j] + (j == 2)) / 2};
+  return {c[0] / length(c), c[1] / length(c), c[2] / length(c)};
+}
+}  // namespace
+
+TEST(ExerciseVariants, AxisAngleExercisesTurnAboutSkewAxesByRealAngles) {
+  int exercises = 0;
+  for (const auto& e : lessonExercises()) {
+    if (!kAxisAngleKinds.count(e.kind)) continue;
+    ++exercises;
+    const bool halfTurn = e.params.value("halfTurn", false);
+    std::set<std::string> axes;
+    std::set<long> angles;
+    int same = 0, halfTurns = 0;
+    for (int n = 0; n < kSeeds; ++n) {
+      const Json v = variantOf(e, n);
+      const Json& x = v["values"];
+      ref::V3 u;
+      if (x.contains("direction") || x.contains("direction1")) {
+        const ref::V3 d = valueVector(x, x.contains("direction") ? "direction" : "direction1");
+        EXPECT_TRUE(niceSkewDirection(d)) << e.id << " " << x.dump();
+        u = {d[0] / length(d), d[1] / length(d), d[2] / length(d)};
+      } else {
+        u = axisOfMatrix(valueMatrix(x, "R"));
+      }
+      for (double c : u)
+        EXPECT_GT(std::abs(c), 0.1) << e.id << ": an axis in a coordinate plane " << x.dump();
+      axes.insert(Json(std::vector<long>{std::lround(std::abs(u[0]) * 1e6), std::lround(std::abs(u[1]) * 1e6),
+                                         std::lround(std::abs(u[2]) * 1e6)})
+                      .dump());
+      // The angle the statement shows, or the one the shown matrix turns by (from its trace).
+      double deg;
+      if (x.contains("angle1")) {
+        deg = x["angle1"]["value"];
+        same += v["expected"]["choice"] == "same";
+        halfTurns += deg == 180;
+      } else if (x.contains("angle")) {
+        deg = x["angle"]["value"];
+      } else if (x.contains("R")) {
+        const ref::M3 R = valueMatrix(x, "R");
+        deg = std::acos(std::clamp((R[0][0] + R[1][1] + R[2][2] - 1) / 2, -1.0, 1.0)) / kDegToRad;
+      } else {
+        continue;  // cross-matrix: an axis and no angle
+      }
+      angles.insert(std::lround(deg));
+      EXPECT_GT(std::abs(std::remainder(deg, 360.0)), 1) << e.id << ": the identity";
+      if (halfTurn)
+        EXPECT_NEAR(deg, 180, 1e-6) << e.id;
+      else if (e.kind != "same-rotation")
+        EXPECT_GT(std::abs(std::abs(std::remainder(deg, 360.0)) - 180), 1) << e.id << ": a half turn";
+      if (x.contains("v")) {  // rotate-by-rodrigues: the part along the axis and the part across both count
+        const ref::V3 w = valueVector(x, "v");
+        const double along = std::abs(u[0] * w[0] + u[1] * w[1] + u[2] * w[2]);
+        EXPECT_GT(along, 0.1 * length(w)) << e.id << " " << x.dump();
+        EXPECT_LT(along, 0.99 * length(w)) << e.id << " " << x.dump();
+      }
+    }
+    // Many axes up to sign (5 triples, their orders and signs), and every angle of the step.
+    EXPECT_GE(axes.size(), 20u) << e.id;
+    if (!halfTurn && e.kind != "cross-matrix") EXPECT_GE(angles.size(), 3u) << e.id;
+    if (e.kind == "same-rotation") {
+      EXPECT_GT(same, 4 * kSeeds / 10) << e.id;
+      EXPECT_LT(same, 6 * kSeeds / 10) << e.id;
+      EXPECT_GT(halfTurns, kSeeds / 12) << e.id;
+    }
+  }
+  EXPECT_GE(exercises, 7);
 }

@@ -23,9 +23,10 @@ class SameRotation : public Kind {
     const int deg = niceTurnDeg(rng, intParam(p, "angleStepDeg"));
     const double scale = rng.pick(std::vector<double>{1, 2, 3});  // d₂ may be a multiple of d₁
     // What the second pair is, relative to the first; the judge reads it back from `hidden`.
-    static const std::vector<std::string> kPairs = {"both-flipped", "full-turn", "complement",
-                                                    "half-turn",    "axis-only", "angle-only"};
-    const std::string pair = rng.pick(kPairs);
+    // Half the pairs are the same rotation, so that always answering one way scores half.
+    static const std::vector<std::string> kSame = {"both-flipped", "full-turn", "complement", "half-turn"};
+    static const std::vector<std::string> kDifferent = {"axis-only", "angle-only"};
+    const std::string pair = rng.pick(rng.integer(0, 1) ? kSame : kDifferent);
     const int turns = rng.integer(0, 1) ? 1 : -1;
     int deg1 = deg, deg2 = deg;
     Vec3 d2 = scale * d;
