@@ -7,11 +7,6 @@
 
 namespace rot::exercise {
 namespace {
-// Directions with small integer coordinates whose length is an integer, so u is exact by hand.
-const std::vector<Vec3> kDirections = {Vec3(1, 0, 0),  Vec3(0, 1, 0),  Vec3(0, 0, 1),
-                                       Vec3(1, 2, 2),  Vec3(2, -1, 2), Vec3(0, 3, 4),
-                                       Vec3(4, 0, -3), Vec3(2, 3, 6),  Vec3(-1, 2, 2)};
-
 class QuatFromAxisAngle : public Kind {
  public:
   std::string name() const override { return "quat-from-axis-angle"; }
@@ -24,8 +19,9 @@ class QuatFromAxisAngle : public Kind {
     int deg = 0;
     generateDistinct<int>(
         [&] {
-          dir = rng.pick(kDirections);
-          if (rng.integer(0, 1)) dir = -dir;
+          // Integer coordinates and length, never along a coordinate axis: u is exact by hand and the
+          // unnormalized mistake always shows.
+          dir = niceDirection(rng);
           deg = std::abs(niceAngleDeg(rng, intParam(p, "angleStepDeg")));
           return 0;
         },
