@@ -102,7 +102,7 @@ export function mount(host, { core, props, lang, save }) {
       [0, 1, 2].map((i) => (i === least ? 1 : 0)),
     );
     const across = w.map((c) => (0.85 * c) / norm(w));
-    const heights = [0.45, -0.35];
+    const heights = [0.15, -0.4];
     let off = 0;
     return [0, 1, 2].map((i) => {
       if (i === onAxis) return u.map((c) => 0.9 * c);
