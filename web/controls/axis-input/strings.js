@@ -5,7 +5,7 @@
 export const STRINGS = {
   'axisInput.legend': { fr: 'Axe (normalisé par le cœur)', en: 'Axis (normalized by the core)' },
   'axisInput.zero': {
-    fr: 'Le vecteur nul n’a pas de direction : ce n’est pas un axe. L’axe précédent est conservé.',
+    fr: 'Le vecteur nul n’a pas de direction : ce n’est pas un axe. L’axe précédent est conservé.',
     en: 'The zero vector has no direction: it is not an axis. The previous axis is kept.',
   },
 };

@@ -4,7 +4,7 @@
  */
 export const STRINGS = {
   'prediction.ask': {
-    fr: 'Choisissez votre réponse : le résultat s’affiche ensuite.',
+    fr: 'Choisissez votre réponse : le résultat s’affiche ensuite.',
     en: 'Pick your answer: the result shows next.',
   },
   'prediction.committed': {
@@ -12,11 +12,11 @@ export const STRINGS = {
     en: 'Answer noted. Compare with the result.',
   },
   'prediction.right': {
-    fr: 'Bien vu : le résultat vous donne raison.',
+    fr: 'Bien vu : le résultat vous donne raison.',
     en: 'Well seen: the result agrees with you.',
   },
   'prediction.wrong': {
-    fr: 'Pas tout à fait : regardez le résultat pour voir pourquoi.',
+    fr: 'Pas tout à fait : regardez le résultat pour voir pourquoi.',
     en: 'Not quite: look at the result to see why.',
   },
   'prediction.again': { fr: 'Nouvelle prédiction', en: 'Predict again' },

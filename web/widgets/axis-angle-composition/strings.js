@@ -27,23 +27,23 @@ export const STRINGS = {
   },
   'composition.choice.out': { fr: 'hors du plan de u₁ et u₂', en: 'out of the plane of u₁ and u₂' },
   'composition.result': {
-    fr: 'R₂R₁ : angle {angle}, axe u = {axis}',
+    fr: 'R₂R₁ : angle {angle}, axe u = {axis}',
     en: 'R₂R₁: angle {angle}, axis u = {axis}',
   },
   'composition.where': {
-    fr: 'Composante de u hors du plan de u₁ et u₂ : {out}',
+    fr: 'Composante de u hors du plan de u₁ et u₂ : {out}',
     en: 'Component of u out of the plane of u₁ and u₂: {out}',
   },
   'composition.other': {
-    fr: 'L’autre ordre, R₁R₂ : angle {angle}, axe {axis}',
+    fr: 'L’autre ordre, R₁R₂ : angle {angle}, axe {axis}',
     en: 'The other order, R₁R₂: angle {angle}, axis {axis}',
   },
   'composition.gibbs': {
-    fr: 'Vecteurs de Gibbs : (g₂ + g₁ + g₂ × g₁)/(1 − g₂ · g₁) = {formula} ; celui de R₂R₁ : {core}',
+    fr: 'Vecteurs de Gibbs : (g₂ + g₁ + g₂ × g₁)/(1 − g₂ · g₁) = {formula} ; celui de R₂R₁ : {core}',
     en: 'Gibbs vectors: (g₂ + g₁ + g₂ × g₁)/(1 − g₂ · g₁) = {formula}; that of R₂R₁: {core}',
   },
   'composition.gibbsInfinite': {
-    fr: 'Vecteurs de Gibbs : l’un des trois est infini (demi-tour), la formule ne s’applique pas.',
+    fr: 'Vecteurs de Gibbs : l’un des trois est infini (demi-tour), la formule ne s’applique pas.',
     en: 'Gibbs vectors: one of the three is infinite (a half turn), the formula does not apply.',
   },
 };

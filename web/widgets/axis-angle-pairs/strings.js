@@ -30,7 +30,7 @@ export const STRINGS = {
     en: 'Pick a second pair above.',
   },
   'axisAnglePairs.distance': {
-    fr: 'Écart entre les deux rotations : {distance}° — {verdict}',
+    fr: 'Écart entre les deux rotations : {distance}° — {verdict}',
     en: 'Distance between the two rotations: {distance}° — {verdict}',
   },
   'axisAnglePairs.same': { fr: 'la même rotation', en: 'the same rotation' },

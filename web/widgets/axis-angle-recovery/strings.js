@@ -22,15 +22,15 @@ export const STRINGS = {
   'recovery.preset.nearHalf': { fr: 'θ = π − 10⁻⁷', en: 'θ = π − 10⁻⁷' },
   'recovery.preset.half': { fr: 'θ = π', en: 'θ = π' },
   'recovery.typed': {
-    fr: 'Ou tapez une matrice (l’angle vrai est alors inconnu ; le résidu dit si le résultat redonne la matrice) :',
+    fr: 'Ou tapez une matrice (l’angle vrai est alors inconnu ; le résidu dit si le résultat redonne la matrice) :',
     en: 'Or type a matrix (the true angle is then unknown; the residual says whether the result gives the matrix back):',
   },
   'recovery.notRotation': {
-    fr: 'Cette matrice n’est pas une rotation (écart à l’orthogonalité {orth}, déterminant {det}) : elle n’a ni axe ni angle, et le cœur refuse de les lire. Le tableau garde la dernière rotation lue.',
+    fr: 'Cette matrice n’est pas une rotation (écart à l’orthogonalité {orth}, déterminant {det}) : elle n’a ni axe ni angle, et le cœur refuse de les lire. Le tableau garde la dernière rotation lue.',
     en: 'This matrix is not a rotation (off orthogonal by {orth}, determinant {det}): it has no axis and no angle, and the core refuses to read them. The table keeps the last rotation read.',
   },
   'recovery.parts': {
-    fr: 'tr M = {trace} ; (tr M − 1)/2 = {cos} ; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
+    fr: 'tr M = {trace} ; (tr M − 1)/2 = {cos} ; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
     en: 'tr M = {trace}; (tr M − 1)/2 = {cos}; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
   },
   'recovery.question': {

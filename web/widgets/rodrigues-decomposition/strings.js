@@ -13,7 +13,7 @@ export const STRINGS = {
     en: 'the axis u, the vector v, its parts P v and (I − P) v, u × v, and after your answer the image R v',
   },
   'decomposition.hint': {
-    fr: 'Glisser la pointe de v : la déplacer (Maj : de haut en bas). Glisser ailleurs : tourner la vue. Survolez une ligne de la dérivation pour allumer ses vecteurs.',
+    fr: 'Glisser la pointe de v : la déplacer (Maj : de haut en bas). Glisser ailleurs : tourner la vue. Survolez une ligne de la dérivation pour allumer ses vecteurs.',
     en: 'Drag the tip of v: move it (Shift: up and down). Drag elsewhere: turn the view. Hover a line of the derivation to light its vectors.',
   },
   'decomposition.vector': { fr: 'Le vecteur v', en: 'The vector v' },
@@ -27,7 +27,7 @@ export const STRINGS = {
   'decomposition.choice.none': { fr: 'aucune', en: 'none' },
   'decomposition.derivation': { fr: 'La dérivation, ligne à ligne', en: 'The derivation, line by line' },
   'decomposition.lengths': {
-    fr: '‖(I − P) v‖ = {across}, ‖u × v‖ = {turned} : même longueur, à 90° l’un de l’autre',
+    fr: '‖(I − P) v‖ = {across}, ‖u × v‖ = {turned} : même longueur, à 90° l’un de l’autre',
     en: '‖(I − P) v‖ = {across}, ‖u × v‖ = {turned}: the same length, at 90° to each other',
   },
 };

@@ -24,11 +24,11 @@ export const STRINGS = {
   },
   'rodriguesMatrix.onVector': { fr: 'Ce que chaque terme fait à v', en: 'What each term does to v' },
   'rodriguesMatrix.identities': {
-    fr: 'Vérifications : ‖Uᵀ + U‖ = {antisymmetric}, ‖U² − (uuᵀ − I)‖ = {square}, ‖U v − u × v‖ = {cross}',
+    fr: 'Vérifications : ‖Uᵀ + U‖ = {antisymmetric}, ‖U² − (uuᵀ − I)‖ = {square}, ‖U v − u × v‖ = {cross}',
     en: 'Checks: ‖Uᵀ + U‖ = {antisymmetric}, ‖U² − (uuᵀ − I)‖ = {square}, ‖U v − u × v‖ = {cross}',
   },
   'rodriguesMatrix.compare': {
-    fr: 'Écart entre la somme et la matrice du cœur : {error}',
+    fr: 'Écart entre la somme et la matrice du cœur : {error}',
     en: 'Gap between the sum and the core’s matrix: {error}',
   },
 };

@@ -12,7 +12,7 @@ export const STRINGS = {
     en: 'the turned body, three marked points, and after your answer the rotation’s axis and the points’ circles',
   },
   'rotationAxis.hint': {
-    fr: 'Glisser sur l’objet : le tourner. Glisser ailleurs : tourner la vue.',
+    fr: 'Glisser sur l’objet : le tourner. Glisser ailleurs : tourner la vue.',
     en: 'Drag the body: turn it. Drag elsewhere: turn the view.',
   },
   'rotationAxis.question': {
@@ -24,15 +24,15 @@ export const STRINGS = {
     en: 'Axis u = {axis}, angle θ = {angle}',
   },
   'rotationAxis.fixed': {
-    fr: 'R u − u : écart {error} (l’axe est fixe)',
+    fr: 'R u − u : écart {error} (l’axe est fixe)',
     en: 'R u − u: off by {error} (the axis is fixed)',
   },
   'rotationAxis.point': {
-    fr: '{name} : distance à l’axe {before} avant, {after} après ; déplacement le long de u : {along}',
+    fr: '{name} : distance à l’axe {before} avant, {after} après ; déplacement le long de u : {along}',
     en: '{name}: distance to the axis {before} before, {after} after; motion along u: {along}',
   },
   'rotationAxis.identity': {
-    fr: 'C’est l’identité : tous les points restent en place, et n’importe quel axe convient.',
+    fr: 'C’est l’identité : tous les points restent en place, et n’importe quel axe convient.',
     en: 'This is the identity: every point stays put, and any axis will do.',
   },
 };

@@ -25,7 +25,7 @@ export const STRINGS = {
   },
   'rotationVectors.infinite': { fr: 'infini', en: 'infinite' },
   'rotationVectors.jump': {
-    fr: 'Au-delà de 180°, le cœur décrit la même rotation par l’angle 360° − θ autour de −u : θu et tan(θ/4) u sautent, tan(θ/2) u ne change pas.',
+    fr: 'Au-delà de 180°, le cœur décrit la même rotation par l’angle 360° − θ autour de −u : θu et tan(θ/4) u sautent, tan(θ/2) u ne change pas.',
     en: 'Beyond 180° the core describes the same rotation by the angle 360° − θ about −u: θu and tan(θ/4) u jump, tan(θ/2) u does not change.',
   },
   'rotationVectors.chart': {
