@@ -13,7 +13,7 @@ export const STRINGS = {
     en: 'the body and frame moved by M, the axis read by atan2, and after your answer the one read by arc cosine',
   },
   'recovery.presets': {
-    fr: 'Une rotation R(θ, u) construite par le cœur :',
+    fr: 'Une rotation R(θ, u) construite par le cœur :',
     en: 'A rotation R(θ, u) built by the core:',
   },
   'recovery.preset.tiny': { fr: 'θ = 10⁻⁷ rad', en: 'θ = 10⁻⁷ rad' },
@@ -22,7 +22,7 @@ export const STRINGS = {
   'recovery.preset.nearHalf': { fr: 'θ = π − 10⁻⁷', en: 'θ = π − 10⁻⁷' },
   'recovery.preset.half': { fr: 'θ = π', en: 'θ = π' },
   'recovery.typed': {
-    fr: 'Ou tapez une matrice (l’angle vrai est alors inconnu ; le résidu dit si le résultat redonne la matrice) :',
+    fr: 'Ou tapez une matrice (l’angle vrai est alors inconnu ; le résidu dit si le résultat redonne la matrice) :',
     en: 'Or type a matrix (the true angle is then unknown; the residual says whether the result gives the matrix back):',
   },
   'recovery.notRotation': {
@@ -34,7 +34,7 @@ export const STRINGS = {
     en: 'tr M = {trace}; (tr M − 1)/2 = {cos}; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
   },
   'recovery.question': {
-    fr: 'Près de θ = 0, laquelle des deux recettes se trompera le plus sur l’angle ?',
+    fr: 'Près de θ = 0, laquelle des deux recettes se trompera le plus sur l’angle ?',
     en: 'Near θ = 0, which of the two recipes will be further off in the angle?',
   },
   'recovery.choice.trace': { fr: 'arccos de la trace', en: 'arc cosine of the trace' },

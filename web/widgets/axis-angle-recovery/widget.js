@@ -89,14 +89,16 @@ export function mount(host, { core, props, lang, save }) {
           .map((name) => `<button type="button" data-preset="${name}"></button>`)
           .join('')}</div>
         <div class="axis-box"></div>
-        <p class="readout-line" data-label="typed"></p>
-        <div class="matrix-box"></div>
-        <p class="readout-line recovery-warning" data-readout="defect" hidden></p>
       </div>
       <div class="readout-column" aria-live="polite">
         <p class="readout-formula" data-readout="parts"></p>
         <div class="prediction-box"></div>
       </div>
+    </div>
+    <div class="recovery-typed">
+      <p class="readout-line" data-label="typed"></p>
+      <div class="matrix-box"></div>
+      <p class="readout-line recovery-warning" data-readout="defect" hidden></p>
     </div>
     <div class="recovery-results" data-reveal="hidden">
       <table class="recovery-table">

@@ -18,7 +18,7 @@ export const STRINGS = {
   },
   'decomposition.vector': { fr: 'Le vecteur v', en: 'The vector v' },
   'decomposition.question': {
-    fr: 'Quand v tourne autour de u, quelle partie de v ne bouge pas ?',
+    fr: 'Quand v tourne autour de u, quelle partie de v ne bouge pas ?',
     en: 'When v turns about u, which part of v does not move?',
   },
   'decomposition.choice.along': { fr: 'P v, le long de l’axe', en: 'P v, along the axis' },

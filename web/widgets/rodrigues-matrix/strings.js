@@ -14,7 +14,7 @@ export const STRINGS = {
   },
   'rodriguesMatrix.vector': { fr: 'Le vecteur v', en: 'The vector v' },
   'rodriguesMatrix.question': {
-    fr: 'Pour θ = 180°, lequel des deux termes s’annule ?',
+    fr: 'Pour θ = 180°, lequel des deux termes s’annule ?',
     en: 'At θ = 180°, which of the two terms vanishes?',
   },
   'rodriguesMatrix.none': { fr: 'aucun', en: 'neither' },

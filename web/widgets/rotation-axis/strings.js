@@ -16,7 +16,7 @@ export const STRINGS = {
     en: 'Drag the body: turn it. Drag elsewhere: turn the view.',
   },
   'rotationAxis.question': {
-    fr: 'Un seul des trois points marqués ne bouge pas sous cette rotation. Lequel ?',
+    fr: 'Un seul des trois points marqués ne bouge pas sous cette rotation. Lequel ?',
     en: 'Only one of the three marked points does not move under this rotation. Which one?',
   },
   'rotationAxis.axisAngle': {

@@ -13,7 +13,7 @@ export const STRINGS = {
     en: 'the turned body and the three vectors along its axis',
   },
   'rotationVectors.question': {
-    fr: 'Pour quel angle le vecteur de Gibbs tan(θ/2) u devient-il infini ?',
+    fr: 'Pour quel angle le vecteur de Gibbs tan(θ/2) u devient-il infini ?',
     en: 'At which angle does the Gibbs vector tan(θ/2) u become infinite?',
   },
   'rotationVectors.never': { fr: 'jamais', en: 'never' },
