@@ -13,7 +13,7 @@ export const STRINGS = {
     en: 'the body and frame moved by M, the axis read by atan2, and after your answer the one read by arc cosine',
   },
   'recovery.presets': {
-    fr: 'Une rotation R(θ, u) construite par le cœur :',
+    fr: 'Une rotation R(θ, u) construite par le cœur :',
     en: 'A rotation R(θ, u) built by the core:',
   },
   'recovery.preset.tiny': { fr: 'θ = 10⁻⁷ rad', en: 'θ = 10⁻⁷ rad' },
@@ -22,19 +22,19 @@ export const STRINGS = {
   'recovery.preset.nearHalf': { fr: 'θ = π − 10⁻⁷', en: 'θ = π − 10⁻⁷' },
   'recovery.preset.half': { fr: 'θ = π', en: 'θ = π' },
   'recovery.typed': {
-    fr: 'Ou tapez une matrice (l’angle vrai est alors inconnu ; le résidu dit si le résultat redonne la matrice) :',
+    fr: 'Ou tapez une matrice (l’angle vrai est alors inconnu ; le résidu dit si le résultat redonne la matrice) :',
     en: 'Or type a matrix (the true angle is then unknown; the residual says whether the result gives the matrix back):',
   },
   'recovery.notRotation': {
-    fr: 'Cette matrice n’est pas une rotation (écart à l’orthogonalité {orth}, déterminant {det}) : elle n’a ni axe ni angle, et le cœur refuse de les lire. Le tableau garde la dernière rotation lue.',
+    fr: 'Cette matrice n’est pas une rotation (écart à l’orthogonalité {orth}, déterminant {det}) : elle n’a ni axe ni angle, et le cœur refuse de les lire. Le tableau garde la dernière rotation lue.',
     en: 'This matrix is not a rotation (off orthogonal by {orth}, determinant {det}): it has no axis and no angle, and the core refuses to read them. The table keeps the last rotation read.',
   },
   'recovery.parts': {
-    fr: 'tr M = {trace} ; (tr M − 1)/2 = {cos} ; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
+    fr: 'tr M = {trace} ; (tr M − 1)/2 = {cos} ; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
     en: 'tr M = {trace}; (tr M − 1)/2 = {cos}; ‖a‖ = ‖vee(M − Mᵀ)/2‖ = {sin}',
   },
   'recovery.question': {
-    fr: 'Près de θ = 0, laquelle des deux recettes se trompera le plus sur l’angle ?',
+    fr: 'Près de θ = 0, laquelle des deux recettes se trompera le plus sur l’angle ?',
     en: 'Near θ = 0, which of the two recipes will be further off in the angle?',
   },
   'recovery.choice.trace': { fr: 'arccos de la trace', en: 'arc cosine of the trace' },

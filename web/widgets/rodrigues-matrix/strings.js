@@ -14,7 +14,7 @@ export const STRINGS = {
   },
   'rodriguesMatrix.vector': { fr: 'Le vecteur v', en: 'The vector v' },
   'rodriguesMatrix.question': {
-    fr: 'Pour θ = 180°, lequel des deux termes s’annule ?',
+    fr: 'Pour θ = 180°, lequel des deux termes s’annule ?',
     en: 'At θ = 180°, which of the two terms vanishes?',
   },
   'rodriguesMatrix.none': { fr: 'aucun', en: 'neither' },
@@ -24,11 +24,11 @@ export const STRINGS = {
   },
   'rodriguesMatrix.onVector': { fr: 'Ce que chaque terme fait à v', en: 'What each term does to v' },
   'rodriguesMatrix.identities': {
-    fr: 'Vérifications : ‖Uᵀ + U‖ = {antisymmetric}, ‖U² − (uuᵀ − I)‖ = {square}, ‖U v − u × v‖ = {cross}',
+    fr: 'Vérifications : ‖Uᵀ + U‖ = {antisymmetric}, ‖U² − (uuᵀ − I)‖ = {square}, ‖U v − u × v‖ = {cross}',
     en: 'Checks: ‖Uᵀ + U‖ = {antisymmetric}, ‖U² − (uuᵀ − I)‖ = {square}, ‖U v − u × v‖ = {cross}',
   },
   'rodriguesMatrix.compare': {
-    fr: 'Écart entre la somme et la matrice du cœur : {error}',
+    fr: 'Écart entre la somme et la matrice du cœur : {error}',
     en: 'Gap between the sum and the core’s matrix: {error}',
   },
 };
