@@ -65,6 +65,13 @@ const CALLS = {
   },
   matrixFromAxisAngle: () => core.matrixFromAxisAngle([0, 0, 2], Math.PI / 2)[3] > 0.999,
   axisAngleFromMatrix: () => core.axisAngleFromMatrix(m).axis[2] === 1,
+  rodriguesParts: () => core.rodriguesParts([0, 0, 2], Math.PI / 2, [1, 0, 1]).image[1] > 0.999,
+  rodriguesTerms: () => core.rodriguesTerms([0, 0, 2], Math.PI / 2).matrix[3] > 0.999,
+  axisAngleByTrace: () => {
+    const r = core.axisAngleByTrace(m);
+    return r.axisDefined && r.axis[2] === 1 && r.angle === Math.PI / 2;
+  },
+  axisAngleByAtan2: () => core.axisAngleByAtan2(m).axis[2] === 1,
   matrixFromRotationVector: () => core.matrixFromRotationVector([0, 0, 0])[0] === 1,
   rotationVectorFromMatrix: () => core.rotationVectorFromMatrix(m)[2] > 1.57,
   quatFromRotationVector: () => core.quatFromRotationVector([0, 0, 0])[0] === 1,
