@@ -1,7 +1,7 @@
 // Lesson 3's exercises in Chromium, as a student: one exercise of each kind answered with a classic mistake
 // (built in node from the variant's statement, tests/site/rodrigues-mistakes.js) and then right, reading the
 // feedback the page shows after each. The half turn is answered with the opposite axis, which is right too.
-// Screenshots of two panels at desktop and phone widths go to test-output/screenshots/.
+// Screenshots of every panel at desktop width, and of two at phone width, go to test-output/screenshots/.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { mkdir } from 'node:fs/promises';
@@ -138,7 +138,7 @@ describe('lesson 3 exercises, as a student', () => {
     expect(right.verdict, right.text).toBe('correct');
     expect(right.text).toMatch(/Right!/);
     expect(await panel(id).locator('.ex-solution .katex').count()).toBeGreaterThan(0);
-    if (id === 'matrix-from-axis-angle' || id === 'half-turn-axis') await shoot(panel(id), `${id}-desktop`);
+    await shoot(panel(id), `${id}-desktop`);
   });
 
   it('fits a phone: no horizontal overflow, and the panels shot at 390 px', async () => {
