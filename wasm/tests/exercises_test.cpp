@@ -95,6 +95,32 @@ TEST(Exercises, ExpectedEquivalentPerturbedAndMisconceptionsOverThousandsOfVaria
   }
 }
 
+// The loop above draws every kind with its default params; the half turn of axis-angle-from-matrix is a param
+// (halfTurn), so its variants go through the same specification here: both axes right, every mistake named,
+// and no acos-axis-sign (a half turn is its own inverse, so that mistake cannot be told from the right
+// answer).
+TEST(Exercises, TheHalfTurnsOfAxisAngleFromMatrixOverThousandsOfVariants) {
+  const std::string kind = "axis-angle-from-matrix";
+  const Json params = {{"halfTurn", true}};
+  const KindSpec spec = allSpecs().at(kind);
+  std::map<std::string, int> fired;
+  for (int n = 0; n < kVariants; ++n) {
+    const std::string seed = seedOf(kind + "-half-turn", n);
+    const Json v = generate(kind, params, seed);
+    auto gradeOf = [&](const Json& sub) { return grade(kind, params, seed, sub, Json::object()); };
+    ASSERT_EQ(numbersOf(v["expected"])[3], 180) << seed;
+    EXPECT_TRUE(gradeOf(v["expected"])["correct"].get<bool>()) << seed;
+    for (const Json& eq : spec.equivalents(v)) EXPECT_TRUE(gradeOf(eq)["correct"].get<bool>()) << eq.dump();
+    for (const auto& [code, sub] : spec.mistakes(v)) {
+      EXPECT_NE(code, "acos-axis-sign") << seed;
+      EXPECT_EQ(gradeOf(sub)["misconception"], code) << seed << " " << sub.dump();
+      ++fired[code];
+    }
+  }
+  EXPECT_EQ(fired["unnormalized"], kVariants);
+  EXPECT_EQ(fired["degrees-radians"], kVariants);
+}
+
 TEST(Exercises, PartialCreditComesFromTheLessonData) {
   const std::string seed = seedOf("quat-from-axis-angle", 1);
   const Json v = generate("quat-from-axis-angle", Json::object(), seed);
