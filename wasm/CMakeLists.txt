@@ -14,6 +14,7 @@ set(ROT_SOURCES
   src/interpolation.cpp
   src/matrix.cpp
   src/normalization.cpp
+  src/number_reader.cpp
   src/quaternion.cpp)
 # The exercise engine: its own library and its own wasm module (loaded only when an exercise opens).
 # Each kind is a folder of src/exercise/kinds/ with its kind.cpp and its test specification spec.cpp.

@@ -16,7 +16,7 @@
 #include "../src/exercise/kinds/kinds.hpp"
 #include "reference.hpp"
 #include "rot/exercise/exercise.hpp"
-#include "rot/exercise/parse.hpp"
+#include "rot/number_reader.hpp"
 
 namespace rot::exercise::spec {
 
@@ -38,7 +38,7 @@ inline Json submit(const std::vector<double>& numbers) {
 }
 inline std::vector<double> numbersOf(const Json& submission) {
   std::vector<double> v;
-  for (const Json& f : submission["fields"]) v.push_back(parseNumber(f.get<std::string>()).value);
+  for (const Json& f : submission["fields"]) v.push_back(rot::readNumber(f.get<std::string>()).value);
   return v;
 }
 inline ref::M3 matrixOf(const std::vector<double>& a) {

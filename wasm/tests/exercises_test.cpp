@@ -119,9 +119,13 @@ TEST(Exercises, BadInputIsReportedNotThrownAndNotCounted) {
   abc[4] = "abc";
   empty[0] = "  ";
   nan[8] = "NaN";
-  EXPECT_EQ(g({{"fields", abc}}), (Json{{"status", "invalid"}, {"code", "not-a-number"}, {"field", 4}}));
+  EXPECT_EQ(
+      g({{"fields", abc}}),
+      (Json{{"status", "invalid"}, {"code", "unknown-word"}, {"field", 4}, {"fragment", "abc"}, {"at", 0}}));
   EXPECT_EQ(g({{"fields", empty}})["code"], "empty");
-  EXPECT_EQ(g({{"fields", nan}})["code"], "not-a-number");
+  EXPECT_EQ(g({{"fields", nan}})["code"], "unknown-word");
+  EXPECT_EQ(g({{"fields", {Json::object(), "0", "0", "0", "0", "0", "0", "0", "0"}}})["code"],
+            "not-a-number");
   EXPECT_EQ(g({{"fields", {"1", "2"}}})["code"], "wrong-count");
   EXPECT_EQ(g(Json("a string"))["code"], "malformed");
   EXPECT_EQ(g({{"fields", {nullptr, "0", "0", "0", "0", "0", "0", "0", "0"}}})["code"], "empty");
@@ -160,28 +164,7 @@ TEST(Exercises, TheRngIsUniformEnoughAndItsIntegersUnbiased) {
   EXPECT_NEAR(sum / 100000, 0.5, 0.005);
 }
 
-TEST(AnswerParsing, WhatStudentsType) {
-  auto v = [](const std::string& s) { return parseNumber(s).value; };
-  EXPECT_DOUBLE_EQ(v("0.5"), 0.5);
-  EXPECT_DOUBLE_EQ(v("0,5"), 0.5);
-  EXPECT_DOUBLE_EQ(v(" -1/2 "), -0.5);
-  EXPECT_DOUBLE_EQ(v("√2/2"), std::sqrt(2.0) / 2);
-  EXPECT_DOUBLE_EQ(v("sqrt(3)/2"), std::sqrt(3.0) / 2);
-  EXPECT_DOUBLE_EQ(v("-√3/2"), -std::sqrt(3.0) / 2);
-  EXPECT_DOUBLE_EQ(v("2pi/3"), 2 * ref::kPi / 3);
-  EXPECT_DOUBLE_EQ(v("π"), ref::kPi);
-  EXPECT_DOUBLE_EQ(v("1e-3"), 1e-3);
-  EXPECT_DOUBLE_EQ(v("2^0.5"), std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(v("(1+2)*3"), 9);
-  EXPECT_DOUBLE_EQ(v("−0.25"), -0.25);  // the Unicode minus sign
-  EXPECT_EQ(parseNumber("").error, ParseError::Empty);
-  EXPECT_EQ(parseNumber("abc").error, ParseError::NotANumber);
-  EXPECT_EQ(parseNumber("1,5,3").error, ParseError::NotANumber);
-  EXPECT_EQ(parseNumber("1/0").error, ParseError::NotFinite);
-  EXPECT_EQ(parseNumber("NaN").error, ParseError::NotANumber);
-  EXPECT_EQ(parseNumber("((((1").error, ParseError::NotANumber);
-  EXPECT_EQ(parseNumber(std::string(500, '(')).error, ParseError::NotANumber);
-}
+// What a box reads is the number reader's: wasm/tests/number_reader_test.cpp.
 
 TEST(KindValues, BracedListsReadAsNlohmannJsonDoesAndNumbersKeepTheirType) {
   const Value v = {{"type", "matrix"}, {"value", {1.0, 0.5, 0.0}}, {"fields", 9}, {"flag", true}};

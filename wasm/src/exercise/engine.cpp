@@ -3,7 +3,7 @@
 #include "kinds/kinds.hpp"  // src/exercise/kinds
 #include "rot/checks.hpp"
 #include "rot/exercise/exercise.hpp"
-#include "rot/exercise/parse.hpp"
+#include "rot/number_reader.hpp"
 
 namespace rot::exercise {
 
@@ -88,17 +88,33 @@ Json invalid(const std::string& code, int field) {
   return {{"status", "invalid"}, {"code", code}, {"field", field}};
 }
 
-const char* parseErrorCode(ParseError e) {
-  switch (e) {
-    case ParseError::Empty:
-      return "empty";
-    case ParseError::NotFinite:
-      return "not-finite";
-    default:
-      return "not-a-number";
+// The unit of each box of an answer, as the panel shows them (web/exercises/inputs.js reads them
+// from generate's "units"): an angle box asks for the statement's unit (degrees unless it says
+// "rad"), every other box for a plain number. The reader accepts "90°" only in a box of degrees.
+NumberUnit angleUnit(const Json& answer, const char* fallback) {
+  const std::string unit = answer.value("unit", fallback);
+  return unit == "deg" ? NumberUnit::Degrees : unit == "rad" ? NumberUnit::Radians : NumberUnit::Plain;
+}
+}  // namespace
+
+std::vector<NumberUnit> fieldUnits(const Json& answer) {
+  const size_t count = answer.value("fields", 0);
+  const std::string type = answer.value("type", "");
+  std::vector<NumberUnit> units(count, NumberUnit::Plain);
+  if (type == "number" || type == "principal-rotation" || type == "euler") {
+    const NumberUnit unit = angleUnit(answer, type == "number" ? "" : "deg");
+    std::fill(units.begin(), units.end(), unit);
+  } else if (type == "axis-angle" && count > 0) {
+    units.back() = angleUnit(answer, "deg");  // the axis is plain, the angle last
   }
+  return units;
 }
 
+const char* unitName(NumberUnit unit) {
+  return unit == NumberUnit::Degrees ? "degrees" : unit == NumberUnit::Radians ? "radians" : "plain";
+}
+
+namespace {
 // Reads the submission against the answer's shape; returns an "invalid" result instead on failure.
 bool readSubmission(const Json& answer, const Json& submission, Answer& out, Json& error) {
   if (!submission.is_object()) {
@@ -106,6 +122,7 @@ bool readSubmission(const Json& answer, const Json& submission, Answer& out, Jso
     return false;
   }
   const size_t count = answer.value("fields", 0);
+  const std::vector<NumberUnit> units = fieldUnits(answer);
   if (count > 0) {
     const auto it = submission.find("fields");
     if (it == submission.end() || !it->is_array() || it->size() != count) {
@@ -123,9 +140,12 @@ bool readSubmission(const Json& answer, const Json& submission, Answer& out, Jso
         error = invalid(f.is_null() ? "empty" : "not-a-number", static_cast<int>(i));
         return false;
       }
-      const ParsedNumber p = parseNumber(text);
-      if (p.error) {
-        error = invalid(parseErrorCode(*p.error), static_cast<int>(i));
+      // A refusal of the reader is the student's typing, never an attempt: it says what it read.
+      const NumberReading p = readNumber(text, units[i]);
+      if (!p.ok) {
+        error = invalid(readingErrorCode(p.error), static_cast<int>(i));
+        error["fragment"] = p.fragment;
+        error["at"] = p.at;
         return false;
       }
       out.numbers.push_back(p.value);
@@ -182,7 +202,11 @@ Json listKinds() {
 Json generate(const std::string& kindName, const Json& params, const std::string& seedHex) {
   const Kind& kind = findKind(kindName);
   const Variant v = makeVariant(kind, fromJson(mergeParams(kind, params)), seedHex);
-  return {{"values", toJson(v.values)}, {"answer", toJson(v.answer)}, {"expected", toJson(v.expected)}};
+  const Json answer = toJson(v.answer);
+  Json units = Json::array();
+  for (NumberUnit unit : fieldUnits(answer)) units.push_back(unitName(unit));
+  return {
+      {"values", toJson(v.values)}, {"answer", answer}, {"expected", toJson(v.expected)}, {"units", units}};
 }
 
 Json grade(const std::string& kindName, const Json& params, const std::string& seedHex,
@@ -208,6 +232,12 @@ Json grade(const std::string& kindName, const Json& params, const std::string& s
           {"correct", j.correct},
           {"score", score},
           {"misconception", j.misconception.empty() ? Json(nullptr) : Json(j.misconception)}};
+}
+
+Json readBox(const std::string& text, const std::string& unit) {
+  const NumberReading r = readNumber(text, numberUnitFromName(unit));
+  if (r.ok) return {{"ok", true}, {"value", r.value}};
+  return {{"ok", false}, {"code", readingErrorCode(r.error)}, {"fragment", r.fragment}, {"at", r.at}};
 }
 
 }  // namespace rot::exercise

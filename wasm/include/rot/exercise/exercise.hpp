@@ -13,6 +13,7 @@
 
 #include "rot/exercise/kind.hpp"
 #include "rot/exercise/random.hpp"
+#include "rot/number_reader.hpp"
 #include "rot/types.hpp"
 
 namespace rot::exercise {
@@ -30,9 +31,21 @@ Json listKinds();
 Json generate(const std::string& kind, const Json& params, const std::string& seedHex);
 
 /// Grades a submission { fields: [...], choice?, order? } of the variant (kind, params, seed).
-/// Returns { status: "invalid", code, field } or { status: "graded", correct, score, misconception }
+/// Returns { status: "invalid", code, field, fragment?, at? } (fragment and at: what the number
+/// reader refused in that box, rot/number_reader.hpp) or { status: "graded", correct, score, misconception }
 /// (codes only: their words are lesson data). Bad submissions never throw; bad kinds/params do.
 Json grade(const std::string& kind, const Json& params, const std::string& seedHex, const Json& submission,
            const Json& partialCredit);
+
+/// The unit each box of an answer asks for (an angle box: the answer's "unit", degrees by default;
+/// any other box: a plain number). generate() lists them as "units" for the panel.
+std::vector<NumberUnit> fieldUnits(const Json& answer);
+
+/// "plain", "degrees" or "radians".
+const char* unitName(NumberUnit unit);
+
+/// What the reader makes of one box as the student types: { ok: true, value } or
+/// { ok: false, code, fragment, at }. `unit` is a name of unitName's (throws on another).
+Json readBox(const std::string& text, const std::string& unit);
 
 }  // namespace rot::exercise
