@@ -79,6 +79,7 @@ const SAMPLE = {
   seq: 'ZYZ',
   kind: 'intrinsic',
   method: 'slerp',
+  unit: 'degrees',
   dq: { real: [0.5, 0.5, 0.5, 0.5], dual: [0, 0, 0, 0] },
   'dq[]': [{ real: [1, 0, 0, 0], dual: [0, 0, 0, 0] }],
   'num[]': [1],

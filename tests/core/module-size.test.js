@@ -8,7 +8,10 @@ import { statSync } from 'node:fs';
  */
 const gen = new URL('../../web/core/gen/', import.meta.url);
 const bytes = (name) => statSync(new URL(name, gen)).size;
-const CORE_BUDGET = 160_000;
+// 160 000 B, raised by 11 000 B for the one number reader every widget field uses (issue 12): the module went from
+// 154 894 B to 165 774 B with it (8 900 B of reader at -O3, 2 000 B of binding; -Os, -Oz, -O2 for that file were not
+// smaller, libc's strtod, 14 000 B more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue).
+const CORE_BUDGET = 171_000;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -107,6 +107,9 @@ const CALLS = {
   dualQuatMultiply: () => core.dualQuatMultiply(dq, dq).dual[1] === 1,
   dualQuatTransformPoint: () => core.dualQuatTransformPoint(dq, [0, 0, 0]).join() === '1,0,0',
   dualQuatBlend: () => core.dualQuatBlend([dq], [1]).real[0] === 1,
+  readNumber: () =>
+    core.readNumber('90°', 'degrees').value === 90 &&
+    core.readNumber('90°').code === 'degree-sign-not-allowed',
 };
 
 describe('one typed call of every facade function', () => {

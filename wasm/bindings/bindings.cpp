@@ -81,6 +81,12 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   value_object<glue::DualQuatJS>("DualQuat")
       .field("real", &glue::DualQuatJS::real)
       .field("dual", &glue::DualQuatJS::dual);
+  value_object<glue::NumberReadingJS>("NumberReading")
+      .field("ok", &glue::NumberReadingJS::ok)
+      .field("value", &glue::NumberReadingJS::value)
+      .field("code", &glue::NumberReadingJS::code)
+      .field("fragment", &glue::NumberReadingJS::fragment)
+      .field("at", &glue::NumberReadingJS::at);
   value_object<glue::DriftJS>("DriftReport")
       .field("floatMatrixDefect", &glue::DriftJS::floatMatrixDefect)
       .field("doubleMatrixDefect", &glue::DriftJS::doubleMatrixDefect)
@@ -154,6 +160,8 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(dualQuatTranslation);
   BIND(dualQuatMultiply);
   BIND(dualQuatTransformPoint);
+  // Reading a number typed by a person
+  BIND(readNumber);
 
   BIND_BATCH(quatMultiply);
   BIND_BATCH(matrixFromQuat);

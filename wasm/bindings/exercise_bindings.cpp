@@ -1,4 +1,4 @@
-// The exercise engine's module (docs/exercises.md): four functions, JSON text in and out, so what
+// The exercise engine's module (docs/exercises.md): five functions, JSON text in and out, so what
 // the browser grades and what the instructor's grader grades are the same computation on the same
 // bytes. Its own wasm, apart from the rotation core's, so that a lesson page loads the engine (and
 // the JSON library) only when an exercise opens. web/core/exercise-engine.js is its facade.
@@ -58,6 +58,11 @@ std::string exerciseGrade(const std::string& kind, const std::string& paramsJson
       .dump();
 }
 
+// What the one number reader makes of a box as the student types (the panel's "read as …").
+std::string exerciseReadBox(const std::string& text, const std::string& unit) {
+  return rot::exercise::readBox(text, unit).dump();
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(exercise_engine) {
@@ -66,4 +71,5 @@ EMSCRIPTEN_BINDINGS(exercise_engine) {
   emscripten::function("exerciseSeed", &Guarded<&exerciseSeed>::call);
   emscripten::function("exerciseGenerate", &Guarded<&exerciseGenerate>::call);
   emscripten::function("exerciseGrade", &Guarded<&exerciseGrade>::call);
+  emscripten::function("exerciseReadBox", &Guarded<&exerciseReadBox>::call);
 }

@@ -1,5 +1,7 @@
 #include "glue.hpp"
 
+#include "rot/number_reader.hpp"
+
 namespace glue {
 
 using namespace rot;
@@ -160,6 +162,13 @@ DualQuatJS dualQuatMultiply(const DualQuatJS& a, const DualQuatJS& b) {
 }
 Array3 dualQuatTransformPoint(const DualQuatJS& dq, const Array3& p) {
   return toArray(rot::dualQuatTransformPoint(D(dq), V(p)));
+}
+
+// Reading a number typed by a person
+NumberReadingJS readNumber(const std::string& text, const std::string& unit) {
+  const NumberReading r = rot::readNumber(text, numberUnitFromName(unit));
+  if (r.ok) return {true, r.value, "", "", -1};
+  return {false, 0, readingErrorCode(r.error), r.fragment, r.at};
 }
 
 }  // namespace glue

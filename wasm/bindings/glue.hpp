@@ -14,6 +14,13 @@ using rot::Array3;
 using rot::Array4;
 using rot::Array9;
 
+struct NumberReadingJS {
+  bool ok;
+  double value;          // 0 when refused
+  std::string code;      // "" when read, else rot::readingErrorCode's
+  std::string fragment;  // what the refusal is about ("45" of "2 45"), "" for the text as a whole
+  int at;                // its position in characters, -1 for the text as a whole
+};
 struct RotationDefectJS {
   double orthogonality;
   double determinant;
@@ -127,5 +134,8 @@ DualQuatJS dualQuatFromRotationTranslation(const Array4& q, const Array3& t);
 Array3 dualQuatTranslation(const DualQuatJS& dq);
 DualQuatJS dualQuatMultiply(const DualQuatJS& a, const DualQuatJS& b);
 Array3 dualQuatTransformPoint(const DualQuatJS& dq, const Array3& p);
+
+// Reading a number typed by a person (rot/number_reader.hpp); unit "plain", "degrees" or "radians"
+NumberReadingJS readNumber(const std::string& text, const std::string& unit);
 
 }  // namespace glue

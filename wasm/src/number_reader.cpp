@@ -1,7 +1,7 @@
 #include "rot/number_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -213,10 +213,43 @@ class Lexer {
         t.integer = false;
       }
     }
-    std::string literal = s_.substr(t.begin, i_ - t.begin);
-    for (char& ch : literal)
-      if (ch == ',') ch = '.';
-    t.value = std::strtod(literal.c_str(), nullptr);
+    t.value = decimalValue(t.begin, i_);
+  }
+
+  // The value of the literal s_[from, to): its digits as an integer m, scaled by 10^(exponent −
+  // decimals). While m < 2^53 and the scale is within 10^±22 both are exact doubles, so one product
+  // or quotient is correctly rounded (what strtod gives, without libc's parser in the module);
+  // longer literals are within an ulp or two, far below any tolerance of the course.
+  double decimalValue(size_t from, size_t to) const {
+    double mantissa = 0;
+    int scale = 0;  // power of ten
+    bool fraction = false;
+    size_t k = from;
+    for (; k < to && s_[k] != 'e' && s_[k] != 'E'; ++k) {
+      if (isSeparator(s_[k])) {
+        fraction = true;
+        continue;
+      }
+      if (mantissa < 1e17) {
+        mantissa = mantissa * 10 + (s_[k] - '0');
+        if (fraction) --scale;
+      } else if (!fraction) {
+        ++scale;  // digits past the 17th only scale an integer part
+      }
+    }
+    if (k < to) {
+      ++k;
+      const bool negative = s_[k] == '-';
+      if (s_[k] == '-' || s_[k] == '+') ++k;
+      int exponent = 0;
+      for (; k < to; ++k) exponent = std::min(exponent * 10 + (s_[k] - '0'), 100000);
+      scale += negative ? -exponent : exponent;
+    }
+    constexpr double kExactPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    if (scale >= 0 && scale <= 22) return mantissa * kExactPowers[scale];
+    if (scale < 0 && scale >= -22) return mantissa / kExactPowers[-scale];
+    return mantissa * std::pow(10.0, scale);
   }
 
   const std::string& s_;

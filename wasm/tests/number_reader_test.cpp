@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <random>
 #include <set>
 #include <string>
 
@@ -219,4 +221,32 @@ TEST(NumberReader, EveryErrorHasItsOwnCode) {
     codes.insert(rot::readingErrorCode(static_cast<ReadingError>(e)));
   EXPECT_EQ(codes.size(), static_cast<size_t>(ReadingError::NotFinite) + 1);
   EXPECT_EQ(codes.count("unknown"), 0u);
+}
+
+TEST(NumberReader, DecimalsAreTheCorrectlyRoundedDoubleStrtodGives) {
+  // The reader converts literals itself (no libc parser in the module): against strtod for what
+  // people type (up to 15 significant digits, a comma or a point, an exponent now and then).
+  std::mt19937_64 rng(12);
+  for (int n = 0; n < 20000; ++n) {
+    const int digits = 1 + static_cast<int>(rng() % 15);
+    std::string literal;
+    for (int d = 0; d < digits; ++d) literal += static_cast<char>('0' + rng() % 10);
+    const size_t point = rng() % (literal.size() + 1);
+    if (point < literal.size()) literal.insert(point, 1, '.');
+    const bool exponent = rng() % 5 == 0;
+    if (exponent) literal += "e" + std::to_string(static_cast<int>(rng() % 40) - 20);
+    const double expected = std::strtod(literal.c_str(), nullptr);
+    std::string comma = literal;
+    for (char& c : comma)
+      if (c == '.') c = ',';
+    const rot::NumberReading point_ = readNumber(literal), comma_ = readNumber(comma);
+    ASSERT_TRUE(point_.ok) << literal;
+    EXPECT_EQ(comma_.value, point_.value) << comma;
+    // Exact while the scale is within 10^±22 (every literal without an exponent here); beyond, within an ulp
+    // or two.
+    if (exponent)
+      EXPECT_NEAR(point_.value, expected, 4.5e-16 * std::abs(expected)) << literal;
+    else
+      EXPECT_EQ(point_.value, expected) << literal;
+  }
 }

@@ -10,10 +10,11 @@
  *
  * Argument kinds: v3 [x, y, z]; q [w, x, y, z]; m 9 numbers row-major; rad a number in radians; num a number; int an
  * integer; bool; str; seq an Euler sequence name; kind 'intrinsic' | 'extrinsic'; method an interpolation method;
- * dq a dual quaternion { real, dual }. An optional third element gives the default: { default: value }.
+ * dq a dual quaternion { real, dual }; unit the unit a typed number is asked in. An optional third element gives the
+ * default: { default: value }.
  */
 
-/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]'} ArgKind */
+/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]' | 'unit'} ArgKind */
 /** @typedef {[string, ArgKind] | [string, ArgKind, { default: unknown }]} ArgSpec */
 /**
  * @typedef {object} CoreFunction
@@ -40,6 +41,7 @@ export const KIND_TYPES = Object.freeze({
   method: 'InterpolationMethod',
   'dq[]': 'DualQuat[]',
   'num[]': 'number[]',
+  unit: "'plain' | 'degrees' | 'radians'",
 });
 
 /** The fields of the objects the core returns (value objects in bindings.cpp). */
@@ -50,6 +52,7 @@ export const TYPE_FIELDS = Object.freeze({
   EulerReading: { sequence: 'EulerSequence', kind: 'EulerKind', angles: 'Vec3' },
   LockFamilyMember: { angles: 'Vec3', relation: "'sum' | 'difference'", error: 'number' },
   DualQuat: { real: 'Quat', dual: 'Quat' },
+  NumberReading: { ok: 'boolean', value: 'number', code: 'string', fragment: 'string', at: 'number' },
   DriftReport: {
     floatMatrixDefect: 'number',
     doubleMatrixDefect: 'number',
@@ -539,6 +542,20 @@ export const CORE_API = [
         returns: 'DualQuat',
         doc: "Kavan et al.'s linear blending, signs aligned with `dqs[0]`, normalized",
         custom: true,
+      },
+    ],
+  },
+  {
+    title: 'Reading a typed number',
+    functions: [
+      {
+        name: 'readNumber',
+        args: [
+          ['text', 'str'],
+          ['unit', 'unit', { default: 'plain' }],
+        ],
+        returns: 'NumberReading',
+        doc: 'the one reader of what a person types in a box (the exercise engine reads answers with it): `{ ok, value }`, or a refusal with its `code`, the `fragment` it is about and its place `at` (docs/conventions.md, "Numbers typed by a student")',
       },
     ],
   },

@@ -32,10 +32,19 @@ export interface Variant {
   answer: AnswerType;
   /** The right answer, in the form of a submission. */
   expected: Submission;
+  /** The unit each box asks for, in the order of `fields` (the number reader accepts "90°" only in degrees). */
+  units: NumberUnit[];
 }
 
+export type NumberUnit = 'plain' | 'degrees' | 'radians';
+
+/** What the one number reader made of a box: its value, or a refusal with what it read (docs/exercises.md). */
+export type BoxReading =
+  | { ok: true; value: number }
+  | { ok: false; code: string; fragment: string; at: number };
+
 export type GradeResult =
-  | { status: 'invalid'; code: string; field: number }
+  | { status: 'invalid'; code: string; field: number; fragment?: string; at?: number }
   | { status: 'graded'; correct: boolean; score: number; misconception: string | null };
 
 export interface ExerciseEngine {
@@ -52,6 +61,8 @@ export interface ExerciseEngine {
     submission: unknown,
     partialCredit?: Record<string, number>,
   ): GradeResult;
+  /** The reading of one box as the student types, by the reader grade uses. */
+  readBox(text: string, unit: NumberUnit): BoxReading;
 }
 
 export function loadExerciseEngine(options?: {

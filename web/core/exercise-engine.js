@@ -20,7 +20,7 @@ function describe(value) {
 }
 
 /**
- * The facade over the module's four functions (JSON text in and out).
+ * The facade over the module's five functions (JSON text in and out).
  * @param {Record<string, Function>} module
  * @returns {import('./exercise-engine').ExerciseEngine}
  */
@@ -81,6 +81,8 @@ function makeEngine(module) {
         json(partialCredit, 'partialCredit'),
       );
     },
+    /** { ok: true, value } or { ok: false, code, fragment, at }: one box read as grade reads it. */
+    readBox: (box, unit) => call('exerciseReadBox', text(box, 'text'), text(unit, 'unit')),
   });
 }
 

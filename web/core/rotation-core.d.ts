@@ -42,6 +42,13 @@ export interface DualQuat {
   real: Quat;
   dual: Quat;
 }
+export interface NumberReading {
+  ok: boolean;
+  value: number;
+  code: string;
+  fragment: string;
+  at: number;
+}
 export interface DriftReport {
   floatMatrixDefect: number;
   doubleMatrixDefect: number;
@@ -230,6 +237,9 @@ export interface RotationCore {
   dualQuatTransformPoint(dq: DualQuat, p: Vec3): Vec3;
   /** Kavan et al.'s linear blending, signs aligned with `dqs[0]`, normalized */
   dualQuatBlend(dqs: DualQuat[], weights: number[]): DualQuat;
+  // Reading a typed number
+  /** the one reader of what a person types in a box (the exercise engine reads answers with it): `{ ok, value }`, or a refusal with its `code`, the `fragment` it is about and its place `at` (docs/conventions.md, "Numbers typed by a student") */
+  readNumber(text: string, unit?: 'plain' | 'degrees' | 'radians'): NumberReading;
 }
 
 export function loadRotationCore(options?: { wasmBinary?: ArrayBuffer | Uint8Array }): Promise<RotationCore>;

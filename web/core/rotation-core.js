@@ -71,6 +71,7 @@ function checkArg(fn, name, kind, value) {
     case 'seq':
     case 'kind':
     case 'method':
+    case 'unit':
       if (typeof value !== 'string')
         throw new Error(`${fn}: ${name} must be a string, got ${describe(value)}`);
       return value;
