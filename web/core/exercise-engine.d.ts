@@ -40,8 +40,7 @@ export type NumberUnit = 'plain' | 'degrees' | 'radians';
 
 /** What the one number reader made of a box: its value, or a refusal with what it read (docs/exercises.md). */
 export type BoxReading =
-  | { ok: true; value: number }
-  | { ok: false; code: string; fragment: string; at: number };
+  { ok: true; value: number } | { ok: false; code: string; fragment: string; at: number };
 
 export type GradeResult =
   | { status: 'invalid'; code: string; field: number; fragment?: string; at?: number }
