@@ -1,7 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Object3D, Vector3 } from 'three';
 import { loadRotationCore } from '../../web/core/rotation-core.js';
-import { parseDecimal, parseDegrees } from '../../web/controls/format/parse-angle.js';
 import { formatCombination, formatVector } from '../../web/controls/format/format-vector.js';
 import { snapCoordinate } from '../../web/controls/coordinate-input/coordinate-input.js';
 import { validAngles } from '../../web/controls/euler-angle-input/euler-angle-input.js';
@@ -13,35 +12,6 @@ import { setObjectLinearMap } from '../../web/scene/adapter.js';
 let core;
 beforeAll(async () => {
   core = await loadRotationCore();
-});
-
-describe('reading a typed number (a coordinate, a matrix entry)', () => {
-  it.each([
-    ['1,5', 1.5],
-    ['-0.25', -0.25],
-    ['−2', -2],
-    [' 3 ', 3],
-    ['+.5', 0.5],
-    ['1e-3', 0.001],
-  ])('reads %j as %d', (text, value) => {
-    expect(parseDecimal(text)).toEqual({ ok: true, value });
-  });
-
-  it.each([
-    ['', 'empty'],
-    ['abc', 'invalid'],
-    ['1,2,3', 'invalid'],
-    ['1e999', 'invalid'],
-    ['2°', 'invalid'],
-  ])('refuses %j (%s)', (text, reason) => {
-    expect(parseDecimal(text)).toEqual({ ok: false, reason });
-  });
-
-  it('checks a range when given one, never throws, and leaves the angle reader as it was', () => {
-    expect(parseDecimal('5', { min: -4, max: 4 })).toEqual({ ok: false, reason: 'range' });
-    for (const value of [null, undefined, {}, [], 12]) expect(() => parseDecimal(value)).not.toThrow();
-    expect(parseDegrees(' 45° ', { min: -180, max: 180 })).toEqual({ ok: true, degrees: 45 });
-  });
 });
 
 describe('vectors and combinations as the readouts print them', () => {

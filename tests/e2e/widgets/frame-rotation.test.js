@@ -85,6 +85,8 @@ describe('the frame-rotation widget', () => {
       ['NaN', /« NaN » n’est pas un nombre/],
       ['', /Entrez un angle/],
       ['500', /entre -180° et 180°/],
+      ['2 45', /« 2 45 » : deux nombres dans une même case/],
+      ['π/2', /cette case demande des degrés/],
     ]) {
       await field.fill(text);
       await field.press('Enter');
@@ -92,6 +94,8 @@ describe('the frame-rotation widget', () => {
       expect(await field.getAttribute('aria-invalid')).toBe('true');
       expect(await json(matrix)).toEqual(start);
     }
+    await field.fill('30°'); // a degree sign where degrees are asked
+    expect(await field.getAttribute('aria-invalid')).toBeNull();
     await field.fill('-45,5');
     expect(await message.isVisible()).toBe(false);
     expect(await field.getAttribute('aria-invalid')).toBeNull();

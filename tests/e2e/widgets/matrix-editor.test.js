@@ -53,11 +53,24 @@ describe('step 7, is-rotation: matrix-editor', () => {
     expect(await verdict.getAttribute('data-kind')).toBe('other');
     await cell(2, 2).fill('abc');
     const message = widget.locator('.matrix-input-error');
-    expect(await message.textContent()).toBe('Ligne 3, colonne 3 : « abc » n’est pas un nombre.');
+    expect(await message.textContent()).toMatch(
+      /^Ligne 3, colonne 3 : « abc » n’est pas un nombre : mot inconnu/,
+    );
     expect(await cell(2, 2).getAttribute('aria-invalid')).toBe('true');
     expect(await number(orthogonality)).toBeCloseTo(core.rotationDefect(perturbed).orthogonality, 12);
     await cell(2, 2).fill('');
     expect(await message.textContent()).toContain('case vide');
+    // the core's reader, as in the exercises: a thousands separator is refused, √3/2 is a number
+    await cell(2, 2).fill('1 000');
+    expect(await message.textContent()).toContain(
+      'Ligne 3, colonne 3 : « 1 000 » : un séparateur de milliers',
+    );
+    await cell(2, 2).fill('√3/2');
+    expect(await message.textContent()).toBe('');
+    expect(await number(determinant)).toBeCloseTo(
+      core.matDeterminant([1, 0.01, 0, 0, 1, 0, 0, 0, Math.sqrt(3) / 2]),
+      4,
+    );
     await cell(2, 2).fill('-1.0');
     expect(await message.isVisible()).toBe(false);
     expect(await number(determinant)).toBeCloseTo(core.matDeterminant([1, 0.01, 0, 0, 1, 0, 0, 0, -1]), 12);

@@ -1,14 +1,16 @@
 import { t } from '../../i18n/i18n.js';
-import { parseDecimal, parseDegrees } from '../format/parse-angle.js';
+import { readTypedNumber, refusalWords } from '../number-reader/number-reader.js';
 import { formatNumber } from '../format/format.js';
 import './angle-input.css';
 
 let nextId = 0;
 
-/** The messages of an angle field (keys of the UI strings); a field of another quantity passes its own. */
+/**
+ * The messages of an angle field (keys of the UI strings); a field of another quantity passes its own. Any other
+ * refusal of the number reader is worded by the reader (web/controls/number-reader/strings.js).
+ */
 const ANGLE_MESSAGES = {
   empty: 'angle.empty',
-  invalid: 'angle.invalid',
   range: 'angle.range',
   unit: 'angle.degrees',
 };
@@ -22,7 +24,7 @@ export class AngleInput {
   /**
    * @param {{ labelHtml: string, labelText?: string, lang: 'fr'|'en', value?: number, min?: number, max?: number,
    *   onChange: (degrees: number) => void, name?: string, step?: number, digits?: number, unit?: string,
-   *   messages?: { empty: string, invalid: string, range: string, unit: string } }} options labelHtml may hold
+   *   messages?: { empty: string, range: string, unit: string } }} options labelHtml may hold
    *   KaTeX, labelText is the same label as plain text (for the numeric field's accessible name); value, min, max in
    *   degrees. The last four make the same control serve another quantity (a coordinate): the slider's step, the
    *   decimals shown for a non-integer value, the unit after the field ('' for none, which also reads the field as a
@@ -45,7 +47,8 @@ export class AngleInput {
     const id = `angle-${++nextId}`;
     this.digits = digits;
     this.messages = messages;
-    this.parse = unit === '°' ? parseDegrees : (text, range) => renameValue(parseDecimal(text, range));
+    // The core's reader: in degrees a trailing ° is accepted (and π refused); otherwise a plain number.
+    this.readUnit = unit === '°' ? 'degrees' : 'plain';
     this.lang = lang;
     this.min = min;
     this.max = max;
@@ -91,7 +94,7 @@ export class AngleInput {
   setLanguage(lang) {
     this.lang = lang;
     this.number.setAttribute('aria-label', `${this.labelText} (${t(this.messages.unit, lang)})`);
-    if (!this.error.hidden && this.error.dataset.reason) this.showError(this.error.dataset.reason);
+    if (!this.error.hidden && this.refusal) this.showError(this.refusal);
     this.number.value = this.format(this.value);
   }
 
@@ -101,26 +104,34 @@ export class AngleInput {
 
   /** @returns {boolean} whether the field held a valid angle (then applied) */
   readNumber() {
-    const result = this.parse(this.number.value, this);
-    if (!result.ok) {
-      this.showError(result.reason);
+    const reading = readTypedNumber(this.number.value, this.readUnit);
+    if (!reading.ok) {
+      this.showError(reading);
+      return false;
+    }
+    if (reading.value < this.min || reading.value > this.max) {
+      this.showError({ code: 'range' });
       return false;
     }
     this.clearError();
-    this.commit(result.degrees, 'number');
+    this.commit(reading.value, 'number');
     return true;
   }
 
-  showError(reason) {
-    const text = this.number.value.trim();
-    const key = this.messages[reason];
-    this.error.dataset.reason = reason;
-    this.error.textContent = t(key, this.lang, { text, min: this.min, max: this.max });
+  /** @param {{ code: string, fragment?: string, text?: string }} refusal the reader's, or { code: 'range' } */
+  showError(refusal) {
+    this.refusal = refusal;
+    this.error.dataset.reason = refusal.code;
+    this.error.textContent =
+      refusal.code === 'range' || refusal.code === 'empty'
+        ? t(this.messages[refusal.code], this.lang, { min: this.min, max: this.max })
+        : refusalWords(refusal, this.lang);
     this.error.hidden = false;
     this.number.setAttribute('aria-invalid', 'true');
   }
 
   clearError() {
+    this.refusal = null;
     this.error.textContent = '';
     this.error.hidden = true;
     delete this.error.dataset.reason;
@@ -144,9 +155,4 @@ export class AngleInput {
     if (from !== 'number') this.clearError();
     this.onChange(degrees);
   }
-}
-
-/** parseDecimal's result with its value under the name the control reads. */
-function renameValue(result) {
-  return result.ok ? { ok: true, degrees: result.value } : result;
 }

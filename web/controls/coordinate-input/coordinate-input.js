@@ -3,14 +3,13 @@ import { AngleInput } from '../angle-input/angle-input.js';
 /** The messages of a coordinate field (keys of this control's strings.js). */
 const COORDINATE_MESSAGES = {
   empty: 'coordinate.empty',
-  invalid: 'coordinate.invalid',
   range: 'coordinate.range',
   unit: 'coordinate.unit',
 };
 
 /**
  * A coordinate control (a point's v1, v2 or v3): the angle control's slider and field, for a plain number in scene
- * units, by steps of 0.05, read with a decimal point or comma; bad text gets a message, never a crash.
+ * units, by steps of 0.05, read by the core's number reader; bad text gets a message, never a crash.
  * @param {{ labelHtml: string, labelText: string, lang: 'fr'|'en', value: number, min?: number, max?: number,
  *   onChange: (value: number) => void, name?: string }} options
  * @returns {AngleInput}

@@ -1,13 +1,14 @@
-import { parseDecimal } from '../format/parse-angle.js';
+import { readTypedNumber, refusalWords } from '../number-reader/number-reader.js';
 import { t } from '../../i18n/i18n.js';
 import './matrix-input.css';
 
 let nextId = 0;
 
 /**
- * A 3×3 matrix the student types, entry by entry (row-major, like the core's matrices). Each entry takes a decimal
- * point or a French decimal comma; an entry that is not a number is marked and explained in a message under the
- * grid, and the matrix keeps its last valid value until every entry reads again. Never throws on bad text.
+ * A 3×3 matrix the student types, entry by entry (row-major, like the core's matrices). Each entry is read by the
+ * core's number reader (a decimal point or a French decimal comma, √3/2, sqrt(2)/2…); an entry it refuses is marked
+ * and explained in a message under the grid, and the matrix keeps its last valid value until every entry reads
+ * again. Never throws on bad text.
  */
 export class MatrixInput {
   /**
@@ -86,13 +87,13 @@ export class MatrixInput {
   read() {
     const problems = [];
     const next = this.fields.map((field, i) => {
-      const result = parseDecimal(field.value);
-      if (result.ok) {
+      const reading = readTypedNumber(field.value);
+      if (reading.ok) {
         field.removeAttribute('aria-invalid');
-        return result.value;
+        return reading.value;
       }
       field.setAttribute('aria-invalid', 'true');
-      problems.push({ i, reason: result.reason, text: field.value.trim() });
+      problems.push({ i, refusal: reading });
       return this.value[i];
     });
     this.problems = problems;
@@ -105,11 +106,11 @@ export class MatrixInput {
 
   showProblems(problems) {
     this.error.textContent = problems
-      .map(({ i, reason, text }) =>
-        t(reason === 'empty' ? 'matrixInput.empty' : 'matrixInput.invalid', this.lang, {
+      .map(({ i, refusal }) =>
+        t(refusal.code === 'empty' ? 'matrixInput.empty' : 'matrixInput.refused', this.lang, {
           r: Math.floor(i / 3) + 1,
           c: (i % 3) + 1,
-          text,
+          why: refusalWords(refusal, this.lang),
         }),
       )
       .join(' ');

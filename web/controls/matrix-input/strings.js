@@ -4,8 +4,5 @@
  */
 export const STRINGS = {
   'matrixInput.empty': { fr: 'Ligne {r}, colonne {c} : case vide.', en: 'Row {r}, column {c}: empty.' },
-  'matrixInput.invalid': {
-    fr: 'Ligne {r}, colonne {c} : « {text} » n’est pas un nombre.',
-    en: 'Row {r}, column {c}: “{text}” is not a number.',
-  },
+  'matrixInput.refused': { fr: 'Ligne {r}, colonne {c} : {why}', en: 'Row {r}, column {c}: {why}' },
 };
