@@ -9,6 +9,7 @@ import { engine as loadEngine } from '../core/load.js';
 import table from '../../lessons/misconceptions.json';
 import { attachFeedback, knownCodes, verdictOf, wordsFor } from '../../web/exercises/feedback.js';
 import { renderInline } from '../../web/content/markdown.js';
+import { isReaderRefusal, refusalText } from '../../web/controls/number-reader/refusals.js';
 
 const lessonExercise = (lessonId, id) =>
   JSON.parse(
@@ -34,13 +35,14 @@ function codesInKinds() {
   return codes;
 }
 
-/** Invalid-input codes of the engine (and the facade's own `malformed`). */
+/** Invalid-input codes of the engine, of the number reader it reads every box with, and the facade's `malformed`. */
 function invalidCodes() {
   const codes = new Set();
   const engine = read(`${exerciseSrc}engine.cpp`);
   for (const m of engine.matchAll(/invalid\(\s*"([a-z-]+)"/g)) codes.add(m[1]);
-  for (const m of engine.matchAll(/return\s+"([a-z-]+)";/g)) codes.add(m[1]);
   for (const m of engine.matchAll(/\?\s*"([a-z-]+)"\s*:\s*"([a-z-]+)"/g)) codes.add(m[1]).add(m[2]);
+  const reader = read(fileURLToPath(new URL('../../wasm/src/number_reader.cpp', import.meta.url)));
+  for (const m of reader.matchAll(/case ReadingError::\w+:\s*return\s+"([a-z-]+)";/g)) codes.add(m[1]);
   const facade = read(fileURLToPath(new URL('../../web/core/exercise-engine.js', import.meta.url)));
   for (const m of facade.matchAll(/code:\s*'([a-z-]+)'/g)) codes.add(m[1]);
   return codes;
@@ -76,12 +78,15 @@ describe('lessons/misconceptions.json', () => {
         'not-a-number',
         'not-a-permutation',
         'not-finite',
+        'two-numbers',
+        'thousands-separator',
         'unknown-choice',
         'wrong-count',
       ]),
     );
     for (const code of codes) {
-      const entry = table.invalid[code];
+      // the engine's own codes in lessons/misconceptions.json, the reader's in its table (refusals.js)
+      const entry = isReaderRefusal(code) && code !== 'empty' ? refusalText({ code }) : table.invalid[code];
       expect(entry && entry.fr.length > 0 && entry.en.length > 0, code).toBe(true);
     }
   });
@@ -274,7 +279,7 @@ describe('codes the core returns for constructed mistakes', () => {
       'misconception:reversed-order',
       'misconception:conjugate',
       'misconception:scalar-last',
-      'invalid:not-a-number',
+      'invalid:unknown-word',
       'invalid:empty',
       'invalid:wrong-count',
       'invalid:not-finite',
@@ -333,6 +338,14 @@ describe('web/exercises/feedback.js', () => {
 
   it('touches no DOM and reads no file, so the grader can import it in node', () => {
     const source = read(fileURLToPath(new URL('../../web/exercises/feedback.js', import.meta.url)));
-    expect(source).not.toMatch(/\bdocument\b|\bwindow\b|^import /m);
+    expect(source).not.toMatch(/\bdocument\b|\bwindow\b/);
+    // its one import is the reader's refusal words: plain data, itself free of DOM and imports but its table
+    const imports = [...source.matchAll(/^import .* from '(.*)';$/gm)].map((m) => m[1]);
+    expect(imports).toEqual(['../controls/number-reader/refusals.js']);
+    const refusals = read(fileURLToPath(new URL('../../web/controls/number-reader/refusals.js', import.meta.url)));
+    expect(refusals).not.toMatch(/\bdocument\b|\bwindow\b|import\.meta/);
+    expect([...refusals.matchAll(/^import .* from '(.*)';$/gm)].map((m) => m[1])).toEqual(['./strings.js']);
+    const strings = read(fileURLToPath(new URL('../../web/controls/number-reader/strings.js', import.meta.url)));
+    expect(strings).not.toMatch(/^import /m);
   });
 });

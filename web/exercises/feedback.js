@@ -2,16 +2,18 @@
  * The words of a grade. The core returns codes only (docs/exercises.md); what they mean, in French and English, is
  * lesson data: lessons/misconceptions.json for every code, and an exercise's own "feedback" in its lesson.json where
  * the general words would not fit it. This module puts the two together, for the exercise panel and for the
- * instructor's grader alike, so it touches no DOM and imports no file: the caller hands it the table
- * (the page through vite's JSON import, node with `JSON.parse(readFileSync('lessons/misconceptions.json'))`).
+ * instructor's grader alike, so it touches no DOM: the caller hands it the table (the page through vite's JSON
+ * import, node with `JSON.parse(readFileSync('lessons/misconceptions.json'))`). A box the number reader refused is
+ * worded by the reader's own table (web/controls/number-reader/refusals.js): what it read and why.
  */
+import { isReaderRefusal, refusalText } from '../controls/number-reader/refusals.js';
 
 /**
  * @typedef {{ fr: string, en: string }} Words
  * @typedef {Words & { noField?: Words }} Entry
  * @typedef {{ misconceptions: Record<string, Entry>, invalid: Record<string, Entry> }} FeedbackTable
  * @typedef {Record<string, Words>} ExerciseFeedback an exercise's own wording of codes (lesson.json "feedback")
- * @typedef {{ status: 'invalid', code: string, field: number }
+ * @typedef {{ status: 'invalid', code: string, field: number, fragment?: string, at?: number }
  *   | { status: 'graded', correct: boolean, score: number, misconception: string | null }} GradeResult
  */
 
@@ -51,12 +53,18 @@ export function wordsFor(table, section, code, { feedback, field } = {}) {
  * @param {FeedbackTable} table
  * @param {GradeResult} result from the exercise engine's grade
  * @param {{ feedback?: ExerciseFeedback }} [exercise] the exercise (its lesson data may word some codes itself)
+ * @param {{ fields?: unknown[] }} [submission] what was handed in: a refusal's words quote the box's text
  * @returns {GradeResult & { verdict: string, explanation: Words | null }}
  */
-export function attachFeedback(table, result, exercise) {
+export function attachFeedback(table, result, exercise, submission) {
   const verdict = verdictOf(result);
   let explanation = null;
-  if (verdict === 'invalid') explanation = wordsFor(table, 'invalid', result.code, { field: result.field });
+  // An empty box keeps the table's words (they have a variant for a choice left empty).
+  if (verdict === 'invalid' && isReaderRefusal(result.code) && result.code !== 'empty') {
+    const text = String(submission?.fields?.[result.field] ?? '').trim();
+    explanation = refusalText({ code: result.code, fragment: result.fragment, text });
+  } else if (verdict === 'invalid')
+    explanation = wordsFor(table, 'invalid', result.code, { field: result.field });
   else if (result.misconception)
     explanation = wordsFor(table, 'misconceptions', result.misconception, { feedback: exercise?.feedback });
   return { ...result, verdict, explanation };

@@ -111,7 +111,14 @@ std::vector<NumberUnit> fieldUnits(const Json& answer) {
 }
 
 const char* unitName(NumberUnit unit) {
-  return unit == NumberUnit::Degrees ? "degrees" : unit == NumberUnit::Radians ? "radians" : "plain";
+  switch (unit) {
+    case NumberUnit::Degrees:
+      return "degrees";
+    case NumberUnit::Radians:
+      return "radians";
+    default:
+      return "plain";
+  }
 }
 
 namespace {

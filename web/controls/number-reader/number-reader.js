@@ -1,4 +1,7 @@
 import { t } from '../../i18n/i18n.js';
+import { refusalText } from './refusals.js';
+
+export { REFUSAL_KEYS, isReaderRefusal, refusalText } from './refusals.js';
 
 /**
  * What a person types in a field, read by the course's one number reader: the rotation core's `readNumber`
@@ -41,36 +44,14 @@ export function readTypedNumber(text, unit = 'plain') {
   return { ok: false, code: reading.code, fragment: reading.fragment, at: reading.at, text: typed.trim() };
 }
 
-/** The key of the words of each refusal code of the core (every code of readingErrorCode). */
-export const REFUSAL_KEYS = Object.freeze({
-  empty: 'reader.empty',
-  'too-long': 'reader.tooLong',
-  'two-numbers': 'reader.twoNumbers',
-  'thousands-separator': 'reader.thousandsSeparator',
-  'second-decimal-point': 'reader.secondDecimalPoint',
-  'unknown-word': 'reader.unknownWord',
-  'unexpected-character': 'reader.unexpectedCharacter',
-  'number-after-factor': 'reader.numberAfterFactor',
-  'unbalanced-parenthesis': 'reader.unbalancedParenthesis',
-  'missing-operand': 'reader.missingOperand',
-  'degree-sign-not-allowed': 'reader.degreeSignNotAllowed',
-  'degree-sign-not-last': 'reader.degreeSignNotLast',
-  'pi-in-degrees': 'reader.piInDegrees',
-  'not-finite': 'reader.notFinite',
-});
-
-/** Whether `code` is one of the reader's refusals (an exercise result may carry other invalid codes). */
-export const isReaderRefusal = (code) => Object.hasOwn(REFUSAL_KEYS, code);
-
 /**
- * A refusal in words: what was read and why it is not a number.
+ * A refusal in words, in `lang` (refusals.js holds the codes and both languages).
  * @param {{ code: string, fragment?: string, text?: string }} refusal
  * @param {'fr'|'en'} lang
  * @returns {string}
  */
-export function refusalWords({ code, fragment = '', text = '' }, lang) {
-  const key = isReaderRefusal(code) ? REFUSAL_KEYS[code] : 'reader.unknown';
-  return t(key, lang, { fragment: fragment || text, text });
+export function refusalWords(refusal, lang) {
+  return refusalText(refusal)[lang];
 }
 
 /**
