@@ -145,6 +145,48 @@ describe('exercises in lesson 1', () => {
     expect(await panel('frame-matrix').locator('.ex-statement .katex').count()).toBeGreaterThan(0);
   });
 
+  it('says what the core reads as the student types, and never counts a refused entry', async () => {
+    // a matrix entry: the box's name, then the value read
+    const grid = panel('frame-matrix');
+    const line = grid.locator('.ex-reading');
+    expect(await line.textContent()).toBe('');
+    await grid.locator('input.ex-box').nth(1).fill('√2/2');
+    await expect.poll(() => line.textContent()).toBe('row 1, column 2 — read as 0.7071');
+    expect(await line.getAttribute('data-state')).toBe('read');
+    await grid.locator('input.ex-box').nth(1).fill('0.70 71');
+    await expect
+      .poll(() => line.textContent())
+      .toMatch(/^row 1, column 2 — “0.70 71”: two numbers in one box/);
+    await grid.locator('input.ex-box').nth(1).fill('');
+
+    // an angle in degrees: "2 45" is not 90, π is refused, a degree sign is read
+    const id = 'cosine-entry';
+    const box = panel(id).locator('input.ex-box');
+    const reading = panel(id).locator('.ex-reading');
+    const attempts = await attemptsText(id);
+    await box.fill('2 45');
+    await expect.poll(() => reading.textContent()).toMatch(/^“2 45”: two numbers in one box/);
+    expect(await reading.getAttribute('data-state')).toBe('refused');
+    await check(id);
+    expect(await verdict(id)).toBe('invalid');
+    expect(await feedbackText(id)).toMatch(/not counted as an attempt:“2 45”: two numbers in one box/);
+    expect(await box.getAttribute('aria-invalid')).toBe('true');
+    await box.fill('π/2');
+    await expect
+      .poll(() => reading.textContent())
+      .toMatch(/this box asks for degrees, and π is an angle in radians/);
+    await check(id);
+    expect(await verdict(id)).toBe('invalid');
+    expect(await attemptsText(id)).toBe(attempts);
+    await box.fill('45°');
+    await expect.poll(() => reading.textContent()).toBe('read as 45°');
+    await box.fill('');
+    await expect.poll(() => reading.textContent()).toBe('');
+    expect(await attemptsText(id)).toBe(attempts);
+    const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('mouvements-3d/state') ?? '{}'));
+    expect(saved.lessons?.['frames-cosine']?.answers?.[id]?.attempts ?? []).toEqual([]);
+  });
+
   it('reports `abc` without counting it, names the transposed matrix, hints, then grades the right answer', async () => {
     const id = 'frame-matrix';
     const { expected } = variantOf('frames-cosine', id);
@@ -155,7 +197,7 @@ describe('exercises in lesson 1', () => {
     await check(id);
     expect(await verdict(id)).toBe('invalid');
     expect(await feedbackText(id)).toMatch(
-      /not counted as an attempt:Box “row 1, column 1”: This is not a number the grader can read/,
+      /not counted as an attempt:Box “row 1, column 1”: “abc” is not a number: unknown word/,
     );
     expect(await panel(id).locator('input.ex-box').first().getAttribute('aria-invalid')).toBe('true');
     expect(await attemptsText(id)).toBe('Attempts: 0 of 3');

@@ -1,10 +1,13 @@
 import { t } from '../i18n/i18n.js';
 import { renderInline, renderTex } from '../content/markdown.js';
 import { optionMarkdown, orderItemTex } from './values.js';
+import { readAsWords, refusalWords } from '../controls/number-reader/number-reader.js';
 
 /**
  * The inputs of one answer type (docs/exercises.md, "Answer types and submissions"). Boxes hold raw text: the core
- * parses it (`√2/2`, `-1/2`, `0,866`), so nothing is converted here. Each builder returns
+ * reads it (`√2/2`, `-1/2`, `0,866`, `90°` in a box of degrees), so nothing is converted here; as the student types,
+ * a line under the boxes says what the core's reader made of the box ("read as 0.7071", or why it is refused), so
+ * a refusal is seen before Check, which never counts one as an attempt. Each builder returns
  *   { element, read() → submission, fill(draft), mark(field), clearMarks(), setDisabled(bool), setLanguage(lang) }
  * where `field` is the index of a box as the core counts them (-1: the choice or the order as a whole).
  */
@@ -168,10 +171,12 @@ const unitText = (unit) => (unit === 'rad' ? 'rad' : unit === 'deg' ? '°' : '')
 
 /**
  * @param {object} answer the variant's answer type (`generate(...).answer`)
- * @param {{ lang: 'fr'|'en', onInput?: () => void, optionWords?: Record<string, { fr: string, en: string }> }} options
- *   onInput: called on every edit (to save the draft); optionWords: the exercise's words for its choices
+ * @param {{ lang: 'fr'|'en', onInput?: () => void, optionWords?: Record<string, { fr: string, en: string }>,
+ *   units?: ('plain'|'degrees'|'radians')[], readBox?: (text: string, unit: string) => object }} options
+ *   onInput: called on every edit (to save the draft); optionWords: the exercise's words for its choices; units: the
+ *   unit of each box (the variant's `units`); readBox: the exercise engine's reader, for the live reading
  */
-export function buildInputs(answer, { lang, onInput, optionWords }) {
+export function buildInputs(answer, { lang, onInput, optionWords, units = [], readBox }) {
   const element = document.createElement('div');
   element.className = `ex-inputs ex-inputs-${answer.type}`;
   const boxes = [];
@@ -282,6 +287,42 @@ export function buildInputs(answer, { lang, onInput, optionWords }) {
     }
   }
 
+  // The live reading of the box being edited (one line for all the boxes: a 3×3 grid stays a grid).
+  const reading = document.createElement('p');
+  reading.className = 'ex-reading';
+  reading.id = nextId('ex-reading');
+  reading.setAttribute('aria-live', 'polite');
+  let readingBox = -1;
+  let currentLang = lang;
+  const showReading = () => {
+    const box = boxes[readingBox];
+    const text = box?.value ?? '';
+    reading.replaceChildren();
+    reading.dataset.state = '';
+    if (!box || !readBox || text.trim() === '') return;
+    const unit = units[readingBox] ?? 'plain';
+    const result = readBox(text, unit);
+    const where = boxes.length > 1 ? `${box.getAttribute('aria-label')} — ` : '';
+    reading.dataset.state = result.ok ? 'read' : 'refused';
+    reading.textContent =
+      where +
+      (result.ok
+        ? readAsWords(result.value, currentLang, unit)
+        : refusalWords({ ...result, text: text.trim() }, currentLang));
+  };
+  if (boxes.length && readBox) {
+    element.append(reading);
+    boxes.forEach((box, i) => {
+      box.setAttribute('aria-describedby', reading.id);
+      const follow = () => {
+        readingBox = i;
+        showReading();
+      };
+      box.addEventListener('input', follow);
+      box.addEventListener('focus', follow);
+    });
+  }
+
   for (const apply of relabel) apply(lang);
 
   const invalidTarget = () => group?.fieldset ?? group?.select ?? order?.list ?? null;
@@ -325,9 +366,11 @@ export function buildInputs(answer, { lang, onInput, optionWords }) {
       order?.setDisabled(disabled);
     },
     setLanguage(l) {
+      currentLang = l;
       for (const apply of relabel) apply(l);
       group?.setLanguage?.(l);
       order?.setLanguage(l);
+      showReading();
     },
   };
 }

@@ -129,6 +129,8 @@ export function mountExercise(host, options) {
       inputs = buildInputs(variant.answer, {
         lang,
         optionWords: exercise.options,
+        units: variant.units,
+        readBox: (text, unit) => engine.readBox(text, unit),
         onInput: () => {
           record.draft = inputs.read();
           persist();
@@ -159,7 +161,7 @@ export function mountExercise(host, options) {
       failure = error.message;
       return render();
     }
-    feedback = attachFeedback(table, result, exercise);
+    feedback = attachFeedback(table, result, exercise, submission);
     record.draft = submission;
     if (result.status === 'invalid') {
       render();
