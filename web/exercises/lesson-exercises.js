@@ -4,6 +4,7 @@ import { courseId, exerciseSettings, showSolutions } from '../app/course-config.
 import { t } from '../i18n/i18n.js';
 import { getExerciseEngine } from './engine.js';
 import { currentStudent, mountIdentityPanel } from './identity.js';
+import { settleAnonymousRecord } from './carry-over.js';
 
 /**
  * The exercises of a lesson page: each step's exercises ("step" in lesson.json) after that step's text, and one
@@ -62,8 +63,32 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
     const first = [...hosts.values()][0];
     const identityHost = document.createElement('div');
     first.prepend(identityHost);
+    // Answers given under the anonymous id before the student gave theirs: carried over or kept as practice, never
+    // dropped (carry-over.js). Run for this lesson's exercises whenever its panels are made.
+    const settleAnonymousWork = () => {
+      const { id, localId } = store.student();
+      if (!id || !localId || id === localId) return;
+      for (const exercise of exercises) {
+        const record = store.exerciseRecord(lesson.id, exercise.id);
+        if (!record || record.studentId !== localId) continue;
+        let settled;
+        try {
+          settled = settleAnonymousRecord(engine, {
+            courseId,
+            lessonId: lesson.id,
+            exercise,
+            record,
+            toId: id,
+          });
+        } catch {
+          settled = { outcome: 'practice' }; // lesson data the engine refuses: keep the answers, grade nothing
+        }
+        store.settleAnonymousRecord(lesson.id, exercise.id, localId, settled.outcome, settled.record);
+      }
+    };
     const mountAll = () => {
       for (const panel of mounted) panel.destroy();
+      settleAnonymousWork();
       const student = currentStudent(store);
       mounted = exercises.map((exercise, i) =>
         mountExercise(hosts.get(exercise.step), {

@@ -66,6 +66,7 @@ export function mountExercise(host, options) {
       <span class="ex-points"></span>
       <span class="ex-mode"></span>
     </header>
+    <p class="ex-earlier" hidden></p>
     <div class="ex-statement prose"></div>
     <form class="ex-form" novalidate>
       <div class="ex-inputs-slot"></div>
@@ -176,10 +177,15 @@ export function mountExercise(host, options) {
       misconception: result.misconception,
     });
     // Out of attempts: the worked solution comes by itself.
-    if (!result.correct && record.attempts.length >= maxAttempts && settings.showSolutions)
-      record.solutionShown = true;
+    if (!result.correct && record.attempts.length >= maxAttempts && settings.showSolutions) showSolution();
     persist();
     render();
+  }
+
+  /** The solution is shown from now on, and the record says when (the grader shows what came after it). */
+  function showSolution() {
+    record.solutionShown = true;
+    record.solutionShownAt ??= Date.now();
   }
 
   function render() {
@@ -193,6 +199,7 @@ export function mountExercise(host, options) {
     );
     $('.ex-mode').textContent = graded() ? '' : t('exercises.practiceBadge', lang, { n: attempt });
     $('.ex-mode').hidden = graded();
+    renderEarlierWork();
     if (failure || !variant) {
       $('.ex-statement').textContent = t('exercises.broken', lang, { reason: failure ?? '' });
       $('.ex-form').hidden = true;
@@ -263,6 +270,17 @@ export function mountExercise(host, options) {
     $('.ex-practice-back').hidden = graded();
   }
 
+  /** Work done before the student gave their id: carried over (same variant) or kept as practice, and said so. */
+  function renderEarlierWork() {
+    const note = $('.ex-earlier');
+    const kept = graded() ? (store.lesson(lessonId).practice?.[exercise.id] ?? []) : [];
+    const attempts = kept.reduce((n, r) => n + r.attempts.length, 0);
+    if (graded() && record.carriedFrom) note.textContent = t('exercises.earlierCarried', lang);
+    else if (kept.length) note.textContent = t('exercises.earlierPractice', lang, { n: attempts });
+    else note.textContent = '';
+    note.hidden = note.textContent === '';
+  }
+
   function renderFeedback() {
     const box = $('.ex-feedback');
     box.replaceChildren();
@@ -312,7 +330,7 @@ export function mountExercise(host, options) {
   });
   $('.ex-solution-button').addEventListener('click', () => {
     if (record.attempts.length === 0 || !settings.showSolutions) return;
-    record.solutionShown = true; // seeing the worked solution ends the graded attempts
+    showSolution(); // seeing the worked solution ends the graded attempts
     persist();
     render();
   });

@@ -16,7 +16,13 @@
  *     understood: string[],                           // step ids the student marked as understood
  *     widgets: { [stepId/index]: object },            // each widget's own saved controls (angles in degrees)
  *     answers: { [exerciseId]: ExerciseRecord },      // the graded record of each exercise
+ *     practice?: { [exerciseId]: ExerciseRecord[] },  // work kept as practice: answers given under the anonymous
+ *                                                     //   id to another variant than the student's (docs/site.md)
  *     updatedAt: number                               // ms since the epoch
+ *   } },
+ *   ledger?: { [studentId]: {                         // what "Erase everything" and an import never remove:
+ *     attempts: number[],                             //   the time of every graded attempt made under that id
+ *     resets: number[]                                //   when the progress was erased or replaced by an import
  *   } }
  * }
  * ExerciseRecord (the raw text typed, never a trusted score: the grader regrades from it):
@@ -25,8 +31,12 @@
  *   draft: { fields: string[], choice?: string, order?: string[] },   // what the inputs hold now
  *   attempts: [{ at: number, fields: string[], choice?: string, order?: string[],
  *                correct: boolean, score: number, misconception: string | null }],  // graded ones only
- *   hintsShown: number, solutionShown: boolean
+ *   hintsShown: number, solutionShown: boolean,
+ *   solutionShownAt?: number | null,                  // when the worked solution was first shown (ms)
+ *   carriedFrom?: string                              // the anonymous id its answers were given under, if any
  * }
+ * The optional parts came after version 2 without changing its shape for older files: a file without them reads
+ * as before (no ledger yet, no practice, solution time unknown).
  */
 
 export const STATE_FORMAT = 'mouvements-3d-state';
@@ -118,6 +128,30 @@ export function recordProblems(record) {
   if (!Number.isInteger(record.hintsShown) || record.hintsShown < 0)
     problems.push('hintsShown is not a count');
   if (typeof record.solutionShown !== 'boolean') problems.push('solutionShown is not true or false');
+  if (
+    record.solutionShownAt !== undefined &&
+    record.solutionShownAt !== null &&
+    !isTime(record.solutionShownAt)
+  )
+    problems.push('solutionShownAt is not a time');
+  if (record.carriedFrom !== undefined && !isNullableText(record.carriedFrom))
+    problems.push('carriedFrom is not a text');
+  return problems;
+}
+
+/** What is wrong with the ledger of graded attempts and resets (see above). */
+function ledgerProblems(ledger) {
+  if (!isPlainObject(ledger)) return ['ledger is not an object'];
+  const problems = [];
+  for (const [id, entry] of Object.entries(ledger)) {
+    if (!isPlainObject(entry)) {
+      problems.push(`ledger.${id} is not an object`);
+      continue;
+    }
+    for (const list of ['attempts', 'resets'])
+      if (!Array.isArray(entry[list]) || !entry[list].every(isTime))
+        problems.push(`ledger.${id}.${list} is not a list of times`);
+  }
   return problems;
 }
 
@@ -158,9 +192,23 @@ export function stateProblems(state) {
         if (!isId(exerciseId)) problems.push(`${where}.answers.${exerciseId}: not an exercise id`);
         problems.push(...recordProblems(record).map((p) => `${where}.answers.${exerciseId} ${p}`));
       }
+    if (lesson.practice !== undefined) {
+      if (!isPlainObject(lesson.practice)) problems.push(`${where}.practice is not an object`);
+      else
+        for (const [exerciseId, kept] of Object.entries(lesson.practice)) {
+          if (!Array.isArray(kept)) problems.push(`${where}.practice.${exerciseId} is not a list`);
+          else
+            kept.forEach((record, i) =>
+              problems.push(
+                ...recordProblems(record).map((p) => `${where}.practice.${exerciseId}[${i}] ${p}`),
+              ),
+            );
+        }
+    }
     if (typeof lesson.updatedAt !== 'number' || !Number.isFinite(lesson.updatedAt))
       problems.push(`${where}.updatedAt is not a number`);
   }
+  if (state.ledger !== undefined) problems.push(...ledgerProblems(state.ledger));
   return problems;
 }
 

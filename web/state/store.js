@@ -241,6 +241,52 @@ export class Store {
     this.updateLesson(lessonId, (lesson) => {
       lesson.answers[exerciseId] = mergeExerciseRecords(lesson.answers[exerciseId], ours);
     });
+    const times = ours.attempts.map((a) => a.at);
+    if (times.length) this.change((state) => noteInLedger(state, ours.studentId, 'attempts', times));
+  }
+
+  /**
+   * The ledger entry of a student id: every graded attempt ever made under it in this browser, and when the
+   * progress was erased or replaced since (schema.js). Never shrinks: erase and import keep it.
+   * @param {string} studentId
+   * @returns {{ attempts: number[], resets: number[] }}
+   */
+  ledger(studentId) {
+    return this.state.ledger?.[studentId] ?? { attempts: [], resets: [] };
+  }
+
+  /**
+   * Settles a record made under the anonymous id once the student has given theirs (docs/site.md, "No lost work"):
+   * 'carry' re-keys it to the student (its attempts regraded on their variant: the same variant, since only then is
+   * it carried), 'practice' keeps it beside the student's record as practice, never graded.
+   * @param {string} lessonId @param {string} exerciseId
+   * @param {string} fromId the anonymous id @param {object} carried the record as the student's ('carry' only)
+   * @param {'carry'|'practice'} outcome
+   */
+  settleAnonymousRecord(lessonId, exerciseId, fromId, outcome, carried) {
+    const copy = carried ? structuredClone(carried) : null;
+    this.updateLesson(lessonId, (lesson) => {
+      const record = lesson.answers[exerciseId];
+      if (!record || record.studentId !== fromId) return; // settled already (another tab, a replay)
+      if (outcome === 'carry') {
+        lesson.answers[exerciseId] = { ...copy, carriedFrom: fromId };
+        return;
+      }
+      lesson.practice ??= {};
+      const kept = (lesson.practice[exerciseId] ??= []);
+      const key = (r) => JSON.stringify([r.studentId, r.attempts.map((a) => a.at), r.draft]);
+      if (!kept.some((r) => key(r) === key(record))) kept.push(record);
+      delete lesson.answers[exerciseId];
+    });
+    if (copy?.attempts.length)
+      this.change((state) =>
+        noteInLedger(
+          state,
+          copy.studentId,
+          'attempts',
+          copy.attempts.map((a) => a.at),
+        ),
+      );
   }
 
   /** @returns {string} the whole state as the text of an export file, this tab's last changes included */
@@ -264,12 +310,45 @@ export class Store {
     if (raw && typeof raw === 'object') delete raw.exportedAt;
     const { state, problems } = migrateState(raw);
     if (problems.length) return problems;
-    this.replaceAll(state);
+    this.replaceAll(withLedger(state, this.ledgerAfterReset(state.ledger, state)));
     return [];
   }
 
+  /**
+   * Erases the progress of this browser: steps, widgets, answers, practice, identity. The ledger stays (with this
+   * reset noted under every id that had graded attempts), so a submission exported afterwards still tells the
+   * grader how many graded attempts were made under its id and when the record was erased (docs/submissions.md).
+   */
   reset() {
-    this.replaceAll(emptyState());
+    this.replaceAll(withLedger(emptyState(), this.ledgerAfterReset()));
+  }
+
+  /**
+   * This browser's ledger merged with an imported file's, with a reset noted now under every id some of whose graded
+   * attempts the next state no longer holds (all of them for an erase; an import of a file exported from here with
+   * the same attempts loses none and notes nothing).
+   * @param {object} [other] the imported file's ledger
+   * @param {object} [next] the state that replaces this one (none: an erase)
+   */
+  ledgerAfterReset(other = {}, next = null) {
+    this.flush();
+    const ledger = structuredClone(this.state.ledger ?? {});
+    for (const [id, entry] of Object.entries(other ?? {})) {
+      noteInLedger({ ledger }, id, 'attempts', entry.attempts);
+      noteInLedger({ ledger }, id, 'resets', entry.resets);
+    }
+    const kept = new Set();
+    for (const lesson of Object.values(next?.lessons ?? {}))
+      for (const record of [
+        ...Object.values(lesson.answers ?? {}),
+        ...Object.values(lesson.practice ?? {}).flat(),
+      ])
+        for (const attempt of record.attempts) kept.add(`${record.studentId} ${attempt.at}`);
+    const now = Date.now();
+    for (const [id, entry] of Object.entries(ledger))
+      if (entry.attempts.some((at) => !kept.has(`${id} ${at}`)))
+        noteInLedger({ ledger }, id, 'resets', [now]);
+    return ledger;
   }
 
   /** A whole-state replacement (import, erase): it drops the queue before it and is written at once. */
@@ -291,4 +370,22 @@ export function getStore() {
     pageStore.attach(window);
   }
   return pageStore;
+}
+
+/**
+ * Adds times to one list of a ledger entry (idempotent: a set of times, kept sorted).
+ * @param {{ ledger?: object }} state @param {string} studentId @param {'attempts'|'resets'} list
+ * @param {number[]} times
+ */
+function noteInLedger(state, studentId, list, times) {
+  state.ledger ??= {};
+  const entry = (state.ledger[studentId] ??= { attempts: [], resets: [] });
+  entry[list] = [...new Set([...entry[list], ...times])].sort((a, b) => a - b);
+}
+
+/** A state with a ledger, unless the ledger is empty (a browser that never graded an attempt has none). */
+function withLedger(state, ledger) {
+  const rest = { ...state };
+  delete rest.ledger;
+  return Object.keys(ledger).length ? { ...rest, ledger } : rest;
 }

@@ -90,8 +90,16 @@ export const STRINGS = {
   'exercises.extrinsic': { fr: 'extrinsèque', en: 'extrinsic' },
 
   'exercises.identity.intro': {
-    fr: 'Entrez une fois votre numéro d’étudiant : vos variantes des exercices en dépendent, et votre enseignant pourra les corriger. D’ici là, vous travaillez en anonyme dans ce navigateur.',
-    en: 'Enter your student id once: your variants of the exercises derive from it, and your instructor can grade them. Until then you work anonymously in this browser.',
+    fr: 'Entrez une fois votre numéro d’étudiant : vos variantes des exercices en dépendent, et votre enseignant pourra les corriger. D’ici là, vous travaillez en anonyme dans ce navigateur ; rien n’est perdu quand vous le donnez.',
+    en: 'Enter your student id once: your variants of the exercises derive from it, and your instructor can grade them. Until then you work anonymously in this browser; nothing is lost when you give it.',
+  },
+  'exercises.earlierCarried': {
+    fr: 'Les réponses données avant votre numéro d’étudiant portaient sur cette même variante : elles comptent pour vous.',
+    en: 'The answers you gave before entering your student id were to this same variant: they count for you.',
+  },
+  'exercises.earlierPractice': {
+    fr: 'Avant de donner votre numéro d’étudiant, vous avez répondu à une autre variante de cet exercice ({n} essai(s)) : ces réponses sont gardées comme entraînement, non notées. Voici votre variante.',
+    en: 'Before entering your student id you answered another variant of this exercise ({n} attempt(s)): those answers are kept as practice, not graded. This is your variant.',
   },
   'exercises.identity.changeNote': {
     fr: 'Un autre numéro donne d’autres variantes : les réponses déjà données restent liées à l’ancien.',
