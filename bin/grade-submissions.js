@@ -132,6 +132,25 @@ async function main() {
     );
     for (const m of result.missing) log(`  ${m.id || m.email} ${m.name}`);
   }
+  // Honest records (docs/submissions.md): what the files themselves say happened.
+  const flagged = result.students.filter(
+    (st) => st.resets?.length || st.attemptsMissing || st.results.some((r) => r.attemptsAfterSolution),
+  );
+  if (flagged.length) {
+    log(`To look at (the records say so): ${flagged.length}`);
+    for (const st of flagged) {
+      const notes = [];
+      if (st.resets?.length) notes.push(`progress erased ${st.resets.length}× (${st.resets.join(', ')})`);
+      if (st.attemptsMissing)
+        notes.push(`${st.attemptsMissing} graded attempt(s) made in the browser are not in the file`);
+      const after = st.results.filter((r) => r.attemptsAfterSolution);
+      if (after.length)
+        notes.push(
+          `attempts after the solution was shown, not counted: ${after.map((r) => `${r.key} (${r.attemptsAfterSolution})`).join(', ')}`,
+        );
+      log(`  ${st.studentId} (${st.file}): ${notes.join('; ')}`);
+    }
+  }
   if (result.rejected.length) {
     log(`Rejected (not graded): ${result.rejected.length}`);
     for (const r of result.rejected) log(`  ${r.file}: ${r.reason}`);

@@ -141,9 +141,12 @@ describe('grading a class', () => {
     const r = gradeClass(engine, course(), files, roster);
     const lines = detailsCsv(r).split('\r\n');
     expect(lines[0]).toBe(
-      'Student ID,Name,Exercise,Points,Earned,Graded attempts,Correct,Misconceptions,File',
+      'Student ID,Name,Exercise,Points,Earned,Graded attempts,Correct,Misconceptions,Solution shown at,Attempts after solution (not counted),Progress erased at,Graded attempts missing from the file,File',
     );
-    expect(lines[1]).toBe('e001,Alice Martin,l1/frame,2,0,2,no,transposed transposed,a.json');
+    // a file without history (exported before the ledger existed): erase and missing attempts unknown
+    expect(lines[1]).toBe(
+      'e001,Alice Martin,l1/frame,2,0,2,no,transposed transposed,,0,unknown,unknown,a.json',
+    );
     const json = detailsJson(course(), r, engine.version);
     expect(json.course.exercises.map((e) => e.key)).toEqual(['l1/frame', 'l1/quat', 'l2/order']);
     expect(json.students[0].results[0].misconceptions).toEqual(['transposed', 'transposed']);

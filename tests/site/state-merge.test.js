@@ -40,3 +40,16 @@ describe('merging one exercise record made in two tabs', () => {
     expect(mergeExerciseRecords(undefined, ours)).toEqual(ours);
   });
 });
+
+describe('the time the solution was first shown', () => {
+  it('is the earlier of the two tabs’, and absent when neither has one', () => {
+    const shownAt = (t) => ({ ...record([]), solutionShown: true, solutionShownAt: t });
+    expect(mergeExerciseRecords(shownAt(500), shownAt(300)).solutionShownAt).toBe(300);
+    expect(mergeExerciseRecords(record([]), shownAt(300)).solutionShownAt).toBe(300);
+    expect(mergeExerciseRecords(shownAt(200), record([]))).toMatchObject({
+      solutionShown: true,
+      solutionShownAt: 200,
+    });
+    expect('solutionShownAt' in mergeExerciseRecords(record([]), record([]))).toBe(false);
+  });
+});

@@ -1,6 +1,7 @@
 /**
  * The exercises part of a student's submission file (docs/submissions.md), read from their saved state: every
- * graded attempt's raw answer (what the panel sent to the core) and its time. Scores and misconception codes stay
+ * graded attempt's raw answer (what the panel sent to the core) and its time, when the solution was shown, the work
+ * kept as practice and the ledger's count of graded attempts and resets. Scores and misconception codes stay
  * behind: the grader regrades every attempt itself. Pure, no DOM, so the site's export and node alike can use it.
  */
 
@@ -26,11 +27,46 @@ export function submittedExercises(state, studentId) {
       exercises.push({
         lessonId,
         exerciseId,
-        attempts: record.attempts.map((a) => ({
-          submission: submissionOf(a),
-          at: new Date(a.at).toISOString(),
-        })),
+        attempts: attemptsOf(record),
+        // when the worked solution was first shown: the grader does not count an attempt made after it
+        ...(typeof record.solutionShownAt === 'number'
+          ? { solutionShownAt: new Date(record.solutionShownAt).toISOString() }
+          : {}),
       });
     }
   return exercises;
+}
+
+const attemptsOf = (record) =>
+  record.attempts.map((a) => ({ submission: submissionOf(a), at: new Date(a.at).toISOString() }));
+
+/**
+ * The work kept as practice (answers given under the anonymous id to another variant, docs/site.md): exported so
+ * that the file shows it, never graded.
+ * @param {object} state
+ * @returns {{ lessonId: string, exerciseId: string, answeredAs: string, attempts: object[] }[]}
+ */
+export function practiceExercises(state) {
+  const kept = [];
+  for (const [lessonId, lesson] of Object.entries(state.lessons ?? {}))
+    for (const [exerciseId, records] of Object.entries(lesson.practice ?? {}))
+      for (const record of records)
+        if (record.attempts.length)
+          kept.push({ lessonId, exerciseId, answeredAs: record.studentId, attempts: attemptsOf(record) });
+  return kept;
+}
+
+/**
+ * What the ledger of this browser knows of a student id (web/state/schema.js): how many graded attempts were made
+ * under it, and when the progress was erased or replaced. The grader compares it with the attempts in the file.
+ * @param {object} state
+ * @param {string} studentId
+ * @returns {{ gradedAttempts: number, resets: string[] }}
+ */
+export function historyOf(state, studentId) {
+  const entry = state.ledger?.[studentId] ?? { attempts: [], resets: [] };
+  return {
+    gradedAttempts: entry.attempts.length,
+    resets: entry.resets.map((at) => new Date(at).toISOString()),
+  };
 }

@@ -2,6 +2,9 @@
  * Regrades one submission with the exercise engine (web/core/exercise-engine.js): every attempt from its raw answer and the student's seed
  * for attempt 0 (the graded variant), exactly as the page graded it. An exercise scores the best of
  * its first `attempts` graded attempts; invalid input never counted in the page and does not here.
+ * Honest records (docs/submissions.md): an attempt made after the worked solution was shown does not count and is
+ * reported; the file's history (the browser's ledger) says how many graded attempts were made under the id and
+ * when the progress was erased, and the attempts it holds fewer than that are reported as missing.
  */
 
 /**
@@ -17,7 +20,14 @@ export function gradeSubmission(engine, course, submission) {
     const handed = byKey.get(ex.key);
     const seed = engine.deriveSeed(course.id, studentId, ex.key, 0);
     const graded = [];
+    const solutionShownAt = handed?.solutionShownAt ?? null;
+    const shownAt = solutionShownAt === null ? Infinity : Date.parse(solutionShownAt);
+    let afterSolution = 0;
     for (const attempt of handed?.attempts ?? []) {
+      if (attempt.at !== undefined && Date.parse(attempt.at) > shownAt) {
+        afterSolution += 1;
+        continue;
+      }
       if (graded.length >= ex.attempts) break;
       const r = engine.grade(ex.kind, ex.params, seed, attempt.submission, ex.partialCredit);
       if (r.status === 'graded') graded.push(r);
@@ -33,8 +43,12 @@ export function gradeSubmission(engine, course, submission) {
       attemptsGraded: graded.length,
       correct: graded.some((r) => r.correct),
       misconceptions: graded.map((r) => r.misconception).filter(Boolean),
+      solutionShownAt,
+      attemptsAfterSolution: afterSolution,
     };
   });
+  const inFile = submission.exercises.reduce((n, ex) => n + ex.attempts.length, 0);
+  const history = submission.history ?? null;
   const total = results.reduce((s, r) => s + r.earned, 0);
   const max = results.reduce((s, r) => s + r.points, 0);
   return {
@@ -44,5 +58,8 @@ export function gradeSubmission(engine, course, submission) {
     total,
     max,
     results,
+    // null when the file has no history (exported before the ledger existed)
+    resets: history ? history.resets : null,
+    attemptsMissing: history ? Math.max(0, history.gradedAttempts - inFile) : null,
   };
 }

@@ -31,6 +31,13 @@ export function gradeClass(engine, course, files, roster, { onProgress } = {}) {
     const sub = valid.submission;
     if (sub.courseId !== course.id)
       return rejected.push({ file: file.name, reason: `for course "${sub.courseId}", not "${course.id}"` });
+    // A file exported before the student gave their id: its variants are those of an anonymous browser id, which
+    // no roster names. It is refused, saying so, never credited to anyone.
+    if (sub.student.anonymous)
+      return rejected.push({
+        file: file.name,
+        reason: `anonymous (exported before the student entered their id; browser id "${sub.student.id}"): not graded, ask the student to enter their id in a lesson and export again`,
+      });
     let student = null;
     if (roster) {
       student =
@@ -110,6 +117,10 @@ export function detailsCsv(result) {
       'Graded attempts',
       'Correct',
       'Misconceptions',
+      'Solution shown at',
+      'Attempts after solution (not counted)',
+      'Progress erased at',
+      'Graded attempts missing from the file',
       'File',
     ],
   ];
@@ -124,6 +135,10 @@ export function detailsCsv(result) {
         r.attemptsGraded,
         r.correct ? 'yes' : 'no',
         r.misconceptions.join(' '),
+        r.solutionShownAt ?? '',
+        r.attemptsAfterSolution,
+        s.resets === null ? 'unknown' : s.resets.join(' '),
+        s.attemptsMissing === null ? 'unknown' : s.attemptsMissing,
         s.file,
       ]);
   return toCsv(rows);

@@ -28,6 +28,8 @@ export function validateSubmission(value) {
   if (!isObject(value.student) || !isText(value.student.id)) return fail('missing student id');
   if (value.student.name !== undefined && typeof value.student.name !== 'string')
     return fail('student name is not text');
+  if (value.student.anonymous !== undefined && typeof value.student.anonymous !== 'boolean')
+    return fail('student.anonymous is not true or false');
   if (!isDate(value.exportedAt)) return fail('missing or invalid exportedAt date');
   if (!Array.isArray(value.exercises)) return fail('missing exercises list');
   for (const [i, ex] of value.exercises.entries()) {
@@ -41,17 +43,37 @@ export function validateSubmission(value) {
         return fail(`${where}.attempts[${j}]: missing the answer`);
       if (at.at !== undefined && !isDate(at.at)) return fail(`${where}.attempts[${j}]: invalid date`);
     }
+    if (ex.solutionShownAt !== undefined && !isDate(ex.solutionShownAt))
+      return fail(`${where}: invalid solutionShownAt date`);
+  }
+  if (value.practice !== undefined && !Array.isArray(value.practice)) return fail('practice is not a list');
+  if (value.history !== undefined) {
+    const h = value.history;
+    if (!isObject(h) || !Number.isInteger(h.gradedAttempts) || h.gradedAttempts < 0)
+      return fail('history.gradedAttempts is not a count');
+    if (!Array.isArray(h.resets) || !h.resets.every(isDate))
+      return fail('history.resets is not a list of dates');
   }
   return { ok: true, submission: value };
 }
 
 /**
  * Builds a submission from what the site saved (used by the site's export and by the tests).
- * @param {{ courseId: string, student: { id: string, name?: string, email?: string },
+ * @param {{ courseId: string, student: { id: string, name?: string, email?: string, anonymous?: boolean },
  *   appVersion: string, coreVersion: string, exercises: { lessonId: string, exerciseId: string,
- *   attempts: { submission: object, at: string }[] }[], now?: Date }} data
+ *   attempts: { submission: object, at: string }[], solutionShownAt?: string }[],
+ *   practice?: object[], history?: { gradedAttempts: number, resets: string[] }, now?: Date }} data
  */
-export function makeSubmission({ courseId, student, appVersion, coreVersion, exercises, now = new Date() }) {
+export function makeSubmission({
+  courseId,
+  student,
+  appVersion,
+  coreVersion,
+  exercises,
+  practice,
+  history,
+  now = new Date(),
+}) {
   return {
     format: SUBMISSION_FORMAT,
     version: SUBMISSION_VERSION,
@@ -60,10 +82,13 @@ export function makeSubmission({ courseId, student, appVersion, coreVersion, exe
       id: student.id,
       ...(student.name ? { name: student.name } : {}),
       ...(student.email ? { email: student.email } : {}),
+      ...(student.anonymous ? { anonymous: true } : {}),
     },
     app: { version: appVersion },
     core: { version: coreVersion },
     exportedAt: now.toISOString(),
     exercises,
+    ...(practice?.length ? { practice } : {}),
+    ...(history ? { history } : {}),
   };
 }

@@ -23,13 +23,13 @@ export function mergeExerciseRecords(stored, ours) {
     attempts: [...attempts.values()].sort((a, b) => a.at - b.at),
     hintsShown: Math.max(stored.hintsShown, ours.hintsShown),
     solutionShown: stored.solutionShown || ours.solutionShown,
-    // the first time either tab showed it (null or absent: not shown, or shown before times were kept)
-    solutionShownAt: earliest(stored.solutionShownAt, ours.solutionShownAt),
+    // the first time either tab showed it (absent: not shown, or shown before times were kept)
+    ...earliest(stored.solutionShownAt, ours.solutionShownAt),
   };
 }
 
-/** The earlier of two optional times. */
+/** `{ solutionShownAt }`: the earlier of two optional times, or nothing when neither record has one. */
 function earliest(a, b) {
   const times = [a, b].filter((x) => typeof x === 'number');
-  return times.length ? Math.min(...times) : (a ?? b ?? null);
+  return times.length ? { solutionShownAt: Math.min(...times) } : {};
 }
