@@ -52,3 +52,31 @@ test('an empty class gives zeros, not NaN', () => {
   expect(r).toMatchObject({ students: 0, mean: 0, median: 0, max: 2 });
   expect(r.perExercise[0].successRate).toBe(0);
 });
+
+test('lists the records to look at: erased progress, missing attempts, attempts after the solution', () => {
+  const c = course();
+  const honest = studentSubmission(engine, c, { id: 'h1' }, { 'l1/frame': 'right' });
+  honest.history = { gradedAttempts: 1, resets: [] };
+  const erased = studentSubmission(engine, c, { id: 'r1', name: 'Rose' }, { 'l1/frame': ['wrong', 'right'] });
+  erased.history = { gradedAttempts: 6, resets: ['2026-12-01T08:00:00.000Z'] };
+  erased.exercises[0].solutionShownAt = '2026-12-01T09:00:30Z';
+  const files = [honest, erased].map((s, i) => ({ name: `${i}.json`, content: JSON.stringify(s) }));
+  const grades = detailsJson(c, gradeClass(engine, c, files, null), engine.version);
+  const r = classReport(validateGrades(JSON.parse(JSON.stringify(grades))).grades);
+  expect(r.records).toEqual([
+    {
+      studentId: 'r1',
+      name: 'Rose',
+      resets: 1,
+      attemptsMissing: 4,
+      afterSolution: [{ key: 'l1/frame', count: 1 }],
+    },
+  ]);
+});
+
+test('a student’s submission opened instead of details.json is named as such', () => {
+  expect(validateGrades({ format: 'mouvements-3d/submission', version: 1 })).toEqual({
+    ok: false,
+    reason: 'submission',
+  });
+});

@@ -1,6 +1,7 @@
 import { t } from '../i18n/i18n.js';
 import { getCore } from './core.js';
 import { exportSubmission } from '../exercises/export-submission.js';
+import { importRefusal } from '../state/import-refusal.js';
 
 /**
  * Export, import and erase of the whole saved state. Export downloads a JSON file; import reads one, checks it
@@ -38,26 +39,31 @@ export function renderStatePanel(host, { store, lang, onChanged }) {
   );
 
   // The file to hand in: answers only, for the instructor's grader (docs/submissions.md).
+  // At any time: before the student gave their id the file is anonymous, says so, and the message says what to do.
   submitButton.addEventListener('click', async () => {
-    const file = exportSubmission(store, await getCore());
-    if (!file) {
-      message.textContent = t('state.submitNeedsId', lang);
+    let file;
+    try {
+      file = exportSubmission(store, await getCore());
+    } catch (error) {
+      message.textContent = t('state.exportFailed', lang, { reason: error?.message ?? String(error) });
       message.className = 'state-message error';
       return;
     }
     download(file.text, file.fileName);
-    message.textContent = t('state.submitted', lang, { file: file.fileName, count: file.count });
-    message.className = 'state-message ok';
+    const key = file.anonymous ? 'state.submittedAnonymous' : 'state.submitted';
+    message.textContent = t(key, lang, { file: file.fileName, count: file.count });
+    message.className = `state-message ${file.anonymous ? 'error' : 'ok'}`;
   });
 
   importInput.addEventListener('change', async () => {
     const file = importInput.files?.[0];
     if (!file) return;
-    const problems = store.importText(await file.text());
+    const text = await file.text();
+    const problems = store.importText(text);
     importInput.value = '';
     if (problems.length) {
-      const reason = problems[0] === 'not JSON' ? t('state.notJson', lang) : problems.join('; ');
-      message.textContent = t('state.importFailed', lang, { reason });
+      const { key, params } = importRefusal(text, problems);
+      message.textContent = t(key, lang, params);
       message.className = 'state-message error';
       return;
     }

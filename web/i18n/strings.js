@@ -34,10 +34,6 @@ const SITE_STRINGS = {
     en: 'It is saved in this browser. Export it to a file to keep it or move it to another browser.',
   },
   'state.submit': { fr: 'Exporter ma remise (à déposer)', en: 'Export my submission (to hand in)' },
-  'state.submitNeedsId': {
-    fr: 'Indiquez d’abord votre numéro d’étudiant (dans un panneau d’exercices d’une leçon) : la remise est faite à votre nom.',
-    en: 'Enter your student id first (in the exercise panel of any lesson): the submission is made in your name.',
-  },
   'state.submitted': {
     fr: '{file} enregistré ({count} exercice(s)). Déposez ce fichier dans le devoir de votre cours en ligne.',
     en: '{file} saved ({count} exercise(s)). Upload this file to your course’s online assignment.',
@@ -46,12 +42,10 @@ const SITE_STRINGS = {
   'state.import': { fr: 'Importer un fichier', en: 'Import a file' },
   'state.reset': { fr: 'Tout effacer', en: 'Erase everything' },
   'state.resetConfirm': {
-    fr: 'Effacer toute la progression enregistrée dans ce navigateur ?',
-    en: 'Erase all the progress saved in this browser?',
+    fr: 'Effacer toute la progression enregistrée dans ce navigateur ? Le nombre de vos essais notés reste connu : une remise exportée ensuite dira qu’un effacement a eu lieu.',
+    en: 'Erase all the progress saved in this browser? The count of your graded attempts stays known: a submission exported afterwards will say the progress was erased.',
   },
   'state.imported': { fr: 'Progression importée.', en: 'Progress imported.' },
-  'state.importFailed': { fr: 'Import refusé : {reason}', en: 'Import refused: {reason}' },
-  'state.notJson': { fr: 'ce fichier n’est pas du JSON.', en: 'this file is not JSON.' },
   'state.erased': { fr: 'Progression effacée.', en: 'Progress erased.' },
   'lesson.toc': { fr: 'Sommaire', en: 'Contents' },
   'lesson.source': { fr: 'Diapositives du cours : {source}', en: 'Lecture slides: {source}' },

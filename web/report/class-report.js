@@ -1,7 +1,8 @@
 /**
  * The class report's numbers, from the grader's details.json: the score distribution, each
- * exercise's success rate, and the most frequent misconceptions per exercise. Pure: the page draws
- * what this returns, and the tests check it in node.
+ * exercise's success rate, the most frequent misconceptions per exercise, and the records to look at
+ * (erased progress, graded attempts missing from a file, attempts after the solution). Pure: the page
+ * draws what this returns, and the tests check it in node.
  */
 
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -11,6 +12,9 @@ const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v)
  * @returns {{ ok: true, grades: object } | { ok: false, reason: string }}
  */
 export function validateGrades(value) {
+  // a student's file opened here instead of the grader's output: say what it is and what to do
+  if (isObject(value) && value.format === 'mouvements-3d/submission')
+    return { ok: false, reason: 'submission' };
   if (!isObject(value) || value.format !== 'mouvements-3d/grades') return { ok: false, reason: 'not-grades' };
   if (value.version !== 1) return { ok: false, reason: 'version' };
   if (!isObject(value.course) || !Array.isArray(value.course.exercises) || !Array.isArray(value.students))
@@ -65,8 +69,21 @@ export function classReport(grades, bins = 10) {
       ? totals[(totals.length - 1) / 2]
       : (totals[totals.length / 2 - 1] + totals[totals.length / 2]) / 2
     : 0;
+  // What the students' own files say happened (docs/submissions.md, "Honest records").
+  const records = students
+    .map((s) => ({
+      studentId: s.studentId,
+      name: s.name ?? '',
+      resets: s.resets?.length ?? 0,
+      attemptsMissing: s.attemptsMissing ?? 0,
+      afterSolution: (s.results ?? [])
+        .filter((r) => r.attemptsAfterSolution > 0)
+        .map((r) => ({ key: r.key, count: r.attemptsAfterSolution })),
+    }))
+    .filter((r) => r.resets || r.attemptsMissing || r.afterSolution.length);
   return {
     students: students.length,
+    records,
     missing: (grades.missing ?? []).length,
     rejected: (grades.rejected ?? []).length,
     max,

@@ -87,6 +87,24 @@ function misconceptions(r) {
   return `<section aria-labelledby="misc"><h2 id="misc">${t('report.misconceptions', lang)}</h2>${items}</section>`;
 }
 
+/** The records to look at: each student whose own file says progress was erased, attempts are missing, or attempts
+ * came after the worked solution (those were not counted). */
+function records(r) {
+  if (!r.records.length) return '';
+  const items = r.records
+    .map((x) => {
+      const notes = [];
+      if (x.resets) notes.push(t('report.recordResets', lang, { count: x.resets }));
+      if (x.attemptsMissing) notes.push(t('report.recordMissing', lang, { count: x.attemptsMissing }));
+      for (const a of x.afterSolution)
+        notes.push(t('report.recordAfterSolution', lang, { exercise: a.key, count: a.count }));
+      return `<li><strong>${esc(x.name ? `${x.name} (${x.studentId})` : x.studentId)}</strong> — ${esc(notes.join(' ; '))}</li>`;
+    })
+    .join('');
+  return `<section aria-labelledby="recs"><h2 id="recs">${t('report.records', lang)}</h2>
+    <p class="muted">${t('report.recordsIntro', lang)}</p><ul class="report-records">${items}</ul></section>`;
+}
+
 function render() {
   applyDocumentLanguage(lang);
   document.title = t('report.title', lang);
@@ -99,7 +117,7 @@ function render() {
         median: number(report.median),
         missing: report.missing,
         rejected: report.rejected,
-      })}</p>${distribution(report)}${successRates(report)}${misconceptions(report)}`
+      })}</p>${distribution(report)}${successRates(report)}${misconceptions(report)}${records(report)}`
     : '';
   main.innerHTML = `<h1>${t('report.title', lang)}</h1>
     <p>${t('report.intro', lang)}</p>

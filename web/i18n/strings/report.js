@@ -11,6 +11,10 @@ export const STRINGS = {
     fr: 'Ce fichier n’est pas un details.json du correcteur.',
     en: 'This file is not a details.json from the grader.',
   },
+  'report.error.submission': {
+    fr: 'Ce fichier est la remise d’un étudiant : notez d’abord les remises avec le correcteur (npm run grade), puis ouvrez ici le details.json qu’il écrit.',
+    en: 'This file is a student’s submission: grade the submissions with the grader first (npm run grade), then open the details.json it writes here.',
+  },
   'report.error.version': {
     fr: 'Ce details.json vient d’une autre version du correcteur.',
     en: 'This details.json comes from another version of the grader.',
@@ -37,4 +41,21 @@ export const STRINGS = {
   'report.noMisconception': { fr: 'Aucune erreur typique relevée.', en: 'No misconception found.' },
   'report.times': { fr: '{count} fois', en: '{count} times' },
   'report.unknownCode': { fr: 'Code {code} (sans explication)', en: 'Code {code} (no explanation)' },
+  'report.records': { fr: 'Relevés à examiner', en: 'Records to look at' },
+  'report.recordsIntro': {
+    fr: 'Ce que disent les fichiers des étudiants eux-mêmes. Les essais faits après l’affichage de la solution ne sont pas comptés.',
+    en: 'What the students’ own files say. Attempts made after the solution was shown are not counted.',
+  },
+  'report.recordResets': {
+    fr: 'progression effacée ou remplacée {count} fois',
+    en: 'progress erased or replaced {count} time(s)',
+  },
+  'report.recordMissing': {
+    fr: '{count} essai(s) noté(s) fait(s) dans le navigateur absent(s) du fichier',
+    en: '{count} graded attempt(s) made in the browser missing from the file',
+  },
+  'report.recordAfterSolution': {
+    fr: '{exercise} : {count} essai(s) après la solution, non compté(s)',
+    en: '{exercise}: {count} attempt(s) after the solution, not counted',
+  },
 };
