@@ -50,11 +50,35 @@ async function answer(id, fields) {
 
 describe('from the student’s browser to the instructor’s gradebook', () => {
   it('exports what the student answered, and the grader regrades it to the same scores and codes', async () => {
-    // Before an id is given, the export says so instead of handing in an anonymous file.
+    // Before an id is given: the student answers their anonymous variant right...
+    await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    await page.locator('.step-exercises').first().scrollIntoViewIfNeeded();
+    await page.waitForSelector('.step-exercises[data-engine="ready"]');
+    const frameExercise = lessons['frames-cosine'].exercises.find((e) => e.id === 'frame-matrix');
+    const anonymousSeed = await panel('frame-matrix').getAttribute('data-seed');
+    const anonymousAnswer = engine.generate(
+      frameExercise.kind,
+      frameExercise.params ?? {},
+      anonymousSeed,
+    ).expected;
+    expect(await answer('frame-matrix', anonymousAnswer.fields)).toBe('correct');
+
+    // ...and can export at any time: the file says it is anonymous, and so does the message
     await page.goto(baseUrl);
-    await page.click('[data-action=submit]');
+    const [anonymousDownload] = await Promise.all([
+      page.waitForEvent('download'),
+      page.click('[data-action=submit]'),
+    ]);
+    expect(anonymousDownload.suggestedFilename()).toMatch(
+      new RegExp(`^${COURSE.id}-anonymous-[0-9a-f]{12}\\.json$`),
+    );
+    const anonymousFile = join(dir, anonymousDownload.suggestedFilename());
+    await anonymousDownload.saveAs(anonymousFile);
     await page.waitForSelector('.state-message.error');
-    expect(await page.textContent('.state-message')).toMatch(/student id first/);
+    expect(await page.textContent('.state-message')).toMatch(/without a student id: this file is anonymous/);
+    const anonymous = JSON.parse(readFileSync(anonymousFile, 'utf8'));
+    expect(anonymous.student).toEqual({ id: expect.stringMatching(/^anonymous-/), anonymous: true });
+    expect(anonymous.exercises.map((e) => e.exerciseId)).toEqual(['frame-matrix']);
 
     await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
     const identity = page.locator('.ex-identity').first();
@@ -64,6 +88,15 @@ describe('from the student’s browser to the instructor’s gradebook', () => {
     await page.waitForFunction(() =>
       document.querySelector('.ex-identity strong')?.textContent?.includes('Grace'),
     );
+    // The anonymous answer was to another variant: kept as practice, and the panel says so; no attempt used.
+    expect(await panel('frame-matrix').getAttribute('data-seed')).not.toBe(anonymousSeed);
+    const earlier = panel('frame-matrix').locator('.ex-earlier');
+    await earlier.waitFor();
+    expect(await earlier.textContent()).toMatch(
+      /another variant of this exercise \(1 attempt\(s\)\): those answers are kept as practice/,
+    );
+    expect(await panel('frame-matrix').locator('.ex-attempts').textContent()).toMatch(/^Attempts: 0 of/);
+    await screenshot(page, 'exercise-kept-as-practice');
 
     const frame = expectedOf('frames-cosine', 'frame-matrix');
     const transposed = [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => frame.fields[i]);
@@ -91,7 +124,12 @@ describe('from the student’s browser to the instructor’s gradebook', () => {
       format: 'mouvements-3d/submission',
       courseId: COURSE.id,
       student: { id: STUDENT, name: 'Grace Hopper' },
+      history: { gradedAttempts: 3, resets: [] },
     });
+    // the anonymous answer travels as practice, answered under the anonymous id, never graded
+    expect(handedIn.practice).toEqual([
+      expect.objectContaining({ exerciseId: 'frame-matrix', answeredAs: anonymous.student.id }),
+    ]);
     // Answers, not scores: nothing the browser computed is trusted.
     expect(JSON.stringify(handedIn)).not.toMatch(/"score"|"correct"/);
 
@@ -102,11 +140,15 @@ describe('from the student’s browser to the instructor’s gradebook', () => {
     const out = join(dir, 'grades');
     const r = spawnSync(
       process.execPath,
-      [bin, '--roster', join(dir, 'roster.csv'), '--out', out, '--quiet', file],
+      [bin, '--roster', join(dir, 'roster.csv'), '--out', out, '--quiet', file, anonymousFile],
       { encoding: 'utf8' },
     );
     expect(r.status, r.stderr).toBe(0);
     expect(r.stdout).toMatch(/Graded: 1 student\(s\)/);
+    // the anonymous file: not graded, and the grader says why
+    expect(r.stdout).toMatch(
+      /anonymous-[0-9a-f]{12}\.json: anonymous \(exported before the student entered their id/,
+    );
 
     const frameEx = lessons['frames-cosine'].exercises.find((e) => e.id === 'frame-matrix');
     const details = JSON.parse(readFileSync(join(out, 'details.json'), 'utf8'));
