@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { gotoLesson, launchBrowser, openPage, screenshot } from './browser.js';
+import { DESKTOP, PHONE, SCREENSHOTS, gotoLesson, launchBrowser, openPage, screenshot } from './browser.js';
 import { readyLessons } from './course.js';
 import { loadExerciseEngine } from '../../web/core/exercise-engine.js';
 
@@ -96,7 +96,16 @@ describe('from the student’s browser to the instructor’s gradebook', () => {
       /another variant of this exercise \(1 attempt\(s\)\): those answers are kept as practice/,
     );
     expect(await panel('frame-matrix').locator('.ex-attempts').textContent()).toMatch(/^Attempts: 0 of/);
-    await screenshot(page, 'exercise-kept-as-practice');
+    await earlier.scrollIntoViewIfNeeded();
+    await panel('frame-matrix').screenshot({
+      path: join(SCREENSHOTS, 'exercise-kept-as-practice-desktop.png'),
+    });
+    await page.setViewportSize(PHONE);
+    await earlier.scrollIntoViewIfNeeded();
+    await panel('frame-matrix').screenshot({
+      path: join(SCREENSHOTS, 'exercise-kept-as-practice-phone.png'),
+    });
+    await page.setViewportSize(DESKTOP);
 
     const frame = expectedOf('frames-cosine', 'frame-matrix');
     const transposed = [0, 3, 6, 1, 4, 7, 2, 5, 8].map((i) => frame.fields[i]);

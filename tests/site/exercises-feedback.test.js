@@ -342,10 +342,14 @@ describe('web/exercises/feedback.js', () => {
     // its one import is the reader's refusal words: plain data, itself free of DOM and imports but its table
     const imports = [...source.matchAll(/^import .* from '(.*)';$/gm)].map((m) => m[1]);
     expect(imports).toEqual(['../controls/number-reader/refusals.js']);
-    const refusals = read(fileURLToPath(new URL('../../web/controls/number-reader/refusals.js', import.meta.url)));
+    const refusals = read(
+      fileURLToPath(new URL('../../web/controls/number-reader/refusals.js', import.meta.url)),
+    );
     expect(refusals).not.toMatch(/\bdocument\b|\bwindow\b|import\.meta/);
     expect([...refusals.matchAll(/^import .* from '(.*)';$/gm)].map((m) => m[1])).toEqual(['./strings.js']);
-    const strings = read(fileURLToPath(new URL('../../web/controls/number-reader/strings.js', import.meta.url)));
+    const strings = read(
+      fileURLToPath(new URL('../../web/controls/number-reader/strings.js', import.meta.url)),
+    );
     expect(strings).not.toMatch(/^import /m);
   });
 });
