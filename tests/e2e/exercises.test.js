@@ -254,6 +254,24 @@ describe('exercises in lesson 1', () => {
     await solution.waitFor();
     expect(await solution.textContent()).toMatch(/arccosine/);
     expect(await panel(id).locator('.ex-check').isDisabled()).toBe(true);
+    // the record says when the solution was shown: after the attempt (the grader counts none after it)
+    await expect
+      .poll(() =>
+        page.evaluate(
+          () =>
+            JSON.parse(localStorage.getItem('mouvements-3d/state'))?.lessons?.['frames-cosine']?.answers?.[
+              'cosine-entry'
+            ],
+        ),
+      )
+      .toMatchObject({ solutionShown: true, solutionShownAt: expect.any(Number) });
+    const saved = await page.evaluate(
+      () =>
+        JSON.parse(localStorage.getItem('mouvements-3d/state')).lessons['frames-cosine'].answers[
+          'cosine-entry'
+        ],
+    );
+    expect(saved.solutionShownAt).toBeGreaterThanOrEqual(saved.attempts.at(-1).at);
   });
 
   it('gives partial credit where the lesson says so', async () => {

@@ -179,4 +179,39 @@ describe('from the student’s browser to the instructor’s gradebook', () => {
     expect(gradebook[2]).toBe('e0000001,Absent Student,0');
     expect(errors).toEqual([]);
   });
+
+  it('erasing everything and handing in again cannot hide the graded attempts from the grader', async () => {
+    await page.goto(baseUrl);
+    page.once('dialog', (dialog) => dialog.accept());
+    await page.click('#state-panel button[data-action="reset"]');
+    await page.waitForSelector('.state-message.ok');
+    // the same student gives their id again, with nothing left to show
+    await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
+    await page.locator('.step-exercises').first().scrollIntoViewIfNeeded();
+    await page.waitForSelector('.step-exercises[data-engine="ready"]');
+    const identity = page.locator('.ex-identity').first();
+    await identity.locator('input[name="studentId"]').fill(STUDENT);
+    await identity.locator('.ex-identity-save').click();
+    await page.waitForFunction(() => document.querySelector('.ex-identity strong'));
+    expect(await panel('frame-matrix').locator('.ex-attempts').textContent()).toMatch(/^Attempts: 0 of/);
+
+    await page.goto(baseUrl);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-action=submit]')]);
+    const file = join(dir, `after-erase-${download.suggestedFilename()}`);
+    await download.saveAs(file);
+    const handedIn = JSON.parse(readFileSync(file, 'utf8'));
+    expect(handedIn.exercises).toEqual([]);
+    expect(handedIn.history).toEqual({ gradedAttempts: 3, resets: [expect.any(String)] });
+
+    const r = spawnSync(process.execPath, [bin, '--out', join(dir, 'after-erase'), '--quiet', file], {
+      encoding: 'utf8',
+    });
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(
+      new RegExp(
+        `${STUDENT} \\(.*\\): progress erased 1× \\([^)]+\\); 3 graded attempt\\(s\\) made in the browser are not in the file`,
+      ),
+    );
+    expect(errors).toEqual([]);
+  });
 });
