@@ -78,6 +78,45 @@ describe('the class report', () => {
       /JSON/.test(document.querySelector('.report-message')?.textContent ?? ''),
     );
     expect(await page.locator('#report-body table').count()).toBe(0);
+    // a student's submission opened by mistake: named as such, in the page's language
+    await page.click('button[data-lang="fr"]');
+    await page.setInputFiles('#grades-file', {
+      name: 'e001.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify({ format: 'mouvements-3d/submission', version: 1 })),
+    });
+    await page.waitForFunction(() =>
+      /remise d’un étudiant/.test(document.querySelector('.report-message')?.textContent ?? ''),
+    );
+    expect(errors).toEqual([]);
+  });
+
+  it('lists the records to look at: erased progress, missing attempts, attempts after the solution', async () => {
+    const engine = await loadExerciseEngine();
+    const c = course();
+    const erased = studentSubmission(
+      engine,
+      c,
+      { id: 'r1', name: 'Rose' },
+      { 'l1/frame': ['wrong', 'right'] },
+    );
+    erased.history = { gradedAttempts: 6, resets: ['2026-12-01T08:00:00.000Z'] };
+    erased.exercises[0].solutionShownAt = '2026-12-01T09:00:30Z';
+    const honest = studentSubmission(engine, c, { id: 'h1' }, { 'l1/frame': 'right' });
+    const files = [erased, honest].map((x, i) => ({ name: `${i}.json`, content: JSON.stringify(x) }));
+    const { page, errors } = await openPage(browser.context);
+    await openReport(
+      page,
+      JSON.stringify(detailsJson(c, gradeClass(engine, c, files, null), engine.version)),
+    );
+    await page.waitForSelector('#recs');
+    const items = page.locator('.report-records li');
+    expect(await items.count()).toBe(1);
+    expect(await items.first().textContent()).toBe(
+      'Rose (r1) — progress erased or replaced 1 time(s); 4 graded attempt(s) made in the browser missing from the file; l1/frame: 1 attempt(s) after the solution, not counted',
+    );
+    await page.locator('#recs').scrollIntoViewIfNeeded();
+    await screenshot(page, 'report-records-desktop');
     expect(errors).toEqual([]);
   });
 });

@@ -98,7 +98,7 @@ function records(r) {
       if (x.attemptsMissing) notes.push(t('report.recordMissing', lang, { count: x.attemptsMissing }));
       for (const a of x.afterSolution)
         notes.push(t('report.recordAfterSolution', lang, { exercise: a.key, count: a.count }));
-      return `<li><strong>${esc(x.name ? `${x.name} (${x.studentId})` : x.studentId)}</strong> — ${esc(notes.join(' ; '))}</li>`;
+      return `<li><strong>${esc(x.name ? `${x.name} (${x.studentId})` : x.studentId)}</strong> — ${esc(notes.join(lang === 'fr' ? ' ; ' : '; '))}</li>`;
     })
     .join('');
   return `<section aria-labelledby="recs"><h2 id="recs">${t('report.records', lang)}</h2>
