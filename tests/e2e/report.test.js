@@ -110,6 +110,9 @@ describe('the class report', () => {
       JSON.stringify(detailsJson(c, gradeClass(engine, c, files, null), engine.version)),
     );
     await page.waitForSelector('#recs');
+    // the page keeps the language chosen before (French in the test above): English first, then French
+    await page.click('button[data-lang="en"]');
+    await page.waitForFunction(() => document.querySelector('#recs')?.textContent === 'Records to look at');
     const items = page.locator('.report-records li');
     expect(await items.count()).toBe(1);
     expect(await items.first().textContent()).toBe(
@@ -117,6 +120,14 @@ describe('the class report', () => {
     );
     await page.locator('#recs').scrollIntoViewIfNeeded();
     await screenshot(page, 'report-records-desktop');
+    await page.click('button[data-lang="fr"]');
+    await page.waitForFunction(() => document.querySelector('#recs')?.textContent === 'Relevés à examiner');
+    expect(await items.first().textContent()).toContain('progression effacée ou remplacée 1 fois ; ');
+    await page.setViewportSize(PHONE);
+    expect(await horizontalOverflow(page)).toBe(0);
+    await page.locator('#recs').scrollIntoViewIfNeeded();
+    await screenshot(page, 'report-records-phone-fr');
+    await page.setViewportSize(DESKTOP);
     expect(errors).toEqual([]);
   });
 });
