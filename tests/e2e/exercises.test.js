@@ -167,6 +167,7 @@ describe('exercises in lesson 1', () => {
     await box.fill('2 45');
     await expect.poll(() => reading.textContent()).toMatch(/^“2 45”: two numbers in one box/);
     expect(await reading.getAttribute('data-state')).toBe('refused');
+    await shoot(panel(id), 'reading-refused-desktop');
     await check(id);
     expect(await verdict(id)).toBe('invalid');
     expect(await feedbackText(id)).toMatch(/not counted as an attempt:“2 45”: two numbers in one box/);
@@ -415,6 +416,15 @@ describe('exercises in lesson 2', () => {
     await openExercises();
     expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
     await shoot(panel('matrix-to-euler-lock'), 'matrix-to-euler-phone');
+    // the live reading wraps under the boxes, inside the panel
+    const box = panel('matrix-to-euler-lock').locator('input.ex-box').first();
+    await box.fill('0,70 71');
+    await expect
+      .poll(() => panel('matrix-to-euler-lock').locator('.ex-reading').textContent())
+      .toMatch(/two numbers/);
+    expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
+    await shoot(panel('matrix-to-euler-lock'), 'reading-refused-phone');
+    await box.fill('');
     await shoot(panel('euler-product-order'), 'order-phone');
     await gotoLesson(page, `${baseUrl}lesson.html?id=frames-cosine#two-frames`);
     await openExercises();
