@@ -99,6 +99,12 @@ TEST(NumberReader, StrayCharactersAreRefusedWithTheCharacter) {
 
 // --- what the issue lists as read ----------------------------------------------------------------
 
+TEST(NumberReader, ZeroCommaFiveIsAHalf) { EXPECT_TRUE(reads("0,5", 0.5)); }
+TEST(NumberReader, NinetyDegreesWhereDegreesAreAsked) { EXPECT_TRUE(reads("90°", 90, NumberUnit::Degrees)); }
+TEST(NumberReader, TwoPiIsAProduct) { EXPECT_TRUE(reads("2π", 2 * ref::kPi, NumberUnit::Radians)); }
+TEST(NumberReader, ThreeRootTwoIsAProduct) { EXPECT_TRUE(reads("3√2", 3 * std::sqrt(2.0))); }
+TEST(NumberReader, TwoBeforeAParenthesisIsAProduct) { EXPECT_TRUE(reads("2(1+1)", 4)); }
+
 TEST(NumberReader, DecimalsWithAPointOrAComma) {
   EXPECT_TRUE(reads("0,5", 0.5));
   EXPECT_TRUE(reads("0.5", 0.5));
