@@ -8,9 +8,11 @@ import { statSync } from 'node:fs';
  */
 const gen = new URL('../../web/core/gen/', import.meta.url);
 const bytes = (name) => statSync(new URL(name, gen)).size;
-// 160,000 B, raised by 6,229 B: what rodriguesParts, rodriguesTerms, axisAngleByTrace and axisAngleByAtan2 (lesson 3)
-// measured when they were added (rotcore.wasm 154,894 → 161,123 B).
-const CORE_BUDGET = 166_229;
+// 160,000 B, raised twice by what was measured when it was added: by 6,229 B for rodriguesParts, rodriguesTerms,
+// axisAngleByTrace and axisAngleByAtan2 (lesson 3), and by 11,000 B for the one number reader every widget field uses
+// (8,900 B of reader at -O3, 2,000 B of binding; -Os, -Oz, -O2 for that file were not smaller; libc's strtod, 14,000 B
+// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue).
+const CORE_BUDGET = 177_229;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {
