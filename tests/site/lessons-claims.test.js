@@ -9,6 +9,8 @@ import { Rx, Ry, Rz, apply, eulerMatrix, maxDiff, mul, transpose } from '../core
 import { STRINGS as GIMBAL } from '../../web/widgets/gimbal-rig/strings.js';
 import { STRINGS as EXTRACT } from '../../web/widgets/euler-extraction/strings.js';
 import { STRINGS as MATRIX_EDITOR } from '../../web/widgets/matrix-editor/strings.js';
+import { STRINGS as CHAIN } from '../../web/widgets/chain-of-frames/strings.js';
+import { props as CHAIN_PROPS } from '../../web/widgets/chain-of-frames/props.js';
 
 const deg = Math.PI / 180;
 const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
@@ -345,5 +347,80 @@ describe('frames-cosine: one notation for coordinates in a frame', () => {
     }
     const exercises = JSON.stringify(readLesson('frames-cosine').exercises);
     expect(exercises).not.toMatch(/\bp_[01]\b/);
+  });
+});
+
+describe('frames-cosine: composing frames', () => {
+  const step = (text) => text.slice(text.indexOf('{#compose-frames}'), text.indexOf('{#is-rotation}'));
+  const R01 = Rz(90 * deg);
+  const R12 = Rx(90 * deg);
+  const round = (v) => v.map((x) => Math.round(x * 1e9) / 1e9 + 0);
+
+  it('Rz(90°) Rx(90°) is the frame of step 2 (i₂ = j₀, j₂ = k₀, k₂ = i₀), by the reference and by the core', () => {
+    const R02 = mul(R01, R12);
+    expect(round(R02)).toEqual([0, 0, 1, 1, 0, 0, 0, 1, 0]);
+    expect(maxDiff(core.matMul(core.rotationZ(90 * deg), core.rotationX(90 * deg)), R02)).toBeLessThan(1e-15);
+    // the columns of ¹R₂, taken to frame 0 by ⁰R₁, are the columns of the product
+    for (const c of [0, 1, 2]) {
+      const column = apply(R01, [R12[c], R12[3 + c], R12[6 + c]]);
+      expect(maxDiff(column, [R02[c], R02[3 + c], R02[6 + c]])).toBeLessThan(1e-15);
+    }
+    const { fr, en } = prose('frames-cosine');
+    const matrix = '\\begin{bmatrix} 0 & 0 & 1 \\\\ 1 & 0 & 0 \\\\ 0 & 1 & 0 \\end{bmatrix}';
+    for (const text of [fr, en]) {
+      expect(step(text)).toContain(`{}^0R_2 = R_z(90°)\\,R_x(90°) = ${matrix}`);
+      expect(step(text)).toContain(
+        '$\\vec{i}_2 = \\vec{j}_0$, $\\vec{j}_2 = \\vec{k}_0$, $\\vec{k}_2 = \\vec{i}_0$',
+      );
+    }
+  });
+
+  it('p² = (1, 2, 0) goes down the chain to p¹ = (1, 0, 2) and p⁰ = (0, 1, 2)', () => {
+    const p1 = apply(R12, [1, 2, 0]);
+    const p0 = apply(R01, p1);
+    expect(round(p1)).toEqual([1, 0, 2]);
+    expect(round(p0)).toEqual([0, 1, 2]);
+    expect(round(apply(mul(R01, R12), [1, 2, 0]))).toEqual([0, 1, 2]);
+    const { fr, en } = prose('frames-cosine');
+    for (const text of [fr, en])
+      for (const claim of ['$p^2 = (1, 2, 0)$', '$p^1 = (1, 0, 2)$', '$p^0 = (0, 1, 2)$'])
+        expect(step(text)).toContain(claim);
+  });
+
+  it('the other order, Rx(90°) Rz(90°), sends (0, 0, 1) to −j₀: it turns frame 1 about i₀, not i₁', () => {
+    const reversed = mul(R12, R01);
+    expect(round(apply(reversed, [0, 0, 1]))).toEqual([0, -1, 0]);
+    // premultiplying by Rx turns frame 1 about frame 0's x axis: it is Rx(90°) applied to frame 1's axes
+    const turnedAbout0 = [0, 1, 2].map((c) => apply(Rx(90 * deg), [R01[c], R01[3 + c], R01[6 + c]]));
+    for (const c of [0, 1, 2])
+      expect(maxDiff(turnedAbout0[c], [reversed[c], reversed[3 + c], reversed[6 + c]])).toBeLessThan(1e-15);
+    expect(maxDiff(reversed, mul(R01, R12))).toBeGreaterThan(0.5);
+    const { fr, en } = prose('frames-cosine');
+    expect(step(fr)).toContain(
+      '$R_x(90°)\\,R_z(90°)$ envoie $(0, 0, 1)$ sur $(0, -1, 0)$, soit $-\\vec{j}_0$',
+    );
+    expect(step(en)).toContain(
+      '$R_x(90°)\\,R_z(90°)$ sends $(0, 0, 1)$ to $(0, -1, 0)$, that is $-\\vec{j}_0$',
+    );
+  });
+
+  it('the widget’s defaults are the prose’s example, and its prediction’s answer and wrong-order answer follow', () => {
+    const d = Object.fromEntries(Object.entries(CHAIN_PROPS.properties).map(([k, v]) => [k, v.default]));
+    expect([d.axis1, d.angle1Deg, d.axis2, d.angle2Deg, d.point2]).toEqual(['z', 90, 'x', 90, [1, 2, 0]]);
+    const step7 = readLesson('frames-cosine').steps.find((s) => s.id === 'compose-frames');
+    expect(step7.widgets).toEqual([{ widget: 'chain-of-frames' }]);
+    expect(CHAIN['chain.question'].fr).toContain('où pointe {axis}, lu dans le repère 0');
+    expect(CHAIN['chain.reversed'].fr).toContain('¹R₂ ⁰R₁, le produit dans le mauvais ordre');
+  });
+
+  it('the compose-frames statements state the kind’s tolerance; the exercises ask both forms', () => {
+    for (const id of ['compose-frames', 'compose-frames-point']) {
+      const e = exercise('frames-cosine', id);
+      const tolerance = e.params.tolerance ?? engine.kinds().find((k) => k.kind === e.kind).params.tolerance;
+      expect(e.statement.fr, id).toContain(`à ${String(tolerance).replace('.', ',')} près`);
+      expect(e.statement.en, id).toContain(`within ${tolerance}`);
+    }
+    expect(exercise('frames-cosine', 'compose-frames').params.ask).toBe('matrix');
+    expect(exercise('frames-cosine', 'compose-frames-point').params.ask).toBe('point');
   });
 });

@@ -23,5 +23,8 @@ export const props = {
   },
 };
 
-/** Saved: { axis1, angle1Deg, axis2, angle2Deg, point2, guess } (guess, the prediction made, is read by the widget). */
-export const saved = ['axis1', 'angle1Deg', 'axis2', 'angle2Deg', 'point2'];
+/**
+ * Saved: { axis1, angle1Deg, axis2, angle2Deg, point2, guess }, all read back by the widget itself: the props stay the
+ * lesson's turns, which the prediction asks about.
+ */
+export const saved = [];

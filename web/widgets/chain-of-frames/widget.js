@@ -1,6 +1,7 @@
 import { Group } from 'three';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
+import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { makePoint, makeSegment } from '../../scene/point-marker.js';
 import { disposeObject } from '../../scene/angle-arc.js';
 import { setObjectRotation } from '../../scene/adapter.js';
@@ -32,32 +33,43 @@ const GUESSES = ['x', '-x', 'y', '-y', 'z', '-z'];
  * asks where k₂ points in frame 0; frame 2, ⁰R₂ and p⁰ stay hidden and the turns locked until the student answers
  * (graded against the core's ⁰R₂ (0, 0, 1)) or asks to see.
  *
- * Props and their defaults: props.js. Saved: { axis1, angle1Deg, axis2, angle2Deg, point2, guess }.
+ * Props and their defaults: props.js. Saved: { axis1, angle1Deg, axis2, angle2Deg, point2, guess }, restored by the
+ * widget itself (props.js lists none of them, so that the props stay the lesson's turns).
  */
 export function mount(host, { core, props, lang, saved, save }) {
   const letters = props.axisLetters;
   const names = (frame) => [...letters].map((l) => `${l}${'₀₁₂'[frame]}`);
-  let { axis1, angle1Deg, axis2, angle2Deg } = props;
-  let point2 = [...props.point2];
+  // The student's last turns and point come back from `saved` here, not through the props: the prediction is about
+  // the lesson's turns (the props), whatever the student left the sliders at.
+  let { axis1, angle1Deg, axis2, angle2Deg } = { ...props, ...restoredTurns(saved) };
+  let point2 = validPoint(saved?.point2) ?? [...props.point2];
   let language = lang;
 
   // The prediction is about the props' turns (the ones the prose describes), before any change.
-  const asked = core.matApply(core.matMul(turn(props.axis1, props.angle1Deg), turn(props.axis2, props.angle2Deg)), [
-    0, 0, 1,
-  ]);
+  const asked = core.matApply(
+    core.matMul(turn(props.axis1, props.angle1Deg), turn(props.axis2, props.angle2Deg)),
+    [0, 0, 1],
+  );
   const answer = signedAxis(asked);
   const askedReversed = signedAxis(
-    core.matApply(core.matMul(turn(props.axis2, props.angle2Deg), turn(props.axis1, props.angle1Deg)), [0, 0, 1]),
+    core.matApply(
+      core.matMul(turn(props.axis2, props.angle2Deg), turn(props.axis1, props.angle1Deg)),
+      [0, 0, 1],
+    ),
   );
   const predicting = props.predict && answer !== null;
   /** the student's prediction: one of GUESSES, 'skipped', or null while not answered */
-  let guess = predicting ? (GUESSES.includes(saved?.guess) || saved?.guess === 'skipped' ? saved.guess : null) : 'skipped';
+  let guess = predicting
+    ? GUESSES.includes(saved?.guess) || saved?.guess === 'skipped'
+      ? saved.guess
+      : null
+    : 'skipped';
 
   const shell = widgetShell(host, {
     name: 'chain-of-frames',
     title: 'chain.title',
     sceneLabel: 'chain.scene',
-    camera: [4.6, 3.1, 2.7],
+    camera: [4.1, 2.8, 2.4],
     layout: `
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
@@ -74,7 +86,7 @@ export function mount(host, { core, props, lang, saved, save }) {
         .map(
           (frame) => `
       <div class="chain-turn" data-frame="${frame}">
-        <label class="axis-choice"><span></span><select data-axis="${frame}"></select></label>
+        <label class="chain-axis"><span></span><select data-axis="${frame}"></select></label>
         <div class="angle-slot"></div>
       </div>`,
         )
@@ -105,7 +117,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   const point = makePoint({ label: 'P', radius: 0.08 });
   const drawn = new Group(); // the segment from the origin to P
   view.scene.add(
-    makeFrameAxes({ index: 0, letters, length: 1.3, radius: 0.011, opacity: 0.5 }),
+    makeUnitSphere(),
+    makeFrameAxes({ index: 0, letters, length: 1.3, radius: 0.014, opacity: 0.55 }),
     frame1,
     frame2,
     point,
@@ -124,7 +137,9 @@ export function mount(host, { core, props, lang, saved, save }) {
   };
   const hiddenNote = document.createElement('p');
   hiddenNote.className = 'chain-hidden-note';
-  shell.$('.chain-matrices').append(matrices.R01.element, matrices.R12.element, matrices.R02.element, hiddenNote);
+  shell
+    .$('.chain-matrices')
+    .append(matrices.R01.element, matrices.R12.element, matrices.R02.element, hiddenNote);
 
   const selects = [1, 2].map((frame) => shell.$(`select[data-axis="${frame}"]`));
   const angleInputs = [1, 2].map((frame) => {
@@ -260,7 +275,11 @@ export function mount(host, { core, props, lang, saved, save }) {
       delete verdict.dataset.correct;
       return;
     }
-    const words = { axis: names(2)[2], answer: axisName(answer), guess: guess === 'skipped' ? '' : axisName(guess) };
+    const words = {
+      axis: names(2)[2],
+      answer: axisName(answer),
+      guess: guess === 'skipped' ? '' : axisName(guess),
+    };
     const key =
       guess === 'skipped'
         ? 'chain.skipped'
@@ -292,6 +311,25 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   setLanguage(language);
   return { setLanguage, destroy: shell.destroy };
+}
+
+/** The turns of `saved` that are valid (an axis x, y or z; an angle in [−180°, 180°]). */
+function restoredTurns(saved) {
+  const turns = {};
+  for (const key of ['axis1', 'axis2']) if (AXES.includes(saved?.[key])) turns[key] = saved[key];
+  for (const key of ['angle1Deg', 'angle2Deg']) {
+    const value = saved?.[key];
+    if (Number.isFinite(value) && Math.abs(value) <= 180) turns[key] = value;
+  }
+  return turns;
+}
+
+function validPoint(value) {
+  return Array.isArray(value) &&
+    value.length === 3 &&
+    value.every((c) => Number.isFinite(c) && Math.abs(c) <= RANGE)
+    ? [...value]
+    : null;
 }
 
 /** 'x', '-x', … when v lies along an axis (the core's numbers, to rounding), else null. */
