@@ -46,6 +46,7 @@ it('lesson 1 and lesson 2 cover the kinds their issues ask for', () => {
     'identify-elementary',
     'is-rotation',
     'cosine-entry',
+    'compose-frames',
   ])
     expect(used('frames-cosine').has(kind), kind).toBe(true);
   for (const kind of [
