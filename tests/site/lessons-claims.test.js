@@ -11,6 +11,7 @@ import { STRINGS as EXTRACT } from '../../web/widgets/euler-extraction/strings.j
 import { STRINGS as MATRIX_EDITOR } from '../../web/widgets/matrix-editor/strings.js';
 import { STRINGS as CHAIN } from '../../web/widgets/chain-of-frames/strings.js';
 import { props as CHAIN_PROPS } from '../../web/widgets/chain-of-frames/props.js';
+import { props as ACTIVE_PASSIVE_PROPS } from '../../web/widgets/active-passive/props.js';
 
 const deg = Math.PI / 180;
 const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
@@ -422,5 +423,45 @@ describe('frames-cosine: composing frames', () => {
     }
     expect(exercise('frames-cosine', 'compose-frames').params.ask).toBe('matrix');
     expect(exercise('frames-cosine', 'compose-frames-point').params.ask).toBe('point');
+  });
+});
+
+describe('frames-cosine: active and passive readings', () => {
+  const step = (text) => text.slice(text.indexOf('{#change-of-frame}'), text.indexOf('{#inverse-transpose}'));
+  const R = Rz(90 * deg);
+  const v = [1, 1, 0];
+  const round = (x) => x.map((c) => Math.round(c * 1e9) / 1e9 + 0);
+
+  it('R = Rz(90°) turns v = (1, 1, 0) to (−1, 1, 0); in the frame turned by R, v reads (1, −1, 0) = Rᵀ v', () => {
+    expect(round(apply(R, v))).toEqual([-1, 1, 0]);
+    // the turned frame's axes are R's columns; a coordinate is the dot product of v with an axis
+    const columns = [0, 1, 2].map((c) => [R[c], R[3 + c], R[6 + c]]);
+    const passive = columns.map((axis) => axis.reduce((sum, a, i) => sum + a * v[i], 0));
+    expect(round(passive)).toEqual([1, -1, 0]);
+    expect(maxDiff(apply(transpose(R), v), passive)).toBeLessThan(1e-15);
+    expect(maxDiff(transpose(R), Rz(-90 * deg))).toBeLessThan(1e-15);
+    expect(maxDiff(core.matApply(core.matTranspose(core.rotationZ(90 * deg)), v), passive)).toBeLessThan(
+      1e-15,
+    );
+    const { fr, en } = prose('frames-cosine');
+    for (const text of [fr, en]) {
+      for (const claim of [
+        '$R = R_z(90°)$',
+        '$v = (1, 1, 0)$',
+        "$v' = R\\,v = (-1, 1, 0)$",
+        '$v^1 = R^T v = (1, -1, 0)$',
+        '$R_z(90°)^T = R_z(-90°)$',
+      ])
+        expect(step(text), claim).toContain(claim);
+    }
+  });
+
+  it('the widget’s defaults are the prose’s example, and it sits in the change-of-frame step', () => {
+    const d = Object.fromEntries(
+      Object.entries(ACTIVE_PASSIVE_PROPS.properties).map(([k, p]) => [k, p.default]),
+    );
+    expect([d.axis, d.angleDeg, d.vector]).toEqual(['z', 90, [1, 1, 0]]);
+    const widgets = readLesson('frames-cosine').steps.find((s) => s.id === 'change-of-frame').widgets;
+    expect(widgets.map((w) => w.widget)).toContain('active-passive');
   });
 });
