@@ -48,7 +48,7 @@ describe('the WebGL context budget of the scene kit', () => {
     expect(await second.locator('canvas').getAttribute('data-context')).toBe('released');
 
     // the rebuilt canvas still answers the controls and dragging
-    const field = first.locator('[data-angle="angle-1"] input[type=text]');
+    const field = first.locator('[data-angle="turn"] input[type=text]');
     const startDegrees = Number(await field.inputValue());
     const box = await canvas.boundingBox();
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);

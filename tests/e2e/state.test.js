@@ -65,13 +65,13 @@ describe('the saved state', () => {
     await page.evaluate(() => localStorage.clear());
     await gotoLesson(page, lessonAddress(baseUrl, place.lessonId, place.stepId));
     const widget = page.locator(`#${place.stepId} .widget[data-widget="frame-rotation"]`);
-    await widget.locator('[data-angle="angle-1"] input[type=text]').fill('55');
+    await widget.locator('[data-angle="turn"] input[type=text]').fill('55');
     const matrix = await widget.locator('table.matrix').getAttribute('data-values');
     await page.locator(`#${place.stepId} .understood input`).check();
 
     await page.reload();
     await page.waitForSelector('main[data-ready="true"]');
-    expect(await widget.locator('[data-angle="angle-1"] input[type=text]').inputValue()).toBe('55');
+    expect(await widget.locator('[data-angle="turn"] input[type=text]').inputValue()).toBe('55');
     expect(await widget.locator('table.matrix').getAttribute('data-values')).toBe(matrix);
     expect(await page.locator(`#${place.stepId} .understood input`).isChecked()).toBe(true);
 
@@ -126,7 +126,7 @@ describe('the saved state', () => {
 
     await gotoLesson(page, lessonAddress(baseUrl, place.lessonId, place.stepId));
     const widget = page.locator(`#${place.stepId} .widget[data-widget="frame-rotation"]`);
-    expect(await widget.locator('[data-angle="angle-1"] input[type=text]').inputValue()).toBe('55');
+    expect(await widget.locator('[data-angle="turn"] input[type=text]').inputValue()).toBe('55');
 
     // erasing asks first, then starts afresh
     await page.goto(baseUrl);
@@ -156,7 +156,7 @@ describe('two tabs and a busy page', () => {
       };
     });
     await gotoLesson(page, lessonAddress(baseUrl, place.lessonId, place.stepId));
-    const selector = `#${place.stepId} .widget[data-widget="frame-rotation"] [data-angle="angle-1"] input[type=range]`;
+    const selector = `#${place.stepId} .widget[data-widget="frame-rotation"] [data-angle="turn"] input[type=range]`;
     // Forty moves in one task, as a fast drag delivers them: no write may happen in between (the old store wrote
     // forty times), and they are written together once the page is quiet.
     const { before, during, value } = await page.evaluate((selector) => {

@@ -1,8 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { canvasPixels, openPage, screenshot, waitForFrameAfter } from '../browser.js';
 import {
-  anglesOf,
   deg,
+  expectClose,
+  field,
   itFitsBothSizesAndLanguages,
   json,
   lastSaved,
@@ -23,30 +24,26 @@ const bed = widgetTestbed(NAME, PROPS);
 const open = bed.open;
 
 describe('the frame-rotation widget', () => {
-  it('turns frame 1 from the keyboard: the readout is the core matrix of the angles, and the picture changes', async () => {
+  it('turns frame 1 about k₀ from the keyboard: the readout is the core’s Rz(θ), the third column stays k₀', async () => {
     const { page, errors, widget, canvas } = await open();
     const matrix = widget.locator('table.matrix');
-    const first = widget.locator('[data-angle="angle-1"]');
-    const start = await json(matrix);
+    const turn = widget.locator('[data-angle="turn"]');
+    expect(await widget.locator('.turn-axis select').inputValue()).toBe('z');
+    expectClose(await json(matrix), core.rotationZ(deg(30)));
     const before = await canvasPixels(canvas);
 
-    await first.locator('input[type=range]').focus();
-    const startDegrees = Number(await first.locator('input[type=text]').inputValue());
+    await turn.locator('input[type=range]').focus();
     for (let i = 0; i < 15; i++) await page.keyboard.press('ArrowRight');
-    expect(Number(await first.locator('input[type=text]').inputValue())).toBe(startDegrees + 15);
-
+    expect(Number(await turn.locator('input[type=text]').inputValue())).toBe(45);
     const after = await json(matrix);
-    expect(after).not.toEqual(start);
-    const angles = await widget
-      .locator('input[type=text]')
-      .evaluateAll((inputs) => inputs.map((i) => Number(i.value.replace(',', '.'))));
-    const expected = core.matrixFromEuler('ZYX', 'intrinsic', angles.map(deg));
-    after.forEach((value, i) => expect(value).toBeCloseTo(expected[i], 12));
-    // the first column is frame 1's x axis in frame 0: the core's image of x₀
-    const x1 = core.matApply(expected, [1, 0, 0]);
-    [after[0], after[3], after[6]].forEach((value, i) => expect(value).toBeCloseTo(x1[i], 12));
+    const expected = core.rotationZ(deg(45));
+    expectClose(after, expected);
+    // the first column is frame 1's i axis in frame 0: the core's image of i₀; the third stays k₀
+    expectClose([after[0], after[3], after[6]], core.matApply(expected, [1, 0, 0]));
+    expectClose([after[2], after[5], after[8]], [0, 0, 1]);
     const shown = await matrix.locator('td').first().textContent();
     expect(shown).toBe(after[0].toFixed(3).replace('.', ',').replace('-', '−'));
+    expect(await widget.innerText()).not.toMatch(/Euler/);
 
     const moved = await pixelsAfter(canvas, before);
     expect(moved.digest).not.toBe(before.digest);
@@ -55,27 +52,54 @@ describe('the frame-rotation widget', () => {
     await page.close();
   });
 
-  it('turns frame 1 by dragging the body', async () => {
+  it('chains turns: another axis keeps the orientation reached, ⁰R₁ = Rx(θ) R′; “back to frame 0” gives I', async () => {
+    const { page, errors, widget } = await open();
+    const matrix = widget.locator('table.matrix');
+    await widget.locator('.turn-axis select').selectOption('x');
+    expect(await field(widget, 'turn').inputValue()).toBe('0');
+    expectClose(await json(matrix), core.rotationZ(deg(30)));
+    await field(widget, 'turn').fill('-20');
+    const chained = core.matMul(core.rotationX(deg(-20)), core.rotationZ(deg(30)));
+    expectClose(await json(matrix), chained);
+    expect(await widget.locator('.matrix-name').textContent()).toContain('R′');
+    expect(await widget.locator('[data-readout="chain"]').textContent()).toContain(
+      'R′ : l’orientation gardée'.replace(' :', '\u00a0:'),
+    );
+    // a turn about a fixed axis of frame 0 multiplies on the left: not Rz(30°) Rx(−20°)
+    expect(
+      Math.max(
+        ...chained.map((x, i) =>
+          Math.abs(x - core.matMul(core.rotationZ(deg(30)), core.rotationX(deg(-20)))[i]),
+        ),
+      ),
+    ).toBeGreaterThan(0.1);
+    expectClose((await lastSaved(page)).kept, core.rotationZ(deg(30)));
+
+    await widget.locator('.turn-reset').click();
+    expectClose(await json(matrix), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    expect(await widget.locator('.matrix-name').textContent()).not.toContain('R′');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('turns frame 1 by dragging the body sideways, about the chosen axis', async () => {
     const { page, errors, widget, canvas } = await open();
-    const field = widget.locator('[data-angle="angle-1"] input[type=text]');
-    const startDegrees = Number(await field.inputValue());
-    const start = await json(widget.locator('table.matrix'));
     const box = await canvas.boundingBox();
     const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
     await page.mouse.move(cx, cy);
     await page.mouse.down();
     await page.mouse.move(cx + 40, cy, { steps: 4 });
     await page.mouse.up();
-    expect(Number((await field.inputValue()).replace(',', '.'))).toBeCloseTo(startDegrees + 20, 5);
-    expect(await json(widget.locator('table.matrix'))).not.toEqual(start);
+    expect(Number((await field(widget, 'turn').inputValue()).replace(',', '.'))).toBeCloseTo(50, 5);
+    expectClose(await json(widget.locator('table.matrix')), core.rotationZ(deg(50)));
     expect(errors).toEqual([]);
     await page.close();
   });
 
   it('answers bad input in a numeric field with a message, never a crash, and keeps the last good value', async () => {
     const { page, errors, widget } = await open();
-    const angle = widget.locator('[data-angle="angle-2"]');
-    const field = angle.locator('input[type=text]');
+    const angle = widget.locator('[data-angle="turn"]');
+    const input = angle.locator('input[type=text]');
     const message = angle.locator('.angle-error');
     const matrix = widget.locator('table.matrix');
     const start = await json(matrix);
@@ -86,16 +110,16 @@ describe('the frame-rotation widget', () => {
       ['', /Entrez un angle/],
       ['500', /entre -180° et 180°/],
     ]) {
-      await field.fill(text);
-      await field.press('Enter');
+      await input.fill(text);
+      await input.press('Enter');
       expect(await message.textContent()).toMatch(expected);
-      expect(await field.getAttribute('aria-invalid')).toBe('true');
+      expect(await input.getAttribute('aria-invalid')).toBe('true');
       expect(await json(matrix)).toEqual(start);
     }
-    await field.fill('-45,5');
+    await input.fill('-45,5');
     expect(await message.isVisible()).toBe(false);
-    expect(await field.getAttribute('aria-invalid')).toBeNull();
-    expect(await json(matrix)).not.toEqual(start);
+    expect(await input.getAttribute('aria-invalid')).toBeNull();
+    expectClose(await json(matrix), core.rotationZ(deg(-45.5)));
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -114,7 +138,7 @@ describe('the frame-rotation widget', () => {
       window.scrollTo(0, document.body.scrollHeight);
     });
     await page.waitForTimeout(200);
-    await widget.locator('[data-angle="angle-3"] input[type=text]').fill('77');
+    await field(widget, 'turn').fill('77');
     await page.waitForTimeout(300);
     expect((await canvasPixels(canvas)).frames, 'drew while off-screen').toBe(idle.frames);
 
@@ -129,25 +153,39 @@ describe(`the ${NAME} widget on its page`, () => {
 });
 
 describe('the widget host, through the frame-rotation widget', () => {
-  it('restores the saved angles, ignores saved ones that do not fit, and fills in the defaults', async () => {
-    const restored = await open({ saved: { angles: [10, -20, 35] } });
-    expect(await anglesOf(restored.widget)).toEqual([10, -20, 35]);
+  it('restores the saved turn, ignores saved values that do not fit, and fills in the defaults', async () => {
+    const kept = core.rotationX(deg(90));
+    const restored = await open({ saved: { axis: 'y', angleDeg: -20, kept } });
+    expect(await restored.widget.locator('.turn-axis select').inputValue()).toBe('y');
+    expect(await field(restored.widget, 'turn').inputValue()).toBe('-20');
+    expectClose(
+      await json(restored.widget.locator('table.matrix')),
+      core.matMul(core.rotationY(deg(-20)), kept),
+    );
     await restored.page.close();
-    const ignored = await open({ saved: { angles: [10, 'x', 35] } });
-    expect(await anglesOf(ignored.widget), 'the default angles (props.js)').toEqual([30, 20, 10]);
-    await setAngle(ignored.widget, 'angle-1', 12);
-    expect(await lastSaved(ignored.page)).toEqual({ angles: [12, 20, 10] });
+    const ignored = await open({ saved: { axis: 'q', angleDeg: 'x', kept: [1, 2, 3, 4, 5, 6, 7, 8, 9] } });
+    expect(
+      await ignored.widget.locator('.turn-axis select').inputValue(),
+      'the default axis (props.js)',
+    ).toBe('z');
+    expectClose(await json(ignored.widget.locator('table.matrix')), core.rotationZ(deg(30)));
+    await setAngle(ignored.widget, 'turn', 12);
+    expect(await lastSaved(ignored.page)).toEqual({
+      axis: 'z',
+      angleDeg: 12,
+      kept: [1, 0, 0, 0, 1, 0, 0, 0, 1],
+    });
     expect(ignored.errors).toEqual([]);
     await ignored.page.close();
   });
 
   it('answers props that do not fit with a message that names them, and mounts nothing', async () => {
     const { page } = await openPage(bed.context);
-    const props = JSON.stringify({ sequence: 'QQQ', colour: 'red' });
+    const props = JSON.stringify({ axis: 'w', colour: 'red' });
     await page.goto(`${bed.baseUrl}widget.html?name=${NAME}&props=${encodeURIComponent(props)}`);
     await page.waitForSelector('main[data-ready="error"]');
     const message = await page.locator('[role=alert]').textContent();
-    expect(message).toContain('prop “sequence” does not fit');
+    expect(message).toContain('prop “axis” does not fit');
     expect(message).toContain('unknown prop “colour”');
     expect(await page.locator('.widget').count()).toBe(0);
     await page.close();
