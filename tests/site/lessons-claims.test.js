@@ -12,6 +12,8 @@ import { STRINGS as MATRIX_EDITOR } from '../../web/widgets/matrix-editor/string
 import { STRINGS as CHAIN } from '../../web/widgets/chain-of-frames/strings.js';
 import { props as CHAIN_PROPS } from '../../web/widgets/chain-of-frames/props.js';
 import { props as ACTIVE_PASSIVE_PROPS } from '../../web/widgets/active-passive/props.js';
+import { STRINGS as FRAME_ROTATION } from '../../web/widgets/frame-rotation/strings.js';
+import { props as FRAME_ROTATION_PROPS } from '../../web/widgets/frame-rotation/props.js';
 
 const deg = Math.PI / 180;
 const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
@@ -463,5 +465,38 @@ describe('frames-cosine: active and passive readings', () => {
     expect([d.axis, d.angleDeg, d.vector]).toEqual(['z', 90, [1, 1, 0]]);
     const widgets = readLesson('frames-cosine').steps.find((s) => s.id === 'change-of-frame').widgets;
     expect(widgets.map((w) => w.widget)).toContain('active-passive');
+  });
+});
+
+describe('frames-cosine: the controls of step 2 teach no Euler angles', () => {
+  it('frame-rotation turns about frame 0’s axes, in words and props that name no Euler angle', () => {
+    const words = JSON.stringify([FRAME_ROTATION, FRAME_ROTATION_PROPS]);
+    expect(words).not.toMatch(/Euler|sequence|séquence/);
+    const { fr, en } = prose('frames-cosine');
+    const step = (text) => text.slice(text.indexOf('{#two-frames}'), text.indexOf('{#cosine-form}'));
+    expect(step(fr)).not.toMatch(/curseurs|Euler/);
+    expect(step(en)).not.toMatch(/sliders|Euler/);
+  });
+
+  it('turning about k₀ only keeps the third column (0, 0, 1); a turn about a fixed axis multiplies on the left', () => {
+    const start = Rz(30 * deg); // the widget's default turn
+    for (const theta of [-170, -45, 0, 12, 90, 180]) {
+      const R = mul(Rz(theta * deg), start);
+      expect(maxDiff([R[2], R[5], R[8]], [0, 0, 1])).toBeLessThan(1e-15);
+    }
+    // frame 1's axes turned about the fixed i₀ by 40°: each column of R′ turned by Rx, that is Rx(40°) R′
+    const chained = mul(Rx(40 * deg), start);
+    for (const c of [0, 1, 2])
+      expect(
+        maxDiff(apply(Rx(40 * deg), [start[c], start[3 + c], start[6 + c]]), [
+          chained[c],
+          chained[3 + c],
+          chained[6 + c],
+        ]),
+      ).toBeLessThan(1e-15);
+    expect(maxDiff(chained, mul(start, Rx(40 * deg)))).toBeGreaterThan(0.1);
+    expect(maxDiff(core.matMul(core.rotationX(40 * deg), core.rotationZ(30 * deg)), chained)).toBeLessThan(
+      1e-15,
+    );
   });
 });
