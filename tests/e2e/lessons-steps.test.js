@@ -24,6 +24,8 @@ afterAll(() => browser?.close());
 const STEPS = [
   ['frames-cosine', 'points-frames'],
   ['frames-cosine', 'two-frames'],
+  ['frames-cosine', 'change-of-frame'],
+  ['frames-cosine', 'compose-frames'],
   ['frames-cosine', 'is-rotation'],
   ['euler-angles', 'euler-sequences'],
   ['euler-angles', 'roll-pitch-yaw'],
