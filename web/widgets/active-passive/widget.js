@@ -63,6 +63,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       : null
     : 'skipped';
 
+  const questionId = `ap-question-${Math.random().toString(36).slice(2)}`;
   const shell = widgetShell(host, {
     name: 'active-passive',
     title: 'ap.title',
@@ -82,8 +83,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     </div>
     <p class="scene-hint"></p>
     <section class="ap-predict" ${predicting ? '' : 'hidden'}>
-      <p class="ap-question"></p>
-      <div class="ap-choices" role="group">
+      <p class="ap-question" id="${questionId}"></p>
+      <div class="ap-choices" role="group" aria-labelledby="${questionId}">
         ${CHOICES.map((c) => `<button type="button" class="ap-choice" data-choice="${c}"></button>`).join('')}
       </div>
       <button type="button" class="ap-skip"></button>

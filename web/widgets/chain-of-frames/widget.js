@@ -65,6 +65,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       : null
     : 'skipped';
 
+  const questionId = `chain-question-${Math.random().toString(36).slice(2)}`;
   const shell = widgetShell(host, {
     name: 'chain-of-frames',
     title: 'chain.title',
@@ -74,8 +75,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <section class="chain-predict" ${predicting ? '' : 'hidden'}>
-      <p class="chain-question"></p>
-      <div class="chain-guesses" role="group">
+      <p class="chain-question" id="${questionId}"></p>
+      <div class="chain-guesses" role="group" aria-labelledby="${questionId}">
         ${GUESSES.map((g) => `<button type="button" class="chain-guess" data-guess="${g}"></button>`).join('')}
       </div>
       <button type="button" class="chain-skip"></button>
