@@ -57,6 +57,19 @@ describe('step 7, compose-frames: chain-of-frames', () => {
     expect(await field(widget, 'theta-1').isDisabled()).toBe(false);
     expect(await widget.locator('.chain-guess').first().isDisabled()).toBe(true);
     expect((await lastSaved(page)).guess).toBe('-y');
+    // a sideways drag of frame 2's body adds to θ₂ (0.5° a pixel), as the slider would
+    const box = await canvas.boundingBox();
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    await page.mouse.move(cx + 40, cy, { steps: 4 });
+    await page.mouse.up();
+    await expect.poll(async () => Number(await field(widget, 'theta-2').inputValue())).toBe(110);
+    expectClose(
+      await json(widget.locator('table.matrix').nth(2)),
+      core.matMul(R01, core.rotationX(deg(110))),
+    );
+
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -8,6 +8,10 @@ export const STRINGS = {
     fr: 'le repère 0, le repère 1 tourné dans le repère 0, le repère 2 tourné dans le repère 1 et le point P',
     en: 'frame 0, frame 1 turned in frame 0, frame 2 turned in frame 1, and the point P',
   },
+  'chain.hint': {
+    fr: 'Glisser sur l’objet : tourner le repère 2 (une fois montré). Ailleurs : tourner la vue.',
+    en: 'Drag on the object: turn frame 2 (once shown). Elsewhere: turn the view.',
+  },
   'chain.question': {
     fr: 'Le repère 1 est le repère 0 tourné de {angle1} autour de {axis1} ; le repère 2 est le repère 1 tourné de {angle2} autour de {axis2}. Avant de voir le repère 2 : où pointe {axis}, lu dans le repère 0 ?',
     en: 'Frame 1 is frame 0 turned by {angle1} about {axis1}; frame 2 is frame 1 turned by {angle2} about {axis2}. Before you see frame 2: where does {axis} point, read in frame 0?',

@@ -19,6 +19,7 @@ import './chain-of-frames.css';
 const AXES = ['x', 'y', 'z'];
 const CORE_FUNCTION = { x: 'rotationX', y: 'rotationY', z: 'rotationZ' };
 const RANGE = 3;
+const DEGREES_PER_PIXEL = 0.5;
 /** the six answers of the prediction: an axis of frame 0, either way */
 const GUESSES = ['x', '-x', 'y', '-y', 'z', '-z'];
 
@@ -27,7 +28,8 @@ const GUESSES = ['x', '-x', 'y', '-y', 'z', '-z'];
  * frame 1 turned about one of frame 1's axes (¹R₂). The widget shows ⁰R₁, ¹R₂ and ⁰R₂ = ⁰R₁ ¹R₂ (core.matMul), and
  * checks the product against frame 2's axes written in frame 0 (⁰R₁ applied to each column of ¹R₂, then
  * core.matrixFromFrameAxes); the core's geodesic angle says how far the product in the wrong order, ¹R₂ ⁰R₁, is. A
- * point given in frame 2 is carried down the chain: p¹ = ¹R₂ p², p⁰ = ⁰R₁ p¹ (= ⁰R₂ p²).
+ * sideways drag of frame 2's body turns it as the θ₂ slider does. A point given in frame 2 is carried down the
+ * chain: p¹ = ¹R₂ p², p⁰ = ⁰R₁ p¹ (= ⁰R₂ p²).
  *
  * Predict, then see: with `predict`, and when for the props' turns k₂ lies along an axis of frame 0, the widget first
  * asks where k₂ points in frame 0; frame 2, ⁰R₂ and p⁰ stay hidden and the turns locked until the student answers
@@ -69,6 +71,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const shell = widgetShell(host, {
     name: 'chain-of-frames',
     title: 'chain.title',
+    hint: 'chain.hint',
     sceneLabel: 'chain.scene',
     camera: [4.1, 2.8, 2.4],
     layout: `
@@ -114,7 +117,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   const frame1 = new Group();
   frame1.add(makeFrameAxes({ index: 1, letters, length: 1.05, radius: 0.016, opacity: 0.8 }));
   const frame2 = new Group();
-  frame2.add(makeFrameAxes({ index: 2, letters, length: 0.8 }), makeAsymmetricBody());
+  const body2 = makeAsymmetricBody();
+  frame2.add(makeFrameAxes({ index: 2, letters, length: 0.8 }), body2);
   const point = makePoint({ label: 'P', radius: 0.08 });
   const drawn = new Group(); // the segment from the origin to P
   view.scene.add(
@@ -187,6 +191,14 @@ export function mount(host, { core, props, lang, saved, save }) {
     return input;
   });
   shell.$('.chain-point').append(...pointInputs.map((input) => input.element));
+
+  // A sideways drag of frame 2's body turns frame 2 about its axis of frame 1, as the θ₂ slider does (once shown).
+  view.enableObjectDrag([body2], (dx) => {
+    if (guess === null) return;
+    angle2Deg = wrap(angle2Deg + dx * DEGREES_PER_PIXEL);
+    angleInputs[1].show(angle2Deg);
+    update();
+  });
 
   guessButtons.forEach((button) =>
     button.addEventListener('click', () => {
@@ -313,6 +325,9 @@ export function mount(host, { core, props, lang, saved, save }) {
   setLanguage(language);
   return { setLanguage, destroy: shell.destroy };
 }
+
+/** degrees wrapped into [−180°, 180°), to a tenth (a drag keeps turning past a half turn) */
+const wrap = (degrees) => Math.round((((((degrees + 180) % 360) + 360) % 360) - 180) * 10) / 10;
 
 /** The turns of `saved` that are valid (an axis x, y or z; an angle in [−180°, 180°]). */
 function restoredTurns(saved) {
