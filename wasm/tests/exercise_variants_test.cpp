@@ -192,6 +192,55 @@ TEST(ExerciseVariants, ACosineEntryIsNotABareZeroOrOne) {
   EXPECT_GE(answers.size(), 4u);
 }
 
+// compose-frames (both exercises, ⁰R₂ and p⁰): the two factors never commute and neither is its own transpose
+// (so the product in the wrong order and a transposed factor are real mistakes); the answer is the reference
+// product and has an entry to compute (not a signed permutation); the factors turn about all three axes and
+// take many values.
+TEST(ExerciseVariants, ComposedFramesAreNeitherCommutingNorReadOff) {
+  int exercises = 0;
+  for (const auto& e : lessonExercises()) {
+    if (e.kind != "compose-frames") continue;
+    ++exercises;
+    std::set<int> axes1, axes2;
+    std::set<std::vector<long>> factors;
+    for (int n = 0; n < kSeeds; ++n) {
+      const Json v = variantOf(e, n);
+      const ref::M3 A = valueMatrix(v["values"], "R01"), B = valueMatrix(v["values"], "R12");
+      const ref::M3 AB = ref::mul(A, B);
+      EXPECT_GT(ref::maxDiff(AB, ref::mul(B, A)), 0.1) << e.id << " " << v["values"].dump();
+      EXPECT_GT(ref::maxDiff(A, ref::transpose(A)), 0.1) << e.id << " ⁰R₁ is its own transpose";
+      EXPECT_GT(ref::maxDiff(B, ref::transpose(B)), 0.1) << e.id << " ¹R₂ is its own transpose";
+      bool toCompute = false;
+      for (const auto& row : AB)
+        for (double x : row) toCompute |= std::abs(x) > 1e-9 && std::abs(std::abs(x) - 1) > 1e-9;
+      EXPECT_TRUE(toCompute) << e.id << ": every entry of ⁰R₂ is 0 or ±1";
+      const auto got = numbersOf(v["expected"]);
+      if (v["answer"]["type"] == "matrix") {
+        EXPECT_LT(ref::maxDiff(matrixOf(got), AB), 1e-5) << e.id;  // the fields print 6 digits
+      } else {
+        const ref::V3 p = valueVector(v["values"], "p");
+        EXPECT_GT(std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]), 0) << e.id << ": p² = 0";
+        const ref::V3 p0 = ref::apply(AB, p);
+        EXPECT_LT(ref::maxDiff(ref::V3{got[0], got[1], got[2]}, p0), 1e-5) << e.id;
+      }
+      // an elementary rotation keeps its axis: the diagonal entry 1
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(A[k][k] - 1) < 1e-9) axes1.insert(k);
+        if (std::abs(B[k][k] - 1) < 1e-9) axes2.insert(k);
+      }
+      std::vector<long> key;
+      for (const auto& m : {A, B})
+        for (const auto& row : m)
+          for (double x : row) key.push_back(std::lround(x * 1000));
+      factors.insert(key);
+    }
+    EXPECT_EQ(axes1.size(), 3u) << e.id;
+    EXPECT_EQ(axes2.size(), 3u) << e.id;
+    EXPECT_GE(factors.size(), 100u) << e.id;
+  }
+  EXPECT_EQ(exercises, 2);
+}
+
 // Lesson 3's kinds (axis, angle, Rodrigues): the axis is a skew direction with integer coordinates
 // and an integer length (so u has exact coordinates), never along a coordinate axis nor in a
 // coordinate plane; the angle is never 0° and never 180° except in the half-turn exercise, where it
@@ -286,52 +335,4 @@ TEST(ExerciseVariants, AxisAngleExercisesTurnAboutSkewAxesByRealAngles) {
     }
   }
   EXPECT_GE(exercises, 7);
-
-// compose-frames (both exercises, ⁰R₂ and p⁰): the two factors never commute and neither is its own transpose
-// (so the product in the wrong order and a transposed factor are real mistakes); the answer is the reference
-// product and has an entry to compute (not a signed permutation); the factors turn about all three axes and
-// take many values.
-TEST(ExerciseVariants, ComposedFramesAreNeitherCommutingNorReadOff) {
-  int exercises = 0;
-  for (const auto& e : lessonExercises()) {
-    if (e.kind != "compose-frames") continue;
-    ++exercises;
-    std::set<int> axes1, axes2;
-    std::set<std::vector<long>> factors;
-    for (int n = 0; n < kSeeds; ++n) {
-      const Json v = variantOf(e, n);
-      const ref::M3 A = valueMatrix(v["values"], "R01"), B = valueMatrix(v["values"], "R12");
-      const ref::M3 AB = ref::mul(A, B);
-      EXPECT_GT(ref::maxDiff(AB, ref::mul(B, A)), 0.1) << e.id << " " << v["values"].dump();
-      EXPECT_GT(ref::maxDiff(A, ref::transpose(A)), 0.1) << e.id << " ⁰R₁ is its own transpose";
-      EXPECT_GT(ref::maxDiff(B, ref::transpose(B)), 0.1) << e.id << " ¹R₂ is its own transpose";
-      bool toCompute = false;
-      for (const auto& row : AB)
-        for (double x : row) toCompute |= std::abs(x) > 1e-9 && std::abs(std::abs(x) - 1) > 1e-9;
-      EXPECT_TRUE(toCompute) << e.id << ": every entry of ⁰R₂ is 0 or ±1";
-      const auto got = numbersOf(v["expected"]);
-      if (v["answer"]["type"] == "matrix") {
-        EXPECT_LT(ref::maxDiff(matrixOf(got), AB), 1e-5) << e.id;  // the fields print 6 digits
-      } else {
-        const ref::V3 p = valueVector(v["values"], "p");
-        EXPECT_GT(std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]), 0) << e.id << ": p² = 0";
-        const ref::V3 p0 = ref::apply(AB, p);
-        EXPECT_LT(ref::maxDiff(ref::V3{got[0], got[1], got[2]}, p0), 1e-5) << e.id;
-      }
-      // an elementary rotation keeps its axis: the diagonal entry 1
-      for (int k = 0; k < 3; ++k) {
-        if (std::abs(A[k][k] - 1) < 1e-9) axes1.insert(k);
-        if (std::abs(B[k][k] - 1) < 1e-9) axes2.insert(k);
-      }
-      std::vector<long> key;
-      for (const auto& m : {A, B})
-        for (const auto& row : m)
-          for (double x : row) key.push_back(std::lround(x * 1000));
-      factors.insert(key);
-    }
-    EXPECT_EQ(axes1.size(), 3u) << e.id;
-    EXPECT_EQ(axes2.size(), 3u) << e.id;
-    EXPECT_GE(factors.size(), 100u) << e.id;
-  }
-  EXPECT_EQ(exercises, 2);
 }
