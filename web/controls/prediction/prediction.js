@@ -61,9 +61,13 @@ export class Prediction {
     this.onCommit(value);
   }
 
-  /** The widget's verdict on the committed guess. @param {boolean} correct */
+  /**
+   * The widget's verdict on the committed guess, for the situation it was made in: the first verdict after a commit
+   * stays (the student may go on exploring; a new question needs "predict again").
+   * @param {boolean} correct
+   */
   judge(correct) {
-    if (this.committed === null) return;
+    if (this.committed === null || this.correct !== null) return;
     this.correct = correct;
     this.render();
   }
