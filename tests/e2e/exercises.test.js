@@ -324,6 +324,11 @@ describe('exercises in lesson 1', () => {
     );
     await page.reload();
     await page.waitForSelector('main[data-ready="true"]');
+    // A panel opens when the reader comes near it: come near each one read below, as a student scrolling would.
+    for (const id of ['frame-matrix', 'cosine-entry', 'inverse-rotation']) {
+      await panel(id).scrollIntoViewIfNeeded();
+      await panel(id).locator('.ex-check').waitFor();
+    }
     await panel('frame-matrix').locator('.ex-feedback[data-verdict="correct"]').waitFor();
     const boxes = panel('frame-matrix').locator('input.ex-box');
     expect(await boxes.evaluateAll((els) => els.map((e) => e.value))).toEqual(expected.fields);

@@ -184,8 +184,16 @@ export function itFitsBothSizesAndLanguages(open, name) {
       Object.keys(STRINGS).filter((key) => text.includes(key)),
       'keys shown instead of text',
     ).toEqual([]);
-    const pixels = await canvasPixels(canvas);
-    expect(pixels.drawn / (pixels.width * pixels.height), 'drawn in English too').toBeGreaterThan(0.01);
+    // The last resize cleared the drawing buffer; the next frame, which a loaded machine may delay, redraws it.
+    await expect
+      .poll(
+        async () => {
+          const pixels = await canvasPixels(canvas);
+          return pixels.drawn / (pixels.width * pixels.height);
+        },
+        { message: 'drawn in English too', timeout: 5_000 },
+      )
+      .toBeGreaterThan(0.01);
     expect(errors).toEqual([]);
     await page.close();
   });
