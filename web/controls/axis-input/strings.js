@@ -3,7 +3,7 @@
  * @type {Record<string, {fr: string, en: string}>}
  */
 export const STRINGS = {
-  'axisInput.legend': { fr: 'Axe (normalisé par le cœur)', en: 'Axis (normalized by the core)' },
+  'axisInput.legend': { fr: 'Axe u (ramené à la longueur 1)', en: 'Axis u (scaled to length 1)' },
   'axisInput.zero': {
     fr: 'Le vecteur nul n’a pas de direction : ce n’est pas un axe. L’axe précédent est conservé.',
     en: 'The zero vector has no direction: it is not an axis. The previous axis is kept.',
