@@ -8,6 +8,7 @@ import { lessonIdFromLocation, lessonUrl } from './urls.js';
 import { neighbours } from './lesson-nav.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
 import { escapeHtml as esc } from '../lib/html.js';
+import { typeset } from '../content/french-typography.js';
 import { WidgetHost } from './widget-host.js';
 import { WIDGETS, hasWidget } from '../widgets/registry.js';
 import { getCore } from './core.js';
@@ -160,7 +161,7 @@ async function renderText() {
   main.querySelector('.lesson-head h1').textContent = pick(lesson.title, lang);
   main.querySelector('.lesson-head .summary').innerHTML = text.summaryHtml;
   main.querySelector('.lesson-head .source').textContent = t('lesson.source', lang, {
-    source: sourceText(lesson.source),
+    source: typeset(sourceText(lesson.source), lang),
   });
   main.querySelector('.lesson-intro').innerHTML = text.introHtml;
   const toc = main.querySelector('.toc ol');

@@ -3,6 +3,7 @@ import texmath from 'markdown-it-texmath';
 import container from 'markdown-it-container';
 import katex from 'katex';
 import { t } from '../i18n/i18n.js';
+import { frenchTypographyPlugin, typeset } from './french-typography.js';
 
 export { renderTex } from './tex.js';
 
@@ -37,7 +38,7 @@ function erratumBlocks(md, lang) {
     render(tokens, idx) {
       const token = tokens[idx];
       if (token.nesting !== 1) return '</div></aside>\n';
-      const what = token.info.trim().replace(/^erratum\s*/, '');
+      const what = typeset(token.info.trim().replace(/^erratum\s*/, ''), lang);
       const label = md.utils.escapeHtml(
         what ? `${t('lesson.erratum', lang)} — ${what}` : t('lesson.erratum', lang),
       );
@@ -50,7 +51,8 @@ const renderers = new Map();
 
 /**
  * The Markdown renderer of the lessons: CommonMark without raw HTML, formulas in `$…$` and `$$…$$` typeset by KaTeX
- * (bundled, offline), `{#id}` headings and `::: erratum` notes. It runs at build time for the lessons' prose
+ * (bundled, offline), `{#id}` headings and `::: erratum` notes; French text gets French typography
+ * (web/content/french-typography.js) outside maths and code. It runs at build time for the lessons' prose
  * (web/content/prose-build.js) and in the browser only for what is written live: the exercises, whose panels load
  * with the exercise engine.
  * @param {'fr'|'en'} lang the language of the erratum label
@@ -61,6 +63,7 @@ export function markdownRenderer(lang) {
     const md = new MarkdownIt({ html: false, linkify: true, typographer: false });
     md.use(texmath, { engine: katex, delimiters: 'dollars', katexOptions: { throwOnError: false } });
     md.use(headingIds);
+    if (lang === 'fr') md.use(frenchTypographyPlugin);
     erratumBlocks(md, lang);
     renderers.set(lang, md);
   }

@@ -1,11 +1,14 @@
 import { STRINGS } from './strings.js';
+import { typeset } from '../content/french-typography.js';
 
 /** The languages of the course, the lecture's first. */
 export const LANGUAGES = /** @type {const} */ (['fr', 'en']);
 
 /**
  * The interface string `key` in `lang`, with `{name}` placeholders replaced from `params`.
- * An unknown key is returned as itself (visible in the page, and caught by the strings test).
+ * An unknown key is returned as itself (visible in the page, and caught by the strings test). French strings get
+ * French typography (web/content/french-typography.js) before the placeholders are filled: a parameter is inserted
+ * as given (it may be what the reader typed).
  * @param {string} key
  * @param {'fr'|'en'} lang
  * @param {Record<string, string|number>} [params]
@@ -13,8 +16,16 @@ export const LANGUAGES = /** @type {const} */ (['fr', 'en']);
  */
 export function t(key, lang, params = {}) {
   const entry = STRINGS[key];
-  const text = entry ? entry[lang] : key;
+  const text = entry ? typesetTemplate(key, entry[lang], lang) : key;
   return text.replace(/\{(\w+)\}/g, (whole, name) => (name in params ? String(params[name]) : whole));
+}
+
+const typesetCache = new Map();
+/** A string of the table in its language's typography, computed once per key and language. */
+function typesetTemplate(key, text, lang) {
+  if (lang !== 'fr' || typeof text !== 'string') return text;
+  if (!typesetCache.has(key)) typesetCache.set(key, typeset(text, lang));
+  return typesetCache.get(key);
 }
 
 /**
