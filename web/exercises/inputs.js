@@ -74,8 +74,15 @@ function radioGroup(options, { lang, name, onInput, legendKey, optionWords }) {
   });
   const setLanguage = (l) => {
     legend.textContent = t(legendKey, l);
-    for (const { text, option } of radios)
-      text.innerHTML = renderInline(optionMarkdown(option, l, optionWords), l);
+    for (const { radio, text, option } of radios) {
+      const markdown = optionMarkdown(option, l, optionWords);
+      text.innerHTML = renderInline(markdown, l);
+      // A choice shown as a formula alone ($x$) is named in words: KaTeX's markup gives it no name of its own.
+      if (/^\$[^$]+\$$/.test(markdown)) {
+        const axis = /^[xyz]$/i.test(option) ? option.toLowerCase() : null;
+        radio.setAttribute('aria-label', axis ? t('exercises.axisOption', l, { axis }) : option);
+      } else radio.removeAttribute('aria-label');
+    }
   };
   setLanguage(lang);
   return {
@@ -91,6 +98,9 @@ function radioGroup(options, { lang, name, onInput, legendKey, optionWords }) {
  * A list put in order with Move left / Move right buttons, or Alt+arrow keys on a focused item (← and ↑ move it
  * towards the start: the list reads left to right like the product it builds, and wraps on a phone).
  */
+/** The angles an order item may name, as a screen reader says them. */
+const ANGLE_NAMES = { phi: 'φ', theta: 'θ', psi: 'ψ' };
+
 function orderList(items, { lang, onInput }) {
   const list = document.createElement('ol');
   list.className = 'ex-order';
@@ -105,7 +115,16 @@ function orderList(items, { lang, onInput }) {
         const label = document.createElement('span');
         label.className = 'ex-order-label';
         label.innerHTML = renderTex(orderItemTex(item));
-        li.setAttribute('aria-label', t('exercises.orderItem', l, { n: i + 1, total: order.length }));
+        // Spoken: which rotation the item is, then its place ("rotation about z by φ, factor 1 of 3; …").
+        const [axis, angle] = item.split(':');
+        const rotation = t('exercises.orderRotation', l, {
+          axis: axis.toLowerCase(),
+          angle: ANGLE_NAMES[angle] ?? angle,
+        });
+        li.setAttribute(
+          'aria-label',
+          t('exercises.orderItem', l, { rotation, n: i + 1, total: order.length }),
+        );
         const up = button('←', t('exercises.moveUp', l), () => move(i, -1), i === 0);
         const down = button('→', t('exercises.moveDown', l), () => move(i, 1), i === order.length - 1);
         li.append(label, up, down);

@@ -74,7 +74,7 @@ export function mountExercise(host, options) {
         <span class="ex-attempts"></span>
       </div>
     </form>
-    <div class="ex-feedback" role="status" aria-live="polite"></div>
+    <div class="ex-feedback" role="status" aria-live="polite" tabindex="-1"></div>
     <ol class="ex-hints"></ol>
     <div class="ex-help">
       <button type="button" class="ex-hint-button"></button>
@@ -178,6 +178,9 @@ export function mountExercise(host, options) {
       record.solutionShown = true;
     persist();
     render();
+    // A graded answer may disable the form (the button the student pressed with it): the reader's focus goes to
+    // what the answer earned, not back to the top of the page (issue 12).
+    $('.ex-feedback').focus();
   }
 
   function render() {

@@ -22,8 +22,10 @@ export class AngleInput {
   /**
    * @param {{ labelHtml: string, labelText?: string, lang: 'fr'|'en', value?: number, min?: number, max?: number,
    *   onChange: (degrees: number) => void, name?: string, step?: number, digits?: number, unit?: string,
-   *   messages?: { empty: string, invalid: string, range: string, unit: string } }} options labelHtml may hold
-   *   KaTeX, labelText is the same label as plain text (for the numeric field's accessible name); value, min, max in
+   *   messages?: { empty: string, invalid: string, range: string, unit: string },
+   *   spoken?: (lang: 'fr'|'en') => string }} options labelHtml may hold KaTeX, labelText is the same label as plain
+   *   text; spoken is what a screen reader says the control sets, in words ("angle θx about x"), labelText if not
+   *   given (the slider and the field are named "<spoken>, degrees", issue 12); value, min, max in
    *   degrees. The last four make the same control serve another quantity (a coordinate): the slider's step, the
    *   decimals shown for a non-integer value, the unit after the field ('' for none, which also reads the field as a
    *   plain number) and the keys of its messages.
@@ -41,9 +43,12 @@ export class AngleInput {
     digits = 1,
     unit = '°',
     messages = ANGLE_MESSAGES,
+    spoken = null,
   }) {
     const id = `angle-${++nextId}`;
     this.digits = digits;
+    this.unit = unit;
+    this.spoken = spoken;
     this.messages = messages;
     this.parse = unit === '°' ? parseDegrees : (text, range) => renameValue(parseDecimal(text, range));
     this.lang = lang;
@@ -90,9 +95,20 @@ export class AngleInput {
   /** @param {'fr'|'en'} lang */
   setLanguage(lang) {
     this.lang = lang;
-    this.number.setAttribute('aria-label', `${this.labelText} (${t(this.messages.unit, lang)})`);
+    const name = this.spoken?.(lang) ?? this.labelText;
+    const unitWord = t(this.messages.unit, lang);
+    // The slider's name says what it sets and in what unit; its value is spoken with the unit (valueText).
+    this.range.setAttribute('aria-label', this.unit ? `${name}, ${unitWord}` : name);
+    this.number.setAttribute('aria-label', `${name} (${unitWord})`);
+    this.range.setAttribute('aria-valuetext', this.valueText(this.value));
     if (!this.error.hidden && this.error.dataset.reason) this.showError(this.error.dataset.reason);
     this.number.value = this.format(this.value);
+  }
+
+  /** The slider's value as spoken: "30 degrés", "-12.5 degrees"; a plain number for a unitless quantity. */
+  valueText(value) {
+    const number = this.format(value);
+    return this.unit === '°' ? t('angle.valueText', this.lang, { value: number }) : number;
   }
 
   format(degrees) {
@@ -131,7 +147,7 @@ export class AngleInput {
   show(degrees) {
     this.value = degrees;
     this.range.value = String(degrees);
-    this.range.setAttribute('aria-valuetext', `${this.format(degrees)}°`);
+    this.range.setAttribute('aria-valuetext', this.valueText(degrees));
     if (document.activeElement !== this.number) this.number.value = this.format(degrees);
     this.clearError();
   }
@@ -140,7 +156,7 @@ export class AngleInput {
     this.value = degrees;
     if (from !== 'range') this.range.value = String(degrees);
     if (from !== 'number') this.number.value = this.format(degrees);
-    this.range.setAttribute('aria-valuetext', `${this.format(degrees)}°`);
+    this.range.setAttribute('aria-valuetext', this.valueText(degrees));
     if (from !== 'number') this.clearError();
     this.onChange(degrees);
   }

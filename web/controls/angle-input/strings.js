@@ -13,5 +13,6 @@ export const STRINGS = {
     en: 'The angle must be between {min}° and {max}°.',
   },
   'angle.degrees': { fr: 'degrés', en: 'degrees' },
+  'angle.valueText': { fr: '{value} degrés', en: '{value} degrees' },
   'angle.reset': { fr: 'Remettre à zéro', en: 'Reset to zero' },
 };

@@ -225,7 +225,7 @@ export class EulerAnglesInput {
       const name = this.names[i];
       input.setLabel(
         `${renderTex(name.tex)} — ${t('euler.angle', lang, { n: i + 1, axis: renderTex(axis.tex) })}`,
-        `${name.text} — ${t('euler.angle', lang, { n: i + 1, axis: axis.text })}`,
+        t('euler.angleSpoken', lang, { name: name.text, axis: axis.text, n: i + 1 }),
       );
       input.setLanguage(lang);
     });

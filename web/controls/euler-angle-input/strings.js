@@ -7,6 +7,10 @@ export const STRINGS = {
   'euler.intrinsic': { fr: 'intrinsèques, axes mobiles', en: 'intrinsic, moving axes' },
   'euler.extrinsic': { fr: 'extrinsèques, axes fixes', en: 'extrinsic, fixed axes' },
   'euler.angle': { fr: 'Angle {n} autour de {axis}', en: 'Angle {n} about {axis}' },
+  'euler.angleSpoken': {
+    fr: 'angle {name} autour de {axis} (angle {n} de la séquence)',
+    en: 'angle {name} about {axis} (angle {n} of the sequence)',
+  },
   'euler.sequence': { fr: 'Séquence', en: 'Sequence' },
   'euler.proper': { fr: 'Euler propres (ABA)', en: 'Proper Euler (ABA)' },
   'euler.taitBryan': { fr: 'Tait–Bryan (ABC)', en: 'Tait–Bryan (ABC)' },

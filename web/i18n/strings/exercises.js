@@ -77,8 +77,13 @@ export const STRINGS = {
   'exercises.sequence': { fr: 'Séquence', en: 'Sequence' },
   'exercises.chooseSequence': { fr: '— choisir —', en: '— choose —' },
   'exercises.orderItem': {
-    fr: 'Facteur {n} sur {total} ; Alt+← ou Alt+→ pour le déplacer',
-    en: 'Factor {n} of {total}; Alt+← or Alt+→ moves it',
+    fr: '{rotation}, facteur {n} sur {total} ; Alt+← ou Alt+→ pour le déplacer',
+    en: '{rotation}, factor {n} of {total}; Alt+← or Alt+→ moves it',
+  },
+  'exercises.axisOption': { fr: 'l’axe {axis}', en: 'the {axis} axis' },
+  'exercises.orderRotation': {
+    fr: 'rotation autour de {axis} d’angle {angle}',
+    en: 'rotation about {axis} by {angle}',
   },
   'exercises.moveUp': { fr: 'Déplacer vers la gauche', en: 'Move left' },
   'exercises.moveDown': { fr: 'Déplacer vers la droite', en: 'Move right' },

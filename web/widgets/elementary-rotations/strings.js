@@ -5,6 +5,7 @@
 export const STRINGS = {
   'elementary.title': { fr: 'Les rotations élémentaires', en: 'The elementary rotations' },
   'elementary.about': { fr: 'Rotation autour de l’axe {axis}', en: 'Rotation about the {axis} axis' },
+  'elementary.angleSpoken': { fr: 'angle θ{axis} autour de {axis}', en: 'angle θ{axis} about {axis}' },
   'elementary.show': { fr: 'Montrer dans la scène', en: 'Show in the scene' },
   'elementary.scene': {
     fr: 'le repère tourné par la rotation élémentaire choisie',

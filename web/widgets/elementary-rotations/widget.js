@@ -63,6 +63,7 @@ export function mount(host, { core, props, lang, save }) {
     const input = new AngleInput({
       labelHtml: renderTex(`\\theta_${axis}`),
       labelText: `θ${axis}`,
+      spoken: (l) => t('elementary.angleSpoken', l, { axis }),
       lang,
       value: angles[axis],
       name: axis,

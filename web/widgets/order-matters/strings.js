@@ -4,6 +4,10 @@
  */
 export const STRINGS = {
   'order.title': { fr: 'L’ordre compte', en: 'Order matters' },
+  'order.angleSpoken': {
+    fr: 'angle θ des deux rotations, autour de x et de y',
+    en: 'angle θ of both rotations, about x and about y',
+  },
   'order.first': { fr: 'Facteur de gauche', en: 'Left factor' },
   'order.second': { fr: 'Facteur de droite', en: 'Right factor' },
   'order.stage': { fr: 'Montrer', en: 'Show' },

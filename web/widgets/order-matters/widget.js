@@ -87,6 +87,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('order.angleSpoken', l),
     lang,
     value: angle,
     name: 'theta',

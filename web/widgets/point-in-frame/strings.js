@@ -8,6 +8,10 @@ export const STRINGS = {
     fr: 'Glisser le point : il se déplace à hauteur constante (Maj + glisser : monter, descendre). Ailleurs : tourner la vue.',
     en: 'Drag the point: it moves at constant height (Shift + drag: up and down). Elsewhere: turn the view.',
   },
+  'pointInFrame.coordinateSpoken': {
+    fr: 'coordonnée v{n} du point, le long de l’axe {axis}',
+    en: 'coordinate v{n} of the point, along the {axis} axis',
+  },
   'pointInFrame.legend': { fr: 'Coordonnées de v', en: 'Coordinates of v' },
   'pointInFrame.scene': {
     fr: 'le repère x, y, z, le point v et ses projections sur les axes',

@@ -58,6 +58,7 @@ export function mount(host, { core, props, lang, save }) {
     makeCoordinateInput({
       labelHtml: renderTex(`v_${i + 1}`),
       labelText: `v${i + 1}`,
+      spoken: (l) => t('pointInFrame.coordinateSpoken', l, { n: i + 1, axis }),
       lang,
       value: v[i],
       min: -RANGE,

@@ -8,6 +8,10 @@ export const STRINGS = {
     fr: 'Repère de l’étape 2 : i₁ = j₀, j₁ = k₀, k₁ = i₀',
     en: 'Frame of step 2: i₁ = j₀, j₁ = k₀, k₁ = i₀',
   },
+  'twoFrames.coordinateSpoken': {
+    fr: 'coordonnée {n} du point dans le repère {frame}, le long de {axis}',
+    en: 'coordinate {n} of the point in frame {frame}, along {axis}',
+  },
   'twoFrames.in1': { fr: 'p¹ : coordonnées dans le repère 1', en: 'p¹: coordinates in frame 1' },
   'twoFrames.in0': { fr: 'p⁰ : coordonnées dans le repère 0', en: 'p⁰: coordinates in frame 0' },
   'twoFrames.projections': { fr: 'Projections dessinées', en: 'Projections drawn' },

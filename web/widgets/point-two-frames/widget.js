@@ -122,6 +122,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       const input = makeCoordinateInput({
         labelHtml: renderTex(`p^{${frame}}_{${i + 1}}`) + ` <span class="along">(${names[i]})</span>`,
         labelText: `p${frame === 0 ? '⁰' : '¹'}${'₁₂₃'[i]}`,
+        spoken: (l) => t('twoFrames.coordinateSpoken', l, { n: i + 1, frame, axis: names[i] }),
         lang,
         value: 0,
         min: -RANGE,
