@@ -9,6 +9,8 @@ import { neighbours } from './lesson-nav.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
 import { escapeHtml as esc } from '../lib/html.js';
 import { typeset } from '../content/french-typography.js';
+import { markStepTask } from './step-task.js';
+import { notePlace, restorePlace, visibleTop } from './reading-place.js';
 import { WidgetHost } from './widget-host.js';
 import { WIDGETS, hasWidget } from '../widgets/registry.js';
 import { getCore } from './core.js';
@@ -19,6 +21,9 @@ import { mountLessonExercises } from '../exercises/lesson-exercises.js';
  * KaTeX, rendered to HTML at build time), its widgets beside it, its code view and an "understood" check; a table of contents; the previous and next
  * lessons. Switching language re-renders the text in place and leaves the widgets (and their state) as they are.
  */
+
+/** The longest the text waits for the scenes of the step it opens on (ms). */
+const SETTLE_TIMEOUT_MS = 2500;
 
 const store = getStore();
 const main = document.getElementById('main');
@@ -105,13 +110,26 @@ async function build() {
   // Each step's exercises (web/exercises/) go after its text; they word themselves and follow setLanguage.
   const exercises = mountLessonExercises({ lesson, steps, store, lang });
   page = { lesson, steps, widgets, exercises, prev, next };
+  // The page holds still (issue 12): the text is laid out but not shown until the scenes of the step the reader
+  // lands on are mounted (on a phone they sit inside the step's text, web/app/step-task.js), so nothing on the
+  // first screen moves once it is seen. The others mount out of sight, where the browser's scroll anchoring keeps
+  // the reader's view still. A scene that takes too long does not hold the text back.
+  main.classList.add('settling');
   await renderText();
   trackCurrentStep(steps);
   scrollToHash();
   const readerMoved = watchReaderMoves();
+  const mounting = steps.map((s) => widgets.mountStep(s.aside, s.step));
+  const landing = Math.max(
+    0,
+    steps.findIndex((s) => `#${s.step.id}` === decodeURIComponent(window.location.hash)),
+  );
+  await Promise.race([mounting[landing], new Promise((resolve) => setTimeout(resolve, SETTLE_TIMEOUT_MS))]);
+  main.classList.remove('settling');
+  if (!readerMoved()) scrollToHash();
   widgets.setLanguage(lang); // in case the language changed while the lesson loaded
   exercises.setLanguage(lang);
-  await Promise.all([...steps.map((s) => widgets.mountStep(s.aside, s.step)), exercises.ready]);
+  await Promise.all([...mounting, exercises.ready]);
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
   // (Not judged by scrollY: the browser's scroll anchoring moves it too while the widgets grow.)
   if (!readerMoved()) scrollToHash();
@@ -170,6 +188,7 @@ async function renderText() {
     const part = text.sections.find((s) => s.id === step.id) ?? { titleHtml: esc(step.id), html: '' };
     section.querySelector('.step-title').innerHTML = part.titleHtml;
     section.querySelector('.prose').innerHTML = part.html;
+    markStepTask(section.querySelector('.prose'));
     const item = document.createElement('li');
     item.innerHTML = `<a href="#${esc(step.id)}">${part.titleHtml}</a>`;
     toc.append(item);
@@ -185,6 +204,9 @@ async function renderText() {
 }
 
 async function setLanguage(next) {
+  // The reader stays on the same paragraph (issue 12): noted before anything changes, since the saved setting
+  // already re-words parts of the page (the exercise panels follow the store).
+  const place = page ? notePlace(main, visibleTop()) : null;
   store.setLanguage(next);
   lang = next;
   header.setLanguage(next);
@@ -193,6 +215,7 @@ async function setLanguage(next) {
   await renderText();
   page.widgets.setLanguage(next);
   page.exercises.setLanguage(next);
+  if (lang === next) restorePlace(main, place);
 }
 
 /** The step crossing a line 40 % down the window is the one being read: saved as the resume point. */

@@ -4,6 +4,7 @@ import { courseId, exerciseSettings, showSolutions } from '../app/course-config.
 import { t } from '../i18n/i18n.js';
 import { getExerciseEngine } from './engine.js';
 import { currentStudent, mountIdentityPanel } from './identity.js';
+import { notePlace, restorePlace, visibleTop } from '../app/reading-place.js';
 
 /**
  * The exercises of a lesson page: each step's exercises ("step" in lesson.json) after that step's text, and one
@@ -81,20 +82,13 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
         }),
       );
     };
-    // The panels may appear above what the reader looks at (the engine opens a screen ahead), and the browser's own
-    // scroll anchoring may pick the sticky table of contents: keep the first block of a step still reaching into the
-    // screen (a step's text, widgets or foot, never an exercises host, which is what grows) where it was.
-    const blocks = steps.flatMap(({ section }) =>
-      [...section.children].filter((el) => !el.classList.contains('step-exercises')),
-    );
-    const anchor = blocks.find((el) => el.getBoundingClientRect().bottom > 0);
-    const anchorTop = anchor?.getBoundingClientRect().top;
+    // The panels may appear above what the reader looks at (the engine opens a screen ahead): keep the paragraph
+    // (or scene, or heading) at the top of the screen where it was (web/app/reading-place.js).
+    const main = steps[0]?.section.closest('main') ?? document.body;
+    const place = notePlace(main, visibleTop());
     identity = mountIdentityPanel(identityHost, { store, lang, onChange: mountAll });
     mountAll();
-    if (anchor) {
-      const shift = anchor.getBoundingClientRect().top - anchorTop;
-      if (Math.abs(shift) >= 1) window.scrollBy(0, shift);
-    }
+    restorePlace(main, place, { hold: false });
     setState('ready');
   }
   const openOnce = () => (opening ??= open());
