@@ -21,6 +21,22 @@ const scratchPointer = new Vector2();
 const DEFAULT_MAX_LIVE_SCENES = 8;
 /** @type {Set<SceneView>} the scenes that hold a WebGL context now */
 const liveScenes = new Set();
+/** @type {Set<SceneView>} every scene of the page */
+const allScenes = new Set();
+
+/**
+ * A printed page has no live scene: before printing, each scene is drawn once more and its picture put in an
+ * <img class="scene-still"> beside the canvas, which the print style shows instead of it (web/styles/print.css).
+ * A scene without a WebGL context gets one for the picture and gives it back, so the budget holds.
+ */
+export function takeStills() {
+  for (const view of allScenes) view.takeStill();
+}
+if (typeof window !== 'undefined') {
+  window.addEventListener('beforeprint', takeStills);
+  // a print preview emulated by the browser (and the tests) changes the media without a beforeprint event
+  window.matchMedia?.('print').addEventListener?.('change', (event) => event.matches && takeStills());
+}
 
 function maxLiveScenes() {
   const override = Number(globalThis.M3D_MAX_LIVE_SCENES);
@@ -93,6 +109,24 @@ export class SceneView {
       for (const entry of entries) this.setVisible(entry.isIntersecting);
     });
     this.intersectionObserver.observe(container);
+    allScenes.add(this);
+  }
+
+  /** Draws the scene now and keeps the picture as the scene's still (see takeStills). */
+  takeStill() {
+    const hadContext = Boolean(this.renderer);
+    if (!hadContext) this.createRenderer();
+    this.applySize();
+    this.renderer.render(this.scene, this.camera);
+    let still = this.container.querySelector(':scope > img.scene-still');
+    if (!still) {
+      still = document.createElement('img');
+      still.className = 'scene-still';
+      this.container.append(still);
+    }
+    still.alt = this.canvas.getAttribute('aria-label') ?? '';
+    still.src = this.canvas.toDataURL('image/png');
+    if (!hadContext && !this.visible) this.releaseContext();
   }
 
   /** @param {string} label what the scene shows (the canvas's accessible name) */
@@ -234,6 +268,7 @@ export class SceneView {
   dispose() {
     cancelAnimationFrame(this.frame);
     liveScenes.delete(this);
+    allScenes.delete(this);
     this.resizeObserver.disconnect();
     this.intersectionObserver.disconnect();
     this.controls.dispose();

@@ -5,8 +5,12 @@ import './step-player.css';
  * Step-by-step playback of a sequence of `steps` motions: back to the start, one step back, one step on, and
  * play/pause. The progress is a number in [0, steps] (2.5 = halfway through the third step); the owner draws it.
  * Animation frames are requested only while moving, so an idle widget draws nothing. Every control is a native
- * button (keyboard-operable); the status line is announced politely.
+ * button (keyboard-operable); the status line is announced politely. A reader who asks for less motion
+ * (prefers-reduced-motion: reduce) sees whole steps instead: a step at once, then one per stepMs while playing.
  */
+
+/** @returns {boolean} whether the reader's system asks for less motion */
+const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 export class StepPlayer {
   /**
    * @param {{ steps: number, lang: 'fr'|'en', onProgress: (progress: number) => void, stepMs?: number,
@@ -78,7 +82,10 @@ export class StepPlayer {
     this.target = target;
     if (this.frame) return;
     this.last = performance.now();
+    const still = reducedMotion();
+    let shown = -Infinity; // when the last whole step was shown (reduced motion)
     const tick = (now) => {
+      if (still) return this.stepOn(now, shown, (at) => (shown = at), tick);
       // a frame's timestamp can precede the performance.now() read when the motion started: never step backwards
       const elapsed = Math.max(0, now - this.last);
       this.last = Math.max(this.last, now);
@@ -91,6 +98,21 @@ export class StepPlayer {
       this.refresh();
     };
     this.frame = requestAnimationFrame(tick);
+    this.refresh();
+  }
+
+  /** Reduced motion: the next whole step towards the target, once a step's time has passed since the last. */
+  stepOn(now, shown, setShown, tick) {
+    const direction = Math.sign(this.target - this.progress);
+    if (direction !== 0 && now - shown >= this.stepMs) {
+      const boundary =
+        direction > 0 ? Math.floor(this.progress + 1e-9) + 1 : Math.ceil(this.progress - 1e-9) - 1;
+      this.progress = direction > 0 ? Math.min(boundary, this.target) : Math.max(boundary, this.target);
+      setShown(now);
+      this.onProgress(this.progress);
+    }
+    const arrived = Math.abs(this.target - this.progress) < 1e-9;
+    this.frame = arrived ? 0 : requestAnimationFrame(tick);
     this.refresh();
   }
 
