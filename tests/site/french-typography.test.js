@@ -93,6 +93,12 @@ describe('where French text is rendered', () => {
     expect(renderInline("Bravo l'ami!", 'fr')).toBe(`Bravo l’ami${N}!`);
   });
 
+  it('a formula keeps the sign after it on its line (one unbreakable span)', () => {
+    const html = renderInline('le repère $0$ : la matrice', 'fr');
+    expect(html).toMatch(new RegExp(`^le repère <span class="nobr"><eq>.*</eq>${N}:</span> la matrice$`));
+    expect(renderInline('le repère $0$ et la matrice', 'fr')).not.toContain('nobr');
+  });
+
   it('a lesson step built for the page holds French typography, and a fenced code block does not', () => {
     const markdown = [
       '# Titre',

@@ -81,6 +81,39 @@ export function frenchTypographyPlugin(md) {
         else if (token.type === 'link_close') autolink = false;
         else if (token.type === 'text' && !autolink) token.content = frenchTypography(token.content);
       }
+      block.children = keepSignsWithFormulas(block.children, state.Token);
     }
   });
+}
+
+/** A formula and the sign after it (a narrow space and ; : ! ? or »). */
+const SIGN_AFTER_FORMULA = new RegExp(`^${NNBSP}[;:!?»]+`);
+
+/**
+ * A formula is a box the line may break after, whatever follows: `$x$ : la` could put ": la" at the start of the
+ * next line. The formula and its sign go in one unbreakable span (class "nobr", web/styles/base.css).
+ * @param {object[]} children an inline token's children
+ * @param {new (type: string, tag: string, nesting: number) => object} Token
+ */
+function keepSignsWithFormulas(children, Token) {
+  const out = [];
+  for (let i = 0; i < children.length; i++) {
+    const token = children[i];
+    const next = children[i + 1];
+    const sign =
+      token.type === 'math_inline' && next?.type === 'text' && next.content.match(SIGN_AFTER_FORMULA);
+    if (!sign) {
+      out.push(token);
+      continue;
+    }
+    const open = new Token('html_inline', '', 0);
+    open.content = '<span class="nobr">';
+    const signText = new Token('text', '', 0);
+    signText.content = sign[0];
+    const close = new Token('html_inline', '', 0);
+    close.content = '</span>';
+    next.content = next.content.slice(sign[0].length);
+    out.push(open, token, signText, close);
+  }
+  return out;
 }
