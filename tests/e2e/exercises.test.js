@@ -290,7 +290,7 @@ describe('exercises in lesson 1', () => {
     await page.waitForFunction(
       () => document.querySelector('#exercise-frame-matrix .ex-check')?.textContent === 'Vérifier',
     );
-    expect(await feedbackText('frame-matrix')).toMatch(/Juste ! 2 pt sur 2/);
+    expect(await feedbackText('frame-matrix')).toMatch(/Juste\u202f! 2 pt sur 2/);
     expect(await panel('frame-matrix').locator('.ex-statement').textContent()).toMatch(/Le repère 1/);
     await shoot(panel('frame-matrix'), 'frame-matrix-fr-desktop');
     await page.click('.language-switch button[data-lang="en"]');

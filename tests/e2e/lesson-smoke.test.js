@@ -116,16 +116,19 @@ describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson %s', (id,
     await everySceneDraws(page, id);
   });
 
-  it('fits 390 px: no horizontal overflow, text then widgets, scenes resized and drawn', async () => {
+  it('fits 390 px: no horizontal overflow, task text then widgets, scenes resized and drawn', async () => {
     await page.setViewportSize(PHONE);
     await page.waitForTimeout(200);
     expect(await horizontalOverflow(page)).toBe(0);
     for (const step of await page.locator('section.step.with-widgets').all()) {
-      const [text, aside] = await Promise.all([
-        step.locator('.step-text').boundingBox(),
+      // on a phone the widgets follow the paragraphs that say what to do with them (web/app/step-task.js)
+      const [task, aside] = await Promise.all([
+        step.locator('.prose > .task').last().boundingBox(),
         step.locator('.step-aside').boundingBox(),
       ]);
-      expect(aside.y, 'the widgets come below the text').toBeGreaterThanOrEqual(text.y + text.height - 1);
+      expect(aside.y, 'the widgets come below the task text').toBeGreaterThanOrEqual(
+        task.y + task.height - 1,
+      );
       expect(aside.x + aside.width).toBeLessThanOrEqual(PHONE.width);
     }
     const canvas = page.locator('.widget[data-ready="true"] canvas').first();

@@ -47,7 +47,7 @@ describe.each([
     await screenshot(page, `lesson-step-${lessonId}-${stepId}-${size}`);
     if (stepId === 'gimbal-lock') {
       const nudge = step.locator('.widget[data-widget="gimbal-rig"] .nudge span');
-      expect(await nudge.textContent()).toContain('après R : Rx·R');
+      expect(await nudge.textContent()).toContain('après R\u202f: Rx·R');
       await nudge.scrollIntoViewIfNeeded();
       await screenshot(page, `lesson-step-${lessonId}-${stepId}-widget-${size}`);
     }

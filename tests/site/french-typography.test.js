@@ -93,10 +93,11 @@ describe('where French text is rendered', () => {
     expect(renderInline("Bravo l'ami!", 'fr')).toBe(`Bravo l’ami${N}!`);
   });
 
-  it('a formula keeps the sign after it on its line (one unbreakable span)', () => {
+  it('a short formula keeps the sign after it on its line (one unbreakable span); a long one may break', () => {
     const html = renderInline('le repère $0$ : la matrice', 'fr');
     expect(html).toMatch(new RegExp(`^le repère <span class="nobr"><eq>.*</eq>${N}:</span> la matrice$`));
     expect(renderInline('le repère $0$ et la matrice', 'fr')).not.toContain('nobr');
+    expect(renderInline('soit $a + b + c + d + e + f + g + h$ : la somme', 'fr')).not.toContain('nobr');
   });
 
   it('a lesson step built for the page holds French typography, and a fenced code block does not', () => {

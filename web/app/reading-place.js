@@ -61,11 +61,14 @@ export function restorePlace(root, place, { hold = true } = {}) {
   // What the change re-renders in the next frames (widgets' captions, fonts) moves the text again, and the
   // browser's own scroll anchoring may then follow another element: hold the block for a few frames, unless a
   // newer change holds another one (two holds would pull the page both ways).
+  // Whoever scrolls meanwhile (the reader, a link) ends the hold: the page never pulls against them.
   const token = (holding = {});
   let frames = HOLD_FRAMES;
+  let scrolled = window.scrollY;
   const holdOn = () => {
-    if (holding !== token) return;
+    if (holding !== token || window.scrollY !== scrolled) return;
     correct();
+    scrolled = window.scrollY;
     if (--frames > 0) requestAnimationFrame(holdOn);
   };
   requestAnimationFrame(holdOn);

@@ -88,10 +88,13 @@ export function frenchTypographyPlugin(md) {
 
 /** A formula and the sign after it (a narrow space and ; : ! ? or »). */
 const SIGN_AFTER_FORMULA = new RegExp(`^${NNBSP}[;:!?»]+`);
+/** Longer formulas may need their own line breaks (KaTeX breaks after = and +): they are left free. */
+const SHORT_FORMULA = 24;
 
 /**
- * A formula is a box the line may break after, whatever follows: `$x$ : la` could put ": la" at the start of the
- * next line. The formula and its sign go in one unbreakable span (class "nobr", web/styles/base.css).
+ * A formula is a box the line may break after, whatever follows (a word joiner does not hold in Chromium):
+ * `$x$ : la` could put ": la" at the start of the next line. A short formula and its sign go in one span that
+ * does not break (class "nobr", web/styles/base.css).
  * @param {object[]} children an inline token's children
  * @param {new (type: string, tag: string, nesting: number) => object} Token
  */
@@ -101,19 +104,18 @@ function keepSignsWithFormulas(children, Token) {
     const token = children[i];
     const next = children[i + 1];
     const sign =
-      token.type === 'math_inline' && next?.type === 'text' && next.content.match(SIGN_AFTER_FORMULA);
+      token.type === 'math_inline' &&
+      token.content.length <= SHORT_FORMULA &&
+      next?.type === 'text' &&
+      next.content.match(SIGN_AFTER_FORMULA);
     if (!sign) {
       out.push(token);
       continue;
     }
-    const open = new Token('html_inline', '', 0);
-    open.content = '<span class="nobr">';
-    const signText = new Token('text', '', 0);
-    signText.content = sign[0];
-    const close = new Token('html_inline', '', 0);
-    close.content = '</span>';
+    const html = (content) => Object.assign(new Token('html_inline', '', 0), { content });
+    const signText = Object.assign(new Token('text', '', 0), { content: sign[0] });
     next.content = next.content.slice(sign[0].length);
-    out.push(open, token, signText, close);
+    out.push(html('<span class="nobr">'), token, signText, html('</span>'));
   }
   return out;
 }

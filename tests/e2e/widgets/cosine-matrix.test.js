@@ -37,7 +37,7 @@ describe('step 3, cosine-form: cosine-matrix', () => {
     const cells = widget.locator('table.matrix td');
 
     await cells.nth(0).focus();
-    expect(await readout.textContent()).toBe(`Ligne 1, colonne 1 : i₀ · i₁ = cos 30,0° = ${fr(R[0])}`);
+    expect(await readout.textContent()).toBe(`Ligne 1, colonne 1\u202f: i₀ · i₁ = cos 30,0° = ${fr(R[0])}`);
     expect(fr(R[0])).toBe('0,866');
 
     await expectPictureChange(canvas, () => page.keyboard.press('ArrowRight'), 'entry (1, 2) chosen');
@@ -46,12 +46,12 @@ describe('step 3, cosine-form: cosine-matrix', () => {
     expect(entry).toMatchObject({ r: 0, c: 1 });
     expect(entry.value).toBeCloseTo(R[1], 12);
     expect(entry.degrees).toBeCloseTo(120, 9);
-    expect(await readout.textContent()).toBe('Ligne 1, colonne 2 : i₀ · j₁ = cos 120,0° = −0,500');
+    expect(await readout.textContent()).toBe('Ligne 1, colonne 2\u202f: i₀ · j₁ = cos 120,0° = −0,500');
 
     await cells.nth(8).hover();
-    expect(await readout.textContent()).toBe('Ligne 3, colonne 3 : k₀ · k₁ = cos 0,0° = 1,000');
+    expect(await readout.textContent()).toBe('Ligne 3, colonne 3\u202f: k₀ · k₁ = cos 0,0° = 1,000');
     await cells.nth(3).click();
-    expect(await readout.textContent()).toBe(`Ligne 2, colonne 1 : j₀ · i₁ = cos 60,0° = ${fr(R[3])}`);
+    expect(await readout.textContent()).toBe(`Ligne 2, colonne 1\u202f: j₀ · i₁ = cos 60,0° = ${fr(R[3])}`);
     expect(await widget.locator('[data-readout="rows"]').textContent()).toContain('j₀ dans le repère 1');
 
     // a general rotation: every entry is the cosine of the angle the core finds between the two axes

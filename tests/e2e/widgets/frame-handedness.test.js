@@ -28,7 +28,7 @@ describe('step 1, points-frames: frame-handedness', () => {
     expect(det).toBeCloseTo(-1, 12);
     expect(await cross.textContent()).toBe(`x × y = (0 ; 0 ; ${fr(crossXY[2], 0)}) = −z`);
     expect(await handedness.getAttribute('data-handed')).toBe('left');
-    expect(await handedness.textContent()).toBe(`Repère indirect (main gauche) : det = ${fr(det, 0)}`);
+    expect(await handedness.textContent()).toBe(`Repère indirect (main gauche)\u202f: det = ${fr(det, 0)}`);
     expect(await widget.locator('[data-readout="flips"]').textContent()).toContain('miroir');
 
     // a second flip, from the keyboard: right-handed again (a half-turn about the third axis, x)

@@ -81,8 +81,8 @@ describe('the frame-rotation widget', () => {
     const start = await json(matrix);
 
     for (const [text, expected] of [
-      ['abc', /« abc » n’est pas un nombre/],
-      ['NaN', /« NaN » n’est pas un nombre/],
+      ['abc', /«\u202fabc\u202f» n’est pas un nombre/],
+      ['NaN', /«\u202fNaN\u202f» n’est pas un nombre/],
       ['', /Entrez un angle/],
       ['500', /entre -180° et 180°/],
     ]) {

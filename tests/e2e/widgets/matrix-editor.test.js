@@ -53,7 +53,9 @@ describe('step 7, is-rotation: matrix-editor', () => {
     expect(await verdict.getAttribute('data-kind')).toBe('other');
     await cell(2, 2).fill('abc');
     const message = widget.locator('.matrix-input-error');
-    expect(await message.textContent()).toBe('Ligne 3, colonne 3 : « abc » n’est pas un nombre.');
+    expect(await message.textContent()).toBe(
+      'Ligne 3, colonne 3\u202f: «\u202fabc\u202f» n’est pas un nombre.',
+    );
     expect(await cell(2, 2).getAttribute('aria-invalid')).toBe('true');
     expect(await number(orthogonality)).toBeCloseTo(core.rotationDefect(perturbed).orthogonality, 12);
     await cell(2, 2).fill('');

@@ -31,7 +31,7 @@ describe('step 6, elementary-rotations: order-matters', () => {
     expectClose(await json(left.locator('[data-readout="image"]')), [0, 0, -1]);
     expectClose(await json(right.locator('[data-readout="image"]')), [0, 1, 0]);
     expect(await left.locator('[data-readout="image"]').textContent()).toBe(
-      'D’abord x, puis y : i₀ ↦ (0,000 ; 0,000 ; −1,000)',
+      'D’abord x, puis y\u202f: i₀ ↦ (0,000 ; 0,000 ; −1,000)',
     );
     const apart = Number(await widget.locator('[data-readout="difference"]').getAttribute('data-degrees'));
     expect(apart).toBeCloseTo(

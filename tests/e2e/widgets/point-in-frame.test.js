@@ -41,7 +41,7 @@ describe('step 1, points-frames: point-in-frame', () => {
 
     await field(widget, 'v2').fill('abc');
     expect(await widget.locator('[data-angle="v2"] .angle-error').textContent()).toContain(
-      '« abc » n’est pas un nombre',
+      '«\u202fabc\u202f» n’est pas un nombre',
     );
     await field(widget, 'v2').fill('9');
     expect(await widget.locator('[data-angle="v2"] .angle-error').textContent()).toContain('entre -2 et 2');
