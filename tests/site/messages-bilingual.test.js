@@ -70,7 +70,7 @@ describe('every error a student or an instructor can see, in French and English'
     bilingual(key);
     // the French message is French all through: no sentence of the store's problems in it
     const french = t(refusal.key, 'fr', refusal.params);
-    expect(french).toMatch(/^Import refusé : /);
+    expect(french).toMatch(/^Import refusé\u202f: /);
     if (key !== 'state.import.broken') for (const p of problems) expect(french).not.toContain(p);
   });
 

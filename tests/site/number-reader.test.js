@@ -82,9 +82,9 @@ describe('a field read by the core', () => {
   });
 
   it('shows the value read before it is checked', () => {
-    expect(readAsWords(Math.SQRT1_2, 'fr')).toBe('lu : 0,7071');
+    expect(readAsWords(Math.SQRT1_2, 'fr')).toBe('lu\u202f: 0,7071');
     expect(readAsWords(Math.SQRT1_2, 'en')).toBe('read as 0.7071');
-    expect(readAsWords(90, 'fr', 'degrees')).toBe('lu : 90°');
+    expect(readAsWords(90, 'fr', 'degrees')).toBe('lu\u202f: 90°');
     expect(readAsWords(-0.5, 'en')).toBe('read as −0.5');
     expect(readAsWords(1.23e-7, 'en')).toBe('read as 1.230e−7');
     expect(readAsWords(0, 'en')).toBe('read as 0');

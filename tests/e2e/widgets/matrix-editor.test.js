@@ -54,7 +54,7 @@ describe('step 7, is-rotation: matrix-editor', () => {
     await cell(2, 2).fill('abc');
     const message = widget.locator('.matrix-input-error');
     expect(await message.textContent()).toMatch(
-      /^Ligne 3, colonne 3 : « abc » n’est pas un nombre : mot inconnu/,
+      /^Ligne 3, colonne 3\u202f: «\u202fabc\u202f» n’est pas un nombre\u202f: mot inconnu/,
     );
     expect(await cell(2, 2).getAttribute('aria-invalid')).toBe('true');
     expect(await number(orthogonality)).toBeCloseTo(core.rotationDefect(perturbed).orthogonality, 12);
