@@ -173,8 +173,16 @@ describe.each(VIEWPORTS)('at the %s size', (size, viewport) => {
     '%s: the exercises opening above the reader do not move the text',
     async (id) => {
       const { page } = await openLesson(viewport, id);
-      // near the end, before any exercise has opened: those above open as the reader arrives
-      const index = await page.evaluate((sel) => document.querySelectorAll(sel).length - 2, PARAGRAPHS);
+      // just after the last exercises, before any has opened: those above open as the reader arrives (a lesson's
+      // last steps may have no exercise, and the panels open only when one comes within a screen)
+      const index = await page.evaluate((sel) => {
+        const paragraphs = [...document.querySelectorAll(sel)];
+        const last = [...document.querySelectorAll('.step-exercises')].at(-1);
+        const after = paragraphs.findIndex(
+          (p) => last && last.compareDocumentPosition(p) & Node.DOCUMENT_POSITION_FOLLOWING,
+        );
+        return after >= 0 ? after : paragraphs.length - 2;
+      }, PARAGRAPHS);
       const target = await scrollParagraphTo(page, index, 10);
       await openAllExercises(page, { bringNear: false });
       await settle(page);

@@ -63,7 +63,7 @@ describe('the frame-rotation widget', () => {
     expectClose(await json(matrix), chained);
     expect(await widget.locator('.matrix-name').textContent()).toContain('R′');
     expect(await widget.locator('[data-readout="chain"]').textContent()).toContain(
-      'R′ : l’orientation gardée'.replace(' :', '\u00a0:'),
+      'R′\u202f: l’orientation gardée',
     );
     // a turn about a fixed axis of frame 0 multiplies on the left: not Rz(30°) Rx(−20°)
     expect(
@@ -109,7 +109,7 @@ describe('the frame-rotation widget', () => {
       ['NaN', /«\u202fNaN\u202f» n’est pas un nombre/],
       ['', /Entrez un angle/],
       ['500', /entre -180° et 180°/],
-      ['2 45', /« 2 45 » : deux nombres dans une même case/],
+      ['2 45', /«\u202f2 45\u202f»\u202f: deux nombres dans une même case/],
       ['π/2', /cette case demande des degrés/],
     ]) {
       await input.fill(text);

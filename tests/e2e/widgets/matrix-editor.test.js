@@ -63,7 +63,7 @@ describe('step 7, is-rotation: matrix-editor', () => {
     // the core's reader, as in the exercises: a thousands separator is refused, √3/2 is a number
     await cell(2, 2).fill('1 000');
     expect(await message.textContent()).toContain(
-      'Ligne 3, colonne 3 : « 1 000 » : un séparateur de milliers',
+      'Ligne 3, colonne 3\u202f: «\u202f1 000\u202f»\u202f: un séparateur de milliers',
     );
     await cell(2, 2).fill('√3/2');
     expect(await message.textContent()).toBe('');

@@ -26,6 +26,7 @@ export function makeAxisInput({ lang, value, name = 'axis', index = '', onChange
     makeCoordinateInput({
       labelHtml: renderTex(`u_{${index}${c}}`),
       labelText: `u${index}${c}`,
+      spoken: (l) => t('axisInput.coordinateSpoken', l, { component: c, index }),
       lang,
       value: axis[i],
       name: `${name}-${c}`,

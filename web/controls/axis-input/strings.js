@@ -8,4 +8,8 @@ export const STRINGS = {
     fr: 'Le vecteur nul n’a pas de direction : ce n’est pas un axe. L’axe précédent est conservé.',
     en: 'The zero vector has no direction: it is not an axis. The previous axis is kept.',
   },
+  'axisInput.coordinateSpoken': {
+    fr: 'coordonnée {component} de l’axe u{index}',
+    en: '{component} coordinate of the axis u{index}',
+  },
 };

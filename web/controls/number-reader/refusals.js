@@ -1,3 +1,4 @@
+import { frenchTypography } from '../../content/french-typography.js';
 import { STRINGS } from './strings.js';
 
 /**
@@ -36,5 +37,6 @@ export function refusalText({ code, fragment = '', text = '' }) {
   const words = STRINGS[isReaderRefusal(code) ? REFUSAL_KEYS[code] : 'reader.unknown'];
   const values = { fragment: fragment || text, text };
   const fill = (s) => s.replace(/\{(\w+)\}/g, (whole, name) => values[name] ?? whole);
-  return { fr: fill(words.fr), en: fill(words.en) };
+  // French typography on the words, before the student's text is inserted as typed (as t() does).
+  return { fr: fill(frenchTypography(words.fr)), en: fill(words.en) };
 }

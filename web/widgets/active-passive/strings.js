@@ -50,4 +50,6 @@ export const STRINGS = {
     en: 'No: v¹ = Rᵀ v = {answer}.',
   },
   'ap.skipped': { fr: 'Réponse : v¹ = Rᵀ v = {answer}.', en: 'Answer: v¹ = Rᵀ v = {answer}.' },
+  'ap.angleSpoken': { fr: 'angle θ de la rotation R', en: 'angle θ of the rotation R' },
+  'ap.coordinateSpoken': { fr: 'coordonnée {n} du vecteur v', en: 'coordinate {n} of the vector v' },
 };

@@ -142,6 +142,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('ap.angleSpoken', l),
     lang,
     value: angleDeg,
     name: 'theta',
@@ -162,6 +163,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const input = makeCoordinateInput({
       labelHtml: renderTex(`v_{${i + 1}}`) + ` <span class="along">(${names(0)[i]})</span>`,
       labelText: `v${'₁₂₃'[i]}`,
+      spoken: (l) => t('ap.coordinateSpoken', l, { n: i + 1 }),
       lang,
       value: vector[i],
       min: -RANGE,

@@ -46,4 +46,5 @@ export const STRINGS = {
     fr: 'Vecteurs de Gibbs : l’un des trois est infini (demi-tour), la formule ne s’applique pas.',
     en: 'Gibbs vectors: one of the three is infinite (a half turn), the formula does not apply.',
   },
+  'composition.angleSpoken': { fr: 'angle θ{n} de la rotation R{n}', en: 'angle θ{n} of the rotation R{n}' },
 };

@@ -106,6 +106,7 @@ export function mount(host, { core, props, lang, save }) {
     const angle = new AngleInput({
       labelHtml: renderTex(`\\theta_${n}`),
       labelText: `θ${n}`,
+      spoken: (l) => t('composition.angleSpoken', l, { n }),
       lang,
       value: state[`angle${n}`],
       name: `theta${n}`,

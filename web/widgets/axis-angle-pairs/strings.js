@@ -35,4 +35,8 @@ export const STRINGS = {
   },
   'axisAnglePairs.same': { fr: 'la même rotation', en: 'the same rotation' },
   'axisAnglePairs.different': { fr: 'deux rotations différentes', en: 'two different rotations' },
+  'axisAnglePairs.angleSpoken': {
+    fr: 'angle θ de la rotation autour de u',
+    en: 'angle θ of the rotation about u',
+  },
 };

@@ -92,6 +92,7 @@ export function mount(host, { core, props, lang, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('axisAnglePairs.angleSpoken', l),
     lang,
     value: angle,
     min: -360,

@@ -49,4 +49,12 @@ export const STRINGS = {
     en: 'Frame 2’s axes written in frame 0 (⁰R₁ applied to the columns of ¹R₂) give ⁰R₂ back: {gap}° apart. Here the two turns commute: ¹R₂ ⁰R₁ gives the same matrix.',
   },
   'chain.point': { fr: 'p² : coordonnées dans le repère 2', en: 'p²: coordinates in frame 2' },
+  'chain.angleSpoken': {
+    fr: 'angle θ{frame} dont tourne le repère {frame}',
+    en: 'angle θ{frame} by which frame {frame} turns',
+  },
+  'chain.coordinateSpoken': {
+    fr: 'coordonnée {n} du point p dans le repère 2',
+    en: 'coordinate {n} of the point p in frame 2',
+  },
 };

@@ -151,6 +151,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const input = new AngleInput({
       labelHtml: renderTex(`\\theta_${frame}`),
       labelText: `θ${frame}`,
+      spoken: (l) => t('chain.angleSpoken', l, { frame }),
       lang,
       value: frame === 1 ? angle1Deg : angle2Deg,
       name: `theta-${frame}`,
@@ -177,6 +178,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const input = makeCoordinateInput({
       labelHtml: renderTex(`p^{2}_{${i + 1}}`) + ` <span class="along">(${names(2)[i]})</span>`,
       labelText: `p²${'₁₂₃'[i]}`,
+      spoken: (l) => t('chain.coordinateSpoken', l, { n: i + 1 }),
       lang,
       value: point2[i],
       min: -RANGE,

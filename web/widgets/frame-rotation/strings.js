@@ -22,4 +22,8 @@ export const STRINGS = {
     en: 'Choosing another axis keeps the orientation reached and chains a new turn.',
   },
   'frameRotation.reset': { fr: 'Revenir au repère 0', en: 'Back to frame 0' },
+  'frameRotation.angleSpoken': {
+    fr: 'angle θ dont tourne le repère 1',
+    en: 'angle θ by which frame 1 turns',
+  },
 };

@@ -77,6 +77,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('frameRotation.angleSpoken', l),
     lang,
     value: angleDeg,
     name: 'turn',

@@ -30,4 +30,12 @@ export const STRINGS = {
     fr: '‖(I − P) v‖ = {across}, ‖u × v‖ = {turned} : même longueur, à 90° l’un de l’autre',
     en: '‖(I − P) v‖ = {across}, ‖u × v‖ = {turned}: the same length, at 90° to each other',
   },
+  'decomposition.coordinateSpoken': {
+    fr: 'coordonnée {component} du vecteur v',
+    en: '{component} coordinate of the vector v',
+  },
+  'decomposition.angleSpoken': {
+    fr: 'angle θ de la rotation autour de u',
+    en: 'angle θ of the rotation about u',
+  },
 };

@@ -138,6 +138,7 @@ export function mount(host, { core, props, lang, save }) {
     makeCoordinateInput({
       labelHtml: renderTex(`v_${'xyz'[i]}`),
       labelText: `v${'xyz'[i]}`,
+      spoken: (l) => t('decomposition.coordinateSpoken', l, { component: 'xyz'[i] }),
       lang,
       value: v[i],
       min: -RANGE,
@@ -153,6 +154,7 @@ export function mount(host, { core, props, lang, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('decomposition.angleSpoken', l),
     lang,
     value: angle,
     name: 'theta',

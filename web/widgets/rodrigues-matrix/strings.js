@@ -31,4 +31,12 @@ export const STRINGS = {
     fr: 'Écart entre la somme et la matrice du cœur : {error}',
     en: 'Gap between the sum and the core’s matrix: {error}',
   },
+  'rodriguesMatrix.coordinateSpoken': {
+    fr: 'coordonnée {component} du vecteur v',
+    en: '{component} coordinate of the vector v',
+  },
+  'rodriguesMatrix.angleSpoken': {
+    fr: 'angle θ de la rotation autour de u',
+    en: 'angle θ of the rotation about u',
+  },
 };

@@ -95,6 +95,7 @@ export function mount(host, { core, props, lang, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('rodriguesMatrix.angleSpoken', l),
     lang,
     value: angle,
     name: 'theta',
@@ -107,6 +108,7 @@ export function mount(host, { core, props, lang, save }) {
     makeCoordinateInput({
       labelHtml: renderTex(`v_${'xyz'[i]}`),
       labelText: `v${'xyz'[i]}`,
+      spoken: (l) => t('rodriguesMatrix.coordinateSpoken', l, { component: 'xyz'[i] }),
       lang,
       value: v[i],
       min: -RANGE,

@@ -32,4 +32,8 @@ export const STRINGS = {
     fr: 'La composante le long de u de chaque vecteur, pour θ de 0 à 360°',
     en: 'Each vector’s component along u, for θ from 0 to 360°',
   },
+  'rotationVectors.angleSpoken': {
+    fr: 'angle θ de la rotation autour de u',
+    en: 'angle θ of the rotation about u',
+  },
 };

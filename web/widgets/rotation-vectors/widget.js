@@ -82,6 +82,7 @@ export function mount(host, { core, props, lang, save }) {
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
+    spoken: (l) => t('rotationVectors.angleSpoken', l),
     lang,
     value: angle,
     min: 0,
