@@ -346,7 +346,15 @@ describe('web/exercises/feedback.js', () => {
       fileURLToPath(new URL('../../web/controls/number-reader/refusals.js', import.meta.url)),
     );
     expect(refusals).not.toMatch(/\bdocument\b|\bwindow\b|import\.meta/);
-    expect([...refusals.matchAll(/^import .* from '(.*)';$/gm)].map((m) => m[1])).toEqual(['./strings.js']);
+    // the French typography rules are plain code with no import of their own
+    expect([...refusals.matchAll(/^import .* from '(.*)';$/gm)].map((m) => m[1])).toEqual([
+      '../../content/french-typography.js',
+      './strings.js',
+    ]);
+    const typography = read(
+      fileURLToPath(new URL('../../web/content/french-typography.js', import.meta.url)),
+    );
+    expect(typography).not.toMatch(/\bdocument\.|\bwindow\.|import\.meta|^import /m);
     const strings = read(
       fileURLToPath(new URL('../../web/controls/number-reader/strings.js', import.meta.url)),
     );

@@ -72,12 +72,12 @@ describe('a field read by the core', () => {
   it('words a refusal with what was read, in both languages', () => {
     const twoNumbers = readTypedNumber('0.70 71');
     expect(refusalWords(twoNumbers, 'fr')).toBe(
-      '« 0.70 71 » : deux nombres dans une même case. Un espace ne multiplie pas : une seule valeur par case (2*45 pour un produit).',
+      '«\u202f0.70 71\u202f»\u202f: deux nombres dans une même case. Un espace ne multiplie pas\u202f: une seule valeur par case (2*45 pour un produit).',
     );
     expect(refusalWords(twoNumbers, 'en')).toMatch(/^“0.70 71”: two numbers in one box/);
     expect(refusalWords(readTypedNumber('1/0'), 'en')).toMatch(/^“1\/0” has no finite value/);
     expect(refusalWords({ code: 'something-new', text: '§' }, 'fr')).toBe(
-      '« § » n’a pas pu être lu comme un nombre.',
+      '«\u202f§\u202f» n’a pas pu être lu comme un nombre.',
     );
   });
 
