@@ -411,7 +411,8 @@ describe('frames-cosine: composing frames', () => {
     const d = Object.fromEntries(Object.entries(CHAIN_PROPS.properties).map(([k, v]) => [k, v.default]));
     expect([d.axis1, d.angle1Deg, d.axis2, d.angle2Deg, d.point2]).toEqual(['z', 90, 'x', 90, [1, 2, 0]]);
     const step7 = readLesson('frames-cosine').steps.find((s) => s.id === 'compose-frames');
-    expect(step7.widgets).toEqual([{ widget: 'chain-of-frames' }]);
+    // the chain with its defaults, then the step's quick check
+    expect(step7.widgets[0]).toEqual({ widget: 'chain-of-frames' });
     expect(CHAIN['chain.question'].fr).toContain('où pointe {axis}, lu dans le repère 0');
     expect(CHAIN['chain.reversed'].fr).toContain('¹R₂ ⁰R₁, le produit dans le mauvais ordre');
   });
@@ -499,4 +500,72 @@ describe('frames-cosine: the controls of step 2 teach no Euler angles', () => {
       1e-15,
     );
   });
+});
+
+describe('lessons 1 and 2: the quick check of every step', () => {
+  // The answers worked out by hand (± an axis of frame 0, or whether M is a rotation), then recomputed below with the
+  // reference maths and with the core the widget judges by: a question whose answer is not one of the six axes, or a
+  // hand answer the maths contradicts, fails here.
+  const BY_HAND = {
+    'frames-cosine': {
+      'points-frames': 'yes', // two flipped axes: a half-turn about k₀
+      'two-frames': '-x', // Rz(90°) j₀ = −i₀
+      'cosine-form': '+z', // Ry(−90°) i₀ = (cos, 0, −sin)(−90°) = k₀
+      'change-of-frame': '+z', // (Rz(90°) Rx(90°))ᵀ i₀ = the first row (0, 0, 1)
+      'inverse-transpose': '-z', // Rx(90°)ᵀ j₀ = Rx(−90°) j₀ = −k₀
+      'elementary-rotations': '+y', // Rx(90°) keeps i₀, then Rz(90°) sends it to j₀
+      'compose-frames': '-x', // Rz(90°) j₀ = −i₀, which Rx(90°) keeps
+      'is-rotation': 'no', // orthonormal columns but det = −1
+    },
+    'euler-angles': {
+      redundancy: 'no', // unit columns, not orthogonal: 0,6·0,8 + 0,8·0,6 ≠ 0
+      'euler-sequences': '+y', // Rz(90°) z₀ = z₀, Ry(90°) z₀ = x₀, Rz(90°) x₀ = y₀
+      'intrinsic-extrinsic': '-z', // Rx keeps x₀, Ry(90°) x₀ = −z₀, Rz keeps it
+      'roll-pitch-yaw': '+y', // the roll keeps the nose x₀, the yaw of 90° turns it to y₀
+      'order-matters': '+y', // Ry(90°) x₀ = −z₀, Rx(90°)(−z₀) = y₀
+      'gimbal-lock': '+y', // at θ = 0 the turn is Rz(30° + 60°)
+      'angles-from-matrix': '+y', // Rz(−90°) keeps z₀, Ry(90°) z₀ = x₀, Rz(90°) x₀ = y₀
+    },
+  };
+  const ELEMENTARY = { x: Rx, y: Ry, z: Rz };
+  const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+  const signed = (answer) => UNIT[answer[1]].map((c) => (answer[0] === '-' ? -c : c));
+
+  for (const [lesson, answers] of Object.entries(BY_HAND)) {
+    const steps = readLesson(lesson).steps;
+    it(`${lesson}: one quick check per step, each with a goal in both languages`, () => {
+      for (const step of steps) {
+        const checks = step.widgets.filter((w) => w.widget === 'quick-check');
+        expect(checks, step.id).toHaveLength(1);
+        expect(checks[0].props.goal.fr.length, step.id).toBeGreaterThan(10);
+        expect(checks[0].props.goal.en.length, step.id).toBeGreaterThan(10);
+      }
+      expect(steps.map((s) => s.id).sort()).toEqual(Object.keys(answers).sort());
+    });
+
+    for (const step of steps) {
+      const q = step.widgets.find((w) => w.widget === 'quick-check')?.props;
+      it(`${lesson} / ${step.id}: the hand answer is the reference's and the core's`, () => {
+        if (q.ask === 'is-rotation') {
+          const M = q.matrix;
+          const orthogonal = maxDiff(mul(transpose(M), M), [1, 0, 0, 0, 1, 0, 0, 0, 1]) < 1e-9;
+          const reference = orthogonal && Math.abs(det(M) - 1) < 1e-9 ? 'yes' : 'no';
+          expect(reference).toBe(answers[step.id]);
+          expect(core.rotationDefect(M, 1e-6).isRotation).toBe(reference === 'yes');
+          return;
+        }
+        let R = q.factors.map(({ axis, angleDeg }) => ELEMENTARY[axis](angleDeg * deg)).reduce(mul);
+        if (q.transpose) R = transpose(R);
+        const image = apply(R, UNIT[q.vector ?? 'x']);
+        expect(maxDiff(image, signed(answers[step.id])), 'the reference image').toBeLessThan(1e-12);
+        let C = q.factors
+          .map(({ axis, angleDeg }) => core[`rotation${axis.toUpperCase()}`](angleDeg * deg))
+          .reduce((a, b) => core.matMul(a, b));
+        if (q.transpose) C = core.matTranspose(C);
+        expect(maxDiff(core.matApply(C, UNIT[q.vector ?? 'x']), image), 'the core agrees').toBeLessThan(
+          1e-12,
+        );
+      });
+    }
+  }
 });
