@@ -543,6 +543,20 @@ describe('lessons 1 and 2: the quick check of every step', () => {
       expect(steps.map((s) => s.id).sort()).toEqual(Object.keys(answers).sort());
     });
 
+    it(`${lesson}: each step opens on its goal, one sentence, no longer a list of things to do`, () => {
+      const { fr, en } = prose(lesson);
+      for (const [text, label, old] of [
+        [fr, '**Objectif.**', '**À faire.**'],
+        [en, '**Goal.**', '**Try it.**'],
+      ]) {
+        expect(text).not.toContain(old);
+        const sections = text.split(/^## /m).slice(1);
+        expect(sections).toHaveLength(steps.length);
+        for (const section of sections)
+          expect(section.split('\n\n')[1].startsWith(label), section.slice(0, 60)).toBe(true);
+      }
+    });
+
     for (const step of steps) {
       const q = step.widgets.find((w) => w.widget === 'quick-check')?.props;
       it(`${lesson} / ${step.id}: the hand answer is the reference's and the core's`, () => {
