@@ -47,7 +47,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     title: 'quick.title',
     hint: 'quick.hint',
     sceneLabel: ask === 'image' ? 'quick.scene' : 'quick.sceneMatrix',
-    camera: [2.7, 2.0, 1.7],
+    camera: [3.3, 2.4, 2.1],
     layout: `
     <div class="goal-box"></div>
     <div class="quick-body">
@@ -134,14 +134,21 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   // the scene: frame 0 faint and the vector followed (accent); once answered, the moved frame and the image (accent)
   const { view } = shell;
-  const fixed = makeFrameAxes({ index: 0, letters: axisLetters, opacity: 0.35, labelHeight: 0.26 });
+  // (a product of quarter turns lands the moved axes on frame 0's: frame 0 is drawn shorter, so both read)
+  const fixed = makeFrameAxes({
+    index: 0,
+    letters: axisLetters,
+    length: 0.75,
+    opacity: 0.45,
+    labelHeight: 0.24,
+  });
   // frame 0 moved by the matrix: frame 1 when the matrix is ⁰R₁ (its columns are frame 1's axes)
-  const moved = makeFrameAxes({ index: 1, letters: axisLetters, labelHeight: 0.28 });
+  const moved = makeFrameAxes({ index: 1, letters: axisLetters, length: 1.35, labelHeight: 0.26 });
   setObjectLinearMap(moved, asked);
   const followed =
-    ask === 'image' ? makeArrow(UNIT[vector], { length: 1.25, radius: 0.04, color: ACCENT }) : null;
+    ask === 'image' ? makeArrow(UNIT[vector], { length: 0.75, radius: 0.04, color: ACCENT }) : null;
   const followedImage =
-    ask === 'image' && image ? makeArrow(image, { length: 1.25, radius: 0.04, color: ACCENT }) : null;
+    ask === 'image' && image ? makeArrow(image, { length: 1.35, radius: 0.045, color: ACCENT }) : null;
   view.scene.add(fixed, moved, ...[followed, followedImage].filter(Boolean));
 
   if (ask === 'image' && !answer) {
