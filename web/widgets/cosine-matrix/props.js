@@ -1,4 +1,4 @@
-import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
+import { axisLetters, degreeTriple, degrees, eulerKind, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
@@ -6,7 +6,13 @@ export const props = {
     '⁰R₁ whose entries, hovered or focused, light the two axes and draw the angle whose cosine they are',
   additionalProperties: false,
   properties: {
-    /** the Euler angles frame 1 is turned by; the default is 30° about k₀, the lesson's example */
+    /** how frame 1 is turned: 'turns', elementary rotations about frame 0's axes (lesson 1, before Euler angles), or
+     * 'euler', three Euler angles */
+    control: { enum: ['turns', 'euler'], default: 'turns' },
+    /** 'turns': frame 1 starts as R_axis(angleDeg); the default is 30° about k₀, the lesson's example */
+    axis: { enum: ['x', 'y', 'z'], default: 'z' },
+    angleDeg: { ...degrees, default: 30 },
+    /** 'euler': the Euler angles frame 1 is turned by (the default is 30° about k₀ too) */
     sequence: { ...eulerSequence, default: 'ZYX' },
     kind: { ...eulerKind, default: 'intrinsic' },
     angles: { ...degreeTriple, default: [30, 0, 0] },
@@ -22,5 +28,8 @@ export const props = {
   },
 };
 
-/** Saved: { angles, entry: [r, c] } (the saved entry counts from 0, so the widget reads it itself). */
-export const saved = ['angles'];
+/**
+ * Saved: { angles } or { axis, angleDeg, kept }, and entry: [r, c] (the entry counts from 0 and kept is R′, so the
+ * widget reads both itself).
+ */
+export const saved = ['angles', 'axis', 'angleDeg'];

@@ -6,6 +6,7 @@ import { angleBetween } from '../../scene/angle-between.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
 import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
+import { FrameTurn } from '../../controls/frame-turn/frame-turn.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
@@ -24,13 +25,15 @@ const UNIT = [
 /**
  * The cosine form of ⁰R₁: entry (r, c) = e⁰_r · e¹_c = cos(e⁰_r, e¹_c) (conventions claim 7: the COLUMNS are frame
  * 1's axes in frame 0, so row r pairs with axis r of frame 0, column c with axis c of frame 1). The student sets the
- * rotation with three Euler angles; hovering, clicking or focusing an entry (Tab, then the arrow keys) lights up
+ * rotation by elementary turns about frame 0's axes (web/controls/frame-turn; or, with control 'euler', three Euler
+ * angles); hovering, clicking or focusing an entry (Tab, then the arrow keys) lights up
  * the two axes and draws the angle between them, read by the core (angleBetween), next to the entry.
  *
- * Props and their defaults: props.js. Saved: { angles, entry: [r, c] } (entry from 0).
+ * Props and their defaults: props.js. Saved: { angles | axis, angleDeg, kept, entry: [r, c] } (entry from 0).
  */
 export function mount(host, { core, props, lang, saved, save }) {
   const { sequence, kind, axisLetters: letters } = props;
+  const turns = props.control === 'turns';
   const { names0, names1 } = frameAxisNames(letters);
   let angles = props.angles;
   let selected = validEntry(saved?.entry) ?? props.entry.map((n) => n - 1);
@@ -65,7 +68,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(frame0, frame1, highlight);
 
   const matrix = new MatrixView({
-    nameTex: `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
+    nameTex: turns ? '{}^{0}R_{1}' : `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
     name: '⁰R₁',
     lang,
     columns: AXES.map((axis, i) => ({ text: names1[i], axis })),
@@ -88,28 +91,41 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
   });
 
-  const euler = mountEulerAngles(
-    host.querySelector('.angles-box'),
-    { sequence, kind, angles, lang },
-    (next) => {
-      angles = next;
-      update();
-    },
-  );
+  const frameTurn = turns
+    ? new FrameTurn({
+        core,
+        lang,
+        letters,
+        axis: props.axis,
+        angleDeg: props.angleDeg,
+        kept: saved?.kept,
+        onChange: update,
+      })
+    : null;
+  if (frameTurn) host.querySelector('.angles-box').append(frameTurn.element);
+  const euler = turns
+    ? null
+    : mountEulerAngles(host.querySelector('.angles-box'), { sequence, kind, angles, lang }, (next) => {
+        angles = next;
+        update();
+      });
+  /** what the student set, saved: the turns, or the Euler angles */
+  const setting = () => (turns ? frameTurn.state() : { angles: [...angles] });
 
   function choose(entry) {
     if (entry[0] === selected[0] && entry[1] === selected[1]) return;
     selected = entry;
     showEntry();
-    save({ angles: [...angles], entry: [...selected] });
+    save({ ...setting(), entry: [...selected] });
   }
 
   function update() {
-    R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    R = turns ? frameTurn.matrix() : core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    if (turns) matrix.setNameTex(`{}^{0}R_{1} = ${frameTurn.tex()}`);
     setObjectRotation(frame1, R);
     matrix.update(R);
     showEntry();
-    save({ angles: [...angles], entry: [...selected] });
+    save({ ...setting(), entry: [...selected] });
   }
 
   /** Lights up axis r of frame 0 and axis c of frame 1 and draws their angle, whose cosine is the entry. */
@@ -162,7 +178,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     language = next;
     shell.setLanguage(next);
     how.textContent = t('cosine.how', next);
-    euler.setLanguage(next);
+    (frameTurn ?? euler).setLanguage(next);
     matrix.setLanguage(next);
     update();
   }
