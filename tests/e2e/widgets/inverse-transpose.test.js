@@ -23,7 +23,8 @@ const open = bed.open;
 describe('step 5, inverse-transpose: inverse-transpose', () => {
   it('swapping the frames shows ¹R₀ = ⁰R₁ᵀ, and ⁰R₁ᵀ ⁰R₁ stays I whatever the turn', async () => {
     const { page, errors, widget, canvas } = await open();
-    const R = core.matrixFromEuler('ZYX', 'intrinsic', [deg(30), 0, 0]);
+    // frame 1 starts turned by 30° about k₀ (an elementary turn: no Euler angles in lesson 1)
+    const R = core.rotationZ(deg(30));
     expectClose(await json(widget.locator('[data-matrix="direct"] table')), R);
     expect(await widget.locator('[data-matrix="inverse"]').isVisible()).toBe(false);
 
@@ -36,10 +37,13 @@ describe('step 5, inverse-transpose: inverse-transpose', () => {
     expectClose(inverse, core.matTranspose(R));
     expectClose(inverse, core.rotationZ(deg(-30)));
 
-    await widget.locator('[data-angle="angle-2"] input[type=range]').focus();
+    // chain a turn about j₀ by the keyboard, then one about i₀ typed: ⁰R₁ = Rx(−70°) Ry(25°) Rz(30°)
+    await widget.locator('.turn-axis select').selectOption('y');
+    await widget.locator('[data-angle="turn"] input[type=range]').focus();
     for (let i = 0; i < 25; i++) await page.keyboard.press('ArrowRight');
-    await field(widget, 'angle-3').fill('-70');
-    const G = core.matrixFromEuler('ZYX', 'intrinsic', [deg(30), deg(25), deg(-70)]);
+    await widget.locator('.turn-axis select').selectOption('x');
+    await field(widget, 'turn').fill('-70');
+    const G = core.matMul(core.rotationX(deg(-70)), core.matMul(core.rotationY(deg(25)), R));
     expectClose(await json(widget.locator('[data-matrix="inverse"] table')), core.matTranspose(G));
     const product = await json(widget.locator('[data-matrix="product"] table'));
     expectClose(product, core.matMul(core.matTranspose(G), G));
@@ -51,6 +55,22 @@ describe('step 5, inverse-transpose: inverse-transpose', () => {
     await swap.focus();
     await page.keyboard.press('Enter');
     expect(await swap.getAttribute('aria-pressed')).toBe('false');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('inverse-transpose with Euler angles, for a later lesson', () => {
+  it('control "euler" turns frame 1 by the sequence’s angles; the transpose still undoes it', async () => {
+    const angles = [30, 25, -70];
+    const { page, errors, widget } = await open({ props: { control: 'euler', angles } });
+    expect(await widget.locator('.turn-axis').count()).toBe(0);
+    const E = core.matrixFromEuler('ZYX', 'intrinsic', angles.map(deg));
+    expectClose(await json(widget.locator('[data-matrix="direct"] table')), E);
+    expectClose(
+      await json(widget.locator('[data-matrix="product"] table')),
+      core.matMul(core.matTranspose(E), E),
+    );
     expect(errors).toEqual([]);
     await page.close();
   });

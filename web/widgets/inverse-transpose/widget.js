@@ -2,6 +2,7 @@ import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
+import { FrameTurn } from '../../controls/frame-turn/frame-turn.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { degToRad } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
@@ -17,15 +18,17 @@ const IDENTITY_AXES = [
 ];
 
 /**
- * The inverse is the transpose. The student turns frame 1 (Euler angles, or dragging the body) and presses a button
+ * The inverse is the transpose. The student turns frame 1 (elementary turns about frame 0's axes, web/controls/
+ * frame-turn, or with control 'euler' three Euler angles; or dragging the body) and presses a button
  * that swaps the roles of the frames: the matrix shown becomes ¹R₀ = ⁰R₁ᵀ (core.matTranspose), whose columns are
  * frame 0's axes written in frame 1, and the scene is then drawn from frame 1 (frame 1 still, frame 0 posed by
  * ¹R₀). Below, ⁰R₁ᵀ ⁰R₁ (core.matMul) stays the identity, and the core's rotationDefect says how close.
  *
- * Props and their defaults: props.js. Saved: { angles, swapped }.
+ * Props and their defaults: props.js. Saved: { angles | axis, angleDeg, kept, swapped }.
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, saved, save }) {
   const { sequence, kind, axisLetters: letters } = props;
+  const turns = props.control === 'turns';
   const { names0, names1 } = frameAxisNames(letters);
   let { angles, swapped } = props;
   let language = lang;
@@ -82,15 +85,26 @@ export function mount(host, { core, props, lang, save }) {
   product.element.dataset.matrix = 'product';
   host.querySelector('[data-readout="product"]').append(product.element);
 
-  const euler = mountEulerAngles(
-    host.querySelector('.angles-box'),
-    { sequence, kind, angles, lang },
-    (next) => {
-      angles = next;
-      update();
-    },
-  );
-  view.enableObjectDrag([body], (dx, dy) => euler.dragBy(dx, dy));
+  const frameTurn = turns
+    ? new FrameTurn({
+        core,
+        lang,
+        letters,
+        axis: props.axis,
+        angleDeg: props.angleDeg,
+        kept: saved?.kept,
+        onChange: update,
+      })
+    : null;
+  if (frameTurn) host.querySelector('.angles-box').append(frameTurn.element);
+  const euler = turns
+    ? null
+    : mountEulerAngles(host.querySelector('.angles-box'), { sequence, kind, angles, lang }, (next) => {
+        angles = next;
+        update();
+      });
+  // a sideways drag turns about the chosen axis (half a degree a pixel), or moves the Euler angles
+  view.enableObjectDrag([body], (dx, dy) => (turns ? frameTurn.nudge(dx * 0.5) : euler.dragBy(dx, dy)));
 
   swap.addEventListener('click', () => {
     swapped = !swapped;
@@ -98,7 +112,8 @@ export function mount(host, { core, props, lang, save }) {
   });
 
   function update() {
-    const R01 = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    const R01 = turns ? frameTurn.matrix() : core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    if (turns) direct.setNameTex(`{}^{0}R_{1} = ${frameTurn.tex()}`);
     const R10 = core.matTranspose(R01);
     const identity = core.matrixFromFrameAxes(...IDENTITY_AXES);
     // Seen from frame 0, frame 1 is turned by ⁰R₁; seen from frame 1, frame 0 is turned by ¹R₀.
@@ -121,13 +136,13 @@ export function mount(host, { core, props, lang, save }) {
       ? t('inverse.columns10', language, { axes: names0.join(', ') })
       : t('inverse.columns01', language, { axes: names1.join(', ') });
     view.requestRender();
-    save({ angles: [...angles], swapped });
+    save({ ...(turns ? frameTurn.state() : { angles: [...angles] }), swapped });
   }
 
   function setLanguage(next) {
     language = next;
     shell.setLanguage(next);
-    euler.setLanguage(next);
+    (frameTurn ?? euler).setLanguage(next);
     for (const m of [direct, inverse, product]) m.setLanguage(next);
     update();
   }
