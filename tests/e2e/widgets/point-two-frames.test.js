@@ -33,8 +33,9 @@ describe('step 4, change-of-frame: point-two-frames', () => {
     expect(await widget.locator('[data-readout="p0"]').textContent()).toContain('(3,000 ; 1,000 ; 2,000)');
     expect(await field(widget, 'p0-1').inputValue()).toBe('3');
 
-    await field(widget, 'angle-1').fill('45');
-    const R2 = core.matrixFromEuler('ZYX', 'intrinsic', [deg(45), 0, deg(90)]);
+    // the preset is kept as R′; a turn of 45° about k₀ after it: ⁰R₁ = Rz(45°) R′ (no Euler angles in lesson 1)
+    await field(widget, 'turn').fill('45');
+    const R2 = core.matMul(core.rotationZ(deg(45)), R);
     expectClose(await json(widget.locator('[data-readout="p0"]')), p0);
     const p1 = await json(widget.locator('[data-readout="p1"]'));
     expectClose(p1, core.matApply(core.matTranspose(R2), p0));
@@ -48,6 +49,23 @@ describe('step 4, change-of-frame: point-two-frames', () => {
       core.matApply(core.matTranspose(R2), typed),
     );
     await widget.locator('input[type=radio][value="frame0"]').check();
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('point-two-frames with Euler angles, for a later lesson', () => {
+  it('control "euler": the preset is read back as Euler angles, and p⁰ = (3, 1, 2) again', async () => {
+    const { page, errors, widget } = await open({ props: { ...PROPS, control: 'euler' } });
+    expect(await widget.locator('.turn-axis').count()).toBe(0);
+    await widget.locator('button.preset').click();
+    const R = core.matrixFromFrameAxes([0, 1, 0], [0, 0, 1], [1, 0, 0]);
+    expectClose(await json(widget.locator('table.matrix')), R);
+    for (const [i, value] of ['1', '2', '3'].entries()) await field(widget, `p1-${i + 1}`).fill(value);
+    expectClose(await json(widget.locator('[data-readout="p0"]')), [3, 1, 2]);
+    await field(widget, 'angle-1').fill('45');
+    const R2 = core.matrixFromEuler('ZYX', 'intrinsic', [deg(45), 0, deg(90)]);
+    expectClose(await json(widget.locator('table.matrix')), R2);
     expect(errors).toEqual([]);
     await page.close();
   });

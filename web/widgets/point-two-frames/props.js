@@ -1,4 +1,4 @@
-import { axisLetters, degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
+import { axisLetters, degreeTriple, degrees, eulerKind, eulerSequence } from '../prop-types.js';
 
 const coordinate = { type: 'number', minimum: -4, maximum: 4 };
 
@@ -9,6 +9,13 @@ export const props = {
   properties: {
     /** p¹, the point's coordinates in frame 1 at first */
     point1: { type: 'array', minItems: 3, maxItems: 3, items: coordinate, default: [1, 2, 3] },
+    /** how frame 1 is turned: 'turns', elementary rotations about frame 0's axes (lesson 1, before Euler angles), or
+     * 'euler', three Euler angles */
+    control: { enum: ['turns', 'euler'], default: 'turns' },
+    /** 'turns': frame 1 starts as R_axis(angleDeg) */
+    axis: { enum: ['x', 'y', 'z'], default: 'z' },
+    angleDeg: { ...degrees, default: 30 },
+    /** 'euler': the angles, sequence and kind frame 1 is turned by */
     angles: { ...degreeTriple, default: [30, 20, 10] },
     sequence: { ...eulerSequence, default: 'ZYX' },
     kind: { ...eulerKind, default: 'intrinsic' },
@@ -16,5 +23,8 @@ export const props = {
   },
 };
 
-/** Saved: { angles, point0 } (point0, the point in space in frame 0, is read by the widget: it is not a prop). */
-export const saved = ['angles'];
+/**
+ * Saved: { angles } or { axis, angleDeg, kept }, and point0 (kept, R′, and point0, the point in space in frame 0, are
+ * read by the widget: they are not props).
+ */
+export const saved = ['angles', 'axis', 'angleDeg'];

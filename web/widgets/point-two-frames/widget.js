@@ -5,6 +5,7 @@ import { disposeObject } from '../../scene/angle-arc.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
 import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
+import { FrameTurn } from '../../controls/frame-turn/frame-turn.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector, frameAxisNames } from '../../controls/format/format-vector.js';
@@ -22,17 +23,34 @@ const AXIS_LINE = 4.2;
 /**
  * One point, two frames: its coordinates p¹ in frame 1 and p⁰ in frame 0, with p⁰ = ⁰R₁ p¹ and back
  * p¹ = ⁰R₁ᵀ p⁰ (core.matApply, core.matTranspose). The student edits either set of coordinates (the other follows)
- * or turns frame 1 (Euler angles, or the preset of step 2: i₁ = j₀, j₁ = k₀, k₁ = i₀); turning the frame leaves the
+ * or turns frame 1 (elementary turns about frame 0's axes, web/controls/frame-turn, or with control 'euler' three
+ * Euler angles; or the preset of step 2: i₁ = j₀, j₁ = k₀, k₁ = i₀); turning the frame leaves the
  * point where it is in space, so p⁰ stays and p¹ changes. The scene draws the point once with its projections on
  * both frames' axes.
  *
- * Props and their defaults: props.js. Saved: { angles, point0 } (the point in space, frame 0).
+ * Props and their defaults: props.js. Saved: { angles | axis, angleDeg, kept, point0 } (point0: the point in space,
+ * frame 0).
  */
 export function mount(host, { core, props, lang, saved, save }) {
   const { sequence, kind, axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
+  const turns = props.control === 'turns';
   let { angles } = props;
-  let R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+  const frameTurn = turns
+    ? new FrameTurn({
+        core,
+        lang,
+        letters,
+        axis: props.axis,
+        angleDeg: props.angleDeg,
+        kept: saved?.kept,
+        onChange: () => update(),
+      })
+    : null;
+  /** ⁰R₁ from the turns, or from the Euler angles */
+  const rotation = () =>
+    turns ? frameTurn.matrix() : core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+  let R = rotation();
   let p0 = validPoint(saved?.point0) ?? core.matApply(R, props.point1);
   let language = lang;
   let show = 'both';
@@ -95,26 +113,26 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(frame0, frame1, point, drawn);
 
   const matrix = new MatrixView({
-    nameTex: `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
+    nameTex: turns ? '{}^{0}R_{1}' : `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
     name: '⁰R₁',
     lang,
     columns: AXES.map((axis, i) => ({ text: names1[i], axis })),
   });
   host.querySelector('.readout').append(matrix.element);
 
-  const euler = mountEulerAngles(
-    host.querySelector('.angles-box'),
-    { sequence, kind, angles, lang },
-    (next) => {
-      angles = next;
-      update();
-    },
-  );
+  if (frameTurn) host.querySelector('.angles-box').append(frameTurn.element);
+  const euler = turns
+    ? null
+    : mountEulerAngles(host.querySelector('.angles-box'), { sequence, kind, angles, lang }, (next) => {
+        angles = next;
+        update();
+      });
 
-  // The frame of step 2 as three Euler angles, read back by the core from the matrix of its axes.
+  // The frame of step 2: kept as R′ by the turns, or as three Euler angles read back by the core from its axes.
   preset.addEventListener('click', () => {
     const step2 = core.matrixFromFrameAxes([0, 1, 0], [0, 0, 1], [1, 0, 0]);
-    euler.set(core.eulerFromMatrix(sequence, kind, step2).angles.map(radToDeg));
+    if (turns) frameTurn.setMatrix(step2);
+    else euler.set(core.eulerFromMatrix(sequence, kind, step2).angles.map(radToDeg));
   });
 
   const coordinateInputs = (frame, names) =>
@@ -146,7 +164,8 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   /** @param {0|1} [editing] the frame whose fields the student is typing in (left as typed) */
   function update(editing) {
-    R = core.matrixFromEuler(sequence, kind, angles.map(degToRad));
+    R = rotation();
+    if (turns) matrix.setNameTex(`{}^{0}R_{1} = ${frameTurn.tex()}`);
     const p1 = core.matApply(core.matTranspose(R), p0);
     setObjectRotation(frame1, R);
     matrix.update(R);
@@ -186,7 +205,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     readP0.textContent = `p⁰ = ⁰R₁ p¹ = ${formatVector(p0, language)}   (P = ${formatCombination(p0, names0, language)})`;
     readP1.textContent = `p¹ = ⁰R₁ᵀ p⁰ = ${formatVector(p1, language)}   (P = ${formatCombination(p1, names1, language)})`;
     view.requestRender();
-    save({ angles: [...angles], point0: [...p0] });
+    save({ ...(turns ? frameTurn.state() : { angles: [...angles] }), point0: [...p0] });
   }
 
   function setLanguage(next) {
@@ -204,7 +223,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     radios.querySelectorAll('label').forEach((label) => {
       label.querySelector('span').textContent = radioText[label.querySelector('input').value];
     });
-    euler.setLanguage(next);
+    (frameTurn ?? euler).setLanguage(next);
     matrix.setLanguage(next);
     [...inputs0, ...inputs1].forEach((input) => input.setLanguage(next));
     update();
