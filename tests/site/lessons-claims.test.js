@@ -14,6 +14,10 @@ import { props as CHAIN_PROPS } from '../../web/widgets/chain-of-frames/props.js
 import { props as ACTIVE_PASSIVE_PROPS } from '../../web/widgets/active-passive/props.js';
 import { STRINGS as FRAME_ROTATION } from '../../web/widgets/frame-rotation/strings.js';
 import { props as FRAME_ROTATION_PROPS } from '../../web/widgets/frame-rotation/props.js';
+import { STRINGS as FRAME_TURN } from '../../web/controls/frame-turn/strings.js';
+import { props as COSINE_PROPS } from '../../web/widgets/cosine-matrix/props.js';
+import { props as INVERSE_PROPS } from '../../web/widgets/inverse-transpose/props.js';
+import { props as TWO_FRAMES_PROPS } from '../../web/widgets/point-two-frames/props.js';
 
 const deg = Math.PI / 180;
 const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
@@ -499,6 +503,42 @@ describe('frames-cosine: the controls of step 2 teach no Euler angles', () => {
     expect(maxDiff(core.matMul(core.rotationX(40 * deg), core.rotationZ(30 * deg)), chained)).toBeLessThan(
       1e-15,
     );
+  });
+});
+
+describe('frames-cosine: steps 3 to 5 turn frame 1 by elementary turns too, not by Euler angles', () => {
+  const SCHEMAS = {
+    'cosine-matrix': COSINE_PROPS,
+    'inverse-transpose': INVERSE_PROPS,
+    'point-two-frames': TWO_FRAMES_PROPS,
+  };
+
+  it('their widgets turn by the frame-turn control unless a lesson asks for Euler angles, and lesson 1 does not', () => {
+    expect(JSON.stringify(FRAME_TURN)).not.toMatch(/Euler|sequence|séquence/);
+    const used = readLesson('frames-cosine')
+      .steps.flatMap((s) => s.widgets)
+      .filter((w) => SCHEMAS[w.widget]);
+    expect(used.map((w) => w.widget).sort()).toEqual(Object.keys(SCHEMAS).sort());
+    for (const { widget, props = {} } of used) {
+      expect(SCHEMAS[widget].properties.control.default, widget).toBe('turns');
+      expect(props.control ?? 'turns', widget).toBe('turns');
+    }
+    // the cosine step's example, 30° about k₀, is where cosine-matrix and inverse-transpose start
+    for (const schema of [COSINE_PROPS, INVERSE_PROPS])
+      expect([schema.properties.axis.default, schema.properties.angleDeg.default]).toEqual(['z', 30]);
+    const { fr, en } = prose('frames-cosine');
+    const steps = (text) =>
+      text.slice(text.indexOf('{#cosine-form}'), text.indexOf('{#elementary-rotations}'));
+    expect(steps(fr)).not.toMatch(/Euler/);
+    expect(steps(en)).not.toMatch(/Euler/);
+  });
+
+  it('the cosine step’s three entries of Rz(30°) are the reference’s', () => {
+    const R = Rz(30 * deg);
+    expect(R[0]).toBeCloseTo(0.866, 3);
+    expect(R[1]).toBeCloseTo(Math.cos(120 * deg), 15);
+    expect(R[1]).toBeCloseTo(-0.5, 15);
+    expect(R[8]).toBe(1);
   });
 });
 
