@@ -32,7 +32,7 @@ export class FrameTurn {
     this.element.className = 'frame-turn';
     this.element.innerHTML = `<label class="turn-axis"><span></span><select></select></label>
       <div class="angle-slot"></div>
-      <p class="turn-note"></p>
+      <p class="turn-note" data-readout="chain"></p>
       <button type="button" class="turn-reset"></button>`;
     this.select = this.element.querySelector('select');
     this.select.innerHTML = AXES.map((a) => `<option value="${a}"></option>`).join('');

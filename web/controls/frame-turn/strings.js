@@ -5,7 +5,7 @@
 export const STRINGS = {
   'turn.about': { fr: 'Tourner le repère 1 autour de', en: 'Turn frame 1 about' },
   'turn.kept': {
-    fr: 'R′ : l’orientation gardée avant cette rotation (changer d’axe la garde et enchaîne une nouvelle rotation).',
+    fr: 'R′ : l’orientation gardée avant cette rotation (changer d’axe la garde et enchaîne une nouvelle rotation).',
     en: 'R′: the orientation kept before this turn (choosing another axis keeps it and chains a new turn).',
   },
   'turn.chain': {

@@ -3,7 +3,7 @@
  * @type {Record<string, {fr: string, en: string}>}
  */
 export const STRINGS = {
-  'goal.label': { fr: 'Objectif :', en: 'Goal:' },
+  'goal.label': { fr: 'Objectif :', en: 'Goal:' },
   'goal.todo': { fr: 'à faire', en: 'to do' },
   'goal.done': { fr: '✓ fait', en: '✓ done' },
 };

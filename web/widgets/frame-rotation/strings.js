@@ -12,14 +12,4 @@ export const STRINGS = {
     en: 'The columns of ⁰R₁ are frame 1’s axes {axes} expressed in frame 0.',
   },
   'frameRotation.scene': { fr: 'le repère 0 et le repère 1 tourné', en: 'frame 0 and the rotated frame 1' },
-  'frameRotation.about': { fr: 'Tourner autour de', en: 'Turn about' },
-  'frameRotation.kept': {
-    fr: 'R′ : l’orientation gardée avant cette rotation (changer d’axe la garde et enchaîne une nouvelle rotation).',
-    en: 'R′: the orientation kept before this turn (choosing another axis keeps it and chains a new turn).',
-  },
-  'frameRotation.chain': {
-    fr: 'Changer d’axe garde l’orientation atteinte et enchaîne une nouvelle rotation.',
-    en: 'Choosing another axis keeps the orientation reached and chains a new turn.',
-  },
-  'frameRotation.reset': { fr: 'Revenir au repère 0', en: 'Back to frame 0' },
 };

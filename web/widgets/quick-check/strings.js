@@ -5,11 +5,11 @@
 export const STRINGS = {
   'quick.title': { fr: 'Question éclair', en: 'Quick check' },
   'quick.scene': {
-    fr: 'le repère 0 et le vecteur suivi ; après votre réponse, le repère déplacé et l’image du vecteur',
+    fr: 'le repère 0 et le vecteur suivi ; après votre réponse, le repère déplacé et l’image du vecteur',
     en: 'frame 0 and the vector followed; once you answer, the moved frame and the vector’s image',
   },
   'quick.sceneMatrix': {
-    fr: 'le repère 0 ; après votre réponse, ce que la matrice fait de ses axes',
+    fr: 'le repère 0 ; après votre réponse, ce que la matrice fait de ses axes',
     en: 'frame 0; once you answer, what the matrix does to its axes',
   },
   'quick.hint': {
