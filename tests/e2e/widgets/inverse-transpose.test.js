@@ -6,6 +6,7 @@ import {
   field,
   itFitsBothSizesAndLanguages,
   json,
+  lastSaved,
   widgetTestbed,
 } from './kit.js';
 import { loadRotationCore } from '../../../web/core/rotation-core.js';
@@ -55,6 +56,24 @@ describe('step 5, inverse-transpose: inverse-transpose', () => {
     await swap.focus();
     await page.keyboard.press('Enter');
     expect(await swap.getAttribute('aria-pressed')).toBe('false');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('inverse-transpose: dragging the body', () => {
+  it('a sideways drag turns frame 1 about the chosen axis, as the θ slider does; the saved state is the turn', async () => {
+    const { page, errors, widget, canvas } = await open();
+    const box = await canvas.boundingBox();
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    await page.mouse.move(cx + 40, cy, { steps: 4 });
+    await page.mouse.up();
+    // half a degree a pixel: 30° + 20°
+    expect(Number((await field(widget, 'turn').inputValue()).replace(',', '.'))).toBeCloseTo(50, 5);
+    expectClose(await json(widget.locator('[data-matrix="direct"] table')), core.rotationZ(deg(50)));
+    expect(await lastSaved(page)).toMatchObject({ axis: 'z', angleDeg: 50, swapped: false });
     expect(errors).toEqual([]);
     await page.close();
   });
