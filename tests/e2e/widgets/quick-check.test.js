@@ -117,7 +117,12 @@ describe('the quick-check widget, "where does it go?"', () => {
 describe('the quick-check widget, "is it a rotation?"', () => {
   it('judges with core.rotationDefect: a swap of two axes is a mirror, not a rotation', async () => {
     const matrix = [0, 1, 0, 1, 0, 0, 0, 0, 1];
-    const { page, errors, widget } = await open({ props: { ask: 'is-rotation', matrix, goal: GOAL } });
+    const { page, errors, widget, canvas } = await open({
+      props: { ask: 'is-rotation', matrix, goal: GOAL },
+    });
+    // before the answer the scene shows frame 0 in its unit sphere: drawn, not blank
+    const before = await canvasPixels(canvas);
+    expect(before.drawn / (before.width * before.height)).toBeGreaterThan(0.02);
     const prediction = widget.locator('[data-prediction="is-rotation"]');
     const values = await json(widget.locator('.revealed'));
     const defect = core.rotationDefect(matrix, 1e-6);

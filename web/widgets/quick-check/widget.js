@@ -1,5 +1,6 @@
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeArrow } from '../../scene/arrow.js';
+import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { ACCENT } from '../../scene/colors.js';
 import { setObjectLinearMap } from '../../scene/adapter.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
@@ -146,10 +147,11 @@ export function mount(host, { core, props, lang, saved, save }) {
   const moved = makeFrameAxes({ index: 1, letters: axisLetters, length: 1.35, labelHeight: 0.26 });
   setObjectLinearMap(moved, asked);
   const followed =
-    ask === 'image' ? makeArrow(UNIT[vector], { length: 0.75, radius: 0.04, color: ACCENT }) : null;
+    ask === 'image' ? makeArrow(UNIT[vector], { length: 0.9, radius: 0.045, color: ACCENT }) : null;
   const followedImage =
     ask === 'image' && image ? makeArrow(image, { length: 1.35, radius: 0.045, color: ACCENT }) : null;
-  view.scene.add(fixed, moved, ...[followed, followedImage].filter(Boolean));
+  // the unit sphere, where the tips of unit axes live: the scene reads (and draws) before the answer too
+  view.scene.add(makeUnitSphere(), fixed, moved, ...[followed, followedImage].filter(Boolean));
 
   if (ask === 'image' && !answer) {
     // a lesson's mistake, said plainly: no answer among the six would be right
