@@ -14,6 +14,10 @@ import { props as CHAIN_PROPS } from '../../web/widgets/chain-of-frames/props.js
 import { props as ACTIVE_PASSIVE_PROPS } from '../../web/widgets/active-passive/props.js';
 import { STRINGS as FRAME_ROTATION } from '../../web/widgets/frame-rotation/strings.js';
 import { props as FRAME_ROTATION_PROPS } from '../../web/widgets/frame-rotation/props.js';
+import { STRINGS as FRAME_TURN } from '../../web/controls/frame-turn/strings.js';
+import { props as COSINE_PROPS } from '../../web/widgets/cosine-matrix/props.js';
+import { props as INVERSE_PROPS } from '../../web/widgets/inverse-transpose/props.js';
+import { props as TWO_FRAMES_PROPS } from '../../web/widgets/point-two-frames/props.js';
 
 const deg = Math.PI / 180;
 const repoFile = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
@@ -411,7 +415,8 @@ describe('frames-cosine: composing frames', () => {
     const d = Object.fromEntries(Object.entries(CHAIN_PROPS.properties).map(([k, v]) => [k, v.default]));
     expect([d.axis1, d.angle1Deg, d.axis2, d.angle2Deg, d.point2]).toEqual(['z', 90, 'x', 90, [1, 2, 0]]);
     const step7 = readLesson('frames-cosine').steps.find((s) => s.id === 'compose-frames');
-    expect(step7.widgets).toEqual([{ widget: 'chain-of-frames' }]);
+    // the chain with its defaults, then the step's quick check
+    expect(step7.widgets[0]).toEqual({ widget: 'chain-of-frames' });
     expect(CHAIN['chain.question'].fr).toContain('où pointe {axis}, lu dans le repère 0');
     expect(CHAIN['chain.reversed'].fr).toContain('¹R₂ ⁰R₁, le produit dans le mauvais ordre');
   });
@@ -499,4 +504,122 @@ describe('frames-cosine: the controls of step 2 teach no Euler angles', () => {
       1e-15,
     );
   });
+});
+
+describe('frames-cosine: steps 3 to 5 turn frame 1 by elementary turns too, not by Euler angles', () => {
+  const SCHEMAS = {
+    'cosine-matrix': COSINE_PROPS,
+    'inverse-transpose': INVERSE_PROPS,
+    'point-two-frames': TWO_FRAMES_PROPS,
+  };
+
+  it('their widgets turn by the frame-turn control unless a lesson asks for Euler angles, and lesson 1 does not', () => {
+    expect(JSON.stringify(FRAME_TURN)).not.toMatch(/Euler|sequence|séquence/);
+    const used = readLesson('frames-cosine')
+      .steps.flatMap((s) => s.widgets)
+      .filter((w) => SCHEMAS[w.widget]);
+    expect(used.map((w) => w.widget).sort()).toEqual(Object.keys(SCHEMAS).sort());
+    for (const { widget, props = {} } of used) {
+      expect(SCHEMAS[widget].properties.control.default, widget).toBe('turns');
+      expect(props.control ?? 'turns', widget).toBe('turns');
+    }
+    // the cosine step's example, 30° about k₀, is where cosine-matrix and inverse-transpose start
+    for (const schema of [COSINE_PROPS, INVERSE_PROPS])
+      expect([schema.properties.axis.default, schema.properties.angleDeg.default]).toEqual(['z', 30]);
+    const { fr, en } = prose('frames-cosine');
+    const steps = (text) =>
+      text.slice(text.indexOf('{#cosine-form}'), text.indexOf('{#elementary-rotations}'));
+    expect(steps(fr)).not.toMatch(/Euler/);
+    expect(steps(en)).not.toMatch(/Euler/);
+  });
+
+  it('the cosine step’s three entries of Rz(30°) are the reference’s', () => {
+    const R = Rz(30 * deg);
+    expect(R[0]).toBeCloseTo(0.866, 3);
+    expect(R[1]).toBeCloseTo(Math.cos(120 * deg), 15);
+    expect(R[1]).toBeCloseTo(-0.5, 15);
+    expect(R[8]).toBe(1);
+  });
+});
+
+describe('lessons 1 and 2: the quick check of every step', () => {
+  // The answers worked out by hand (± an axis of frame 0, or whether M is a rotation), then recomputed below with the
+  // reference maths and with the core the widget judges by: a question whose answer is not one of the six axes, or a
+  // hand answer the maths contradicts, fails here.
+  const BY_HAND = {
+    'frames-cosine': {
+      'points-frames': 'yes', // two flipped axes: a half-turn about k₀
+      'two-frames': '-x', // Rz(90°) j₀ = −i₀
+      'cosine-form': '+z', // Ry(−90°) i₀ = (cos, 0, −sin)(−90°) = k₀
+      'change-of-frame': '+z', // (Rz(90°) Rx(90°))ᵀ i₀ = the first row (0, 0, 1)
+      'inverse-transpose': '-z', // Rx(90°)ᵀ j₀ = Rx(−90°) j₀ = −k₀
+      'elementary-rotations': '+y', // Rx(90°) keeps i₀, then Rz(90°) sends it to j₀
+      'compose-frames': '-x', // Rz(90°) j₀ = −i₀, which Rx(90°) keeps
+      'is-rotation': 'no', // orthonormal columns but det = −1
+    },
+    'euler-angles': {
+      redundancy: 'no', // unit columns, not orthogonal: 0,6·0,8 + 0,8·0,6 ≠ 0
+      'euler-sequences': '+y', // Rz(90°) z₀ = z₀, Ry(90°) z₀ = x₀, Rz(90°) x₀ = y₀
+      'intrinsic-extrinsic': '-z', // Rx keeps x₀, Ry(90°) x₀ = −z₀, Rz keeps it
+      'roll-pitch-yaw': '+y', // the roll keeps the nose x₀, the yaw of 90° turns it to y₀
+      'order-matters': '+y', // Ry(90°) x₀ = −z₀, Rx(90°)(−z₀) = y₀
+      'gimbal-lock': '+y', // at θ = 0 the turn is Rz(30° + 60°)
+      'angles-from-matrix': '+y', // Rz(−90°) keeps z₀, Ry(90°) z₀ = x₀, Rz(90°) x₀ = y₀
+    },
+  };
+  const ELEMENTARY = { x: Rx, y: Ry, z: Rz };
+  const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+  const signed = (answer) => UNIT[answer[1]].map((c) => (answer[0] === '-' ? -c : c));
+
+  for (const [lesson, answers] of Object.entries(BY_HAND)) {
+    const steps = readLesson(lesson).steps;
+    it(`${lesson}: one quick check per step, each with a goal in both languages`, () => {
+      for (const step of steps) {
+        const checks = step.widgets.filter((w) => w.widget === 'quick-check');
+        expect(checks, step.id).toHaveLength(1);
+        expect(checks[0].props.goal.fr.length, step.id).toBeGreaterThan(10);
+        expect(checks[0].props.goal.en.length, step.id).toBeGreaterThan(10);
+      }
+      expect(steps.map((s) => s.id).sort()).toEqual(Object.keys(answers).sort());
+    });
+
+    it(`${lesson}: each step opens on its goal, one sentence, no longer a list of things to do`, () => {
+      const { fr, en } = prose(lesson);
+      for (const [text, label, old] of [
+        [fr, '**Objectif.**', '**À faire.**'],
+        [en, '**Goal.**', '**Try it.**'],
+      ]) {
+        expect(text).not.toContain(old);
+        const sections = text.split(/^## /m).slice(1);
+        expect(sections).toHaveLength(steps.length);
+        for (const section of sections)
+          expect(section.split('\n\n')[1].startsWith(label), section.slice(0, 60)).toBe(true);
+      }
+    });
+
+    for (const step of steps) {
+      const q = step.widgets.find((w) => w.widget === 'quick-check')?.props;
+      it(`${lesson} / ${step.id}: the hand answer is the reference's and the core's`, () => {
+        if (q.ask === 'is-rotation') {
+          const M = q.matrix;
+          const orthogonal = maxDiff(mul(transpose(M), M), [1, 0, 0, 0, 1, 0, 0, 0, 1]) < 1e-9;
+          const reference = orthogonal && Math.abs(det(M) - 1) < 1e-9 ? 'yes' : 'no';
+          expect(reference).toBe(answers[step.id]);
+          expect(core.rotationDefect(M, 1e-6).isRotation).toBe(reference === 'yes');
+          return;
+        }
+        let R = q.factors.map(({ axis, angleDeg }) => ELEMENTARY[axis](angleDeg * deg)).reduce(mul);
+        if (q.transpose) R = transpose(R);
+        const image = apply(R, UNIT[q.vector ?? 'x']);
+        expect(maxDiff(image, signed(answers[step.id])), 'the reference image').toBeLessThan(1e-12);
+        let C = q.factors
+          .map(({ axis, angleDeg }) => core[`rotation${axis.toUpperCase()}`](angleDeg * deg))
+          .reduce((a, b) => core.matMul(a, b));
+        if (q.transpose) C = core.matTranspose(C);
+        expect(maxDiff(core.matApply(C, UNIT[q.vector ?? 'x']), image), 'the core agrees').toBeLessThan(
+          1e-12,
+        );
+      });
+    }
+  }
 });
