@@ -195,6 +195,12 @@ describe.each(VIEWPORTS)('at the %s size', (size, viewport) => {
     '%s: a deep link (#%s) lands on its step',
     async (id, stepId) => {
       const { page } = await openLesson(viewport, id, `#${stepId}`);
+      // Panels near the step may be opening (the engine arrives when it arrives, later on a loaded machine): the
+      // landing is judged once they have, and the page has stopped moving (their own test is the one above).
+      await page.waitForFunction(() =>
+        [...document.querySelectorAll('.step-exercises')].every((h) => h.dataset.engine !== 'loading'),
+      );
+      await settle(page);
       await twoFrames(page);
       const { top, header } = await page.evaluate((s) => {
         const step = document.getElementById(s);

@@ -5,10 +5,9 @@ import { makeAngleArc, disposeObject } from '../../scene/angle-arc.js';
 import { angleBetween } from '../../scene/angle-between.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
-import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
-import { FrameTurn } from '../../controls/frame-turn/frame-turn.js';
+import { mountFrameSetting } from '../../controls/frame-turn/frame-setting.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { degToRad, radToDeg } from '../../controls/format/units.js';
+import { radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
@@ -32,10 +31,8 @@ const UNIT = [
  * Props and their defaults: props.js. Saved: { angles | axis, angleDeg, kept, entry: [r, c] } (entry from 0).
  */
 export function mount(host, { core, props, lang, saved, save }) {
-  const { sequence, kind, axisLetters: letters } = props;
-  const turns = props.control === 'turns';
+  const { axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
-  let angles = props.angles;
   let selected = validEntry(saved?.entry) ?? props.entry.map((n) => n - 1);
   let language = lang;
   let R = null;
@@ -68,7 +65,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(frame0, frame1, highlight);
 
   const matrix = new MatrixView({
-    nameTex: turns ? '{}^{0}R_{1}' : `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
+    nameTex: '{}^{0}R_{1}',
     name: '⁰R₁',
     lang,
     columns: AXES.map((axis, i) => ({ text: names1[i], axis })),
@@ -91,26 +88,16 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
   });
 
-  const frameTurn = turns
-    ? new FrameTurn({
-        core,
-        lang,
-        letters,
-        axis: props.axis,
-        angleDeg: props.angleDeg,
-        kept: saved?.kept,
-        onChange: update,
-      })
-    : null;
-  if (frameTurn) host.querySelector('.angles-box').append(frameTurn.element);
-  const euler = turns
-    ? null
-    : mountEulerAngles(host.querySelector('.angles-box'), { sequence, kind, angles, lang }, (next) => {
-        angles = next;
-        update();
-      });
+  const frame = mountFrameSetting(host.querySelector('.angles-box'), {
+    core,
+    lang,
+    letters,
+    props,
+    saved,
+    onChange: () => update(),
+  });
   /** what the student set, saved: the turns, or the Euler angles */
-  const setting = () => (turns ? frameTurn.state() : { angles: [...angles] });
+  const setting = () => frame.state();
 
   function choose(entry) {
     if (entry[0] === selected[0] && entry[1] === selected[1]) return;
@@ -120,8 +107,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   }
 
   function update() {
-    R = turns ? frameTurn.matrix() : core.matrixFromEuler(sequence, kind, angles.map(degToRad));
-    if (turns) matrix.setNameTex(`{}^{0}R_{1} = ${frameTurn.tex()}`);
+    R = frame.matrix();
+    matrix.setNameTex(frame.nameTex());
     setObjectRotation(frame1, R);
     matrix.update(R);
     showEntry();
@@ -178,7 +165,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     language = next;
     shell.setLanguage(next);
     how.textContent = t('cosine.how', next);
-    (frameTurn ?? euler).setLanguage(next);
+    frame.setLanguage(next);
     matrix.setLanguage(next);
     update();
   }

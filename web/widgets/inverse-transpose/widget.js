@@ -1,10 +1,8 @@
 import { makeFramePair } from '../../scene/frame-pair.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
-import { FrameTurn } from '../../controls/frame-turn/frame-turn.js';
+import { mountFrameSetting } from '../../controls/frame-turn/frame-setting.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { degToRad } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
@@ -27,10 +25,9 @@ const IDENTITY_AXES = [
  * Props and their defaults: props.js. Saved: { angles | axis, angleDeg, kept, swapped }.
  */
 export function mount(host, { core, props, lang, saved, save }) {
-  const { sequence, kind, axisLetters: letters } = props;
-  const turns = props.control === 'turns';
+  const { axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
-  let { angles, swapped } = props;
+  let { swapped } = props;
   let language = lang;
 
   const shell = widgetShell(host, {
@@ -85,26 +82,16 @@ export function mount(host, { core, props, lang, saved, save }) {
   product.element.dataset.matrix = 'product';
   host.querySelector('[data-readout="product"]').append(product.element);
 
-  const frameTurn = turns
-    ? new FrameTurn({
-        core,
-        lang,
-        letters,
-        axis: props.axis,
-        angleDeg: props.angleDeg,
-        kept: saved?.kept,
-        onChange: update,
-      })
-    : null;
-  if (frameTurn) host.querySelector('.angles-box').append(frameTurn.element);
-  const euler = turns
-    ? null
-    : mountEulerAngles(host.querySelector('.angles-box'), { sequence, kind, angles, lang }, (next) => {
-        angles = next;
-        update();
-      });
-  // a sideways drag turns about the chosen axis (half a degree a pixel), or moves the Euler angles
-  view.enableObjectDrag([body], (dx, dy) => (turns ? frameTurn.nudge(dx * 0.5) : euler.dragBy(dx, dy)));
+  const frame = mountFrameSetting(host.querySelector('.angles-box'), {
+    core,
+    lang,
+    letters,
+    props,
+    saved,
+    onChange: () => update(),
+  });
+  // a sideways drag turns about the chosen axis, or moves the Euler angles
+  view.enableObjectDrag([body], (dx, dy) => frame.drag(dx, dy));
 
   swap.addEventListener('click', () => {
     swapped = !swapped;
@@ -112,8 +99,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   });
 
   function update() {
-    const R01 = turns ? frameTurn.matrix() : core.matrixFromEuler(sequence, kind, angles.map(degToRad));
-    if (turns) direct.setNameTex(`{}^{0}R_{1} = ${frameTurn.tex()}`);
+    const R01 = frame.matrix();
+    direct.setNameTex(frame.nameTex());
     const R10 = core.matTranspose(R01);
     const identity = core.matrixFromFrameAxes(...IDENTITY_AXES);
     // Seen from frame 0, frame 1 is turned by ⁰R₁; seen from frame 1, frame 0 is turned by ¹R₀.
@@ -136,13 +123,13 @@ export function mount(host, { core, props, lang, saved, save }) {
       ? t('inverse.columns10', language, { axes: names0.join(', ') })
       : t('inverse.columns01', language, { axes: names1.join(', ') });
     view.requestRender();
-    save({ ...(turns ? frameTurn.state() : { angles: [...angles] }), swapped });
+    save({ ...frame.state(), swapped });
   }
 
   function setLanguage(next) {
     language = next;
     shell.setLanguage(next);
-    (frameTurn ?? euler).setLanguage(next);
+    frame.setLanguage(next);
     for (const m of [direct, inverse, product]) m.setLanguage(next);
     update();
   }

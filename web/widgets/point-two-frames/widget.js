@@ -4,12 +4,10 @@ import { makePoint, makeProjections, makeSegment } from '../../scene/point-marke
 import { disposeObject } from '../../scene/angle-arc.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
-import { EULER_ANGLE_TEX, mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
-import { FrameTurn } from '../../controls/frame-turn/frame-turn.js';
+import { mountFrameSetting } from '../../controls/frame-turn/frame-setting.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector, frameAxisNames } from '../../controls/format/format-vector.js';
-import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { t } from '../../i18n/i18n.js';
@@ -32,26 +30,10 @@ const AXIS_LINE = 4.2;
  * frame 0).
  */
 export function mount(host, { core, props, lang, saved, save }) {
-  const { sequence, kind, axisLetters: letters } = props;
+  const { axisLetters: letters } = props;
   const { names0, names1 } = frameAxisNames(letters);
-  const turns = props.control === 'turns';
-  let { angles } = props;
-  const frameTurn = turns
-    ? new FrameTurn({
-        core,
-        lang,
-        letters,
-        axis: props.axis,
-        angleDeg: props.angleDeg,
-        kept: saved?.kept,
-        onChange: () => update(),
-      })
-    : null;
-  /** ⁰R₁ from the turns, or from the Euler angles */
-  const rotation = () =>
-    turns ? frameTurn.matrix() : core.matrixFromEuler(sequence, kind, angles.map(degToRad));
-  let R = rotation();
-  let p0 = validPoint(saved?.point0) ?? core.matApply(R, props.point1);
+  let R; // ⁰R₁, from the turns or the Euler angles (web/controls/frame-turn/frame-setting.js)
+  let p0; // the point in space, in frame 0
   let language = lang;
   let show = 'both';
 
@@ -113,26 +95,28 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(frame0, frame1, point, drawn);
 
   const matrix = new MatrixView({
-    nameTex: turns ? '{}^{0}R_{1}' : `{}^{0}R_{1} = R_{${sequence}}(${EULER_ANGLE_TEX})`,
+    nameTex: '{}^{0}R_{1}',
     name: '⁰R₁',
     lang,
     columns: AXES.map((axis, i) => ({ text: names1[i], axis })),
   });
   host.querySelector('.readout').append(matrix.element);
 
-  if (frameTurn) host.querySelector('.angles-box').append(frameTurn.element);
-  const euler = turns
-    ? null
-    : mountEulerAngles(host.querySelector('.angles-box'), { sequence, kind, angles, lang }, (next) => {
-        angles = next;
-        update();
-      });
+  const frame = mountFrameSetting(host.querySelector('.angles-box'), {
+    core,
+    lang,
+    letters,
+    props,
+    saved,
+    onChange: () => update(),
+  });
+  R = frame.matrix();
+  p0 = validPoint(saved?.point0) ?? core.matApply(R, props.point1);
 
-  // The frame of step 2: kept as R′ by the turns, or as three Euler angles read back by the core from its axes.
+  // The frame of step 2: kept as R′ by the turns, or as the Euler angles the core reads back from its axes.
   preset.addEventListener('click', () => {
     const step2 = core.matrixFromFrameAxes([0, 1, 0], [0, 0, 1], [1, 0, 0]);
-    if (turns) frameTurn.setMatrix(step2);
-    else euler.set(core.eulerFromMatrix(sequence, kind, step2).angles.map(radToDeg));
+    frame.setMatrix(step2);
   });
 
   const coordinateInputs = (frame, names) =>
@@ -165,8 +149,8 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   /** @param {0|1} [editing] the frame whose fields the student is typing in (left as typed) */
   function update(editing) {
-    R = rotation();
-    if (turns) matrix.setNameTex(`{}^{0}R_{1} = ${frameTurn.tex()}`);
+    R = frame.matrix();
+    matrix.setNameTex(frame.nameTex());
     const p1 = core.matApply(core.matTranspose(R), p0);
     setObjectRotation(frame1, R);
     matrix.update(R);
@@ -206,7 +190,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     readP0.textContent = `p⁰ = ⁰R₁ p¹ = ${formatVector(p0, language)}   (P = ${formatCombination(p0, names0, language)})`;
     readP1.textContent = `p¹ = ⁰R₁ᵀ p⁰ = ${formatVector(p1, language)}   (P = ${formatCombination(p1, names1, language)})`;
     view.requestRender();
-    save({ ...(turns ? frameTurn.state() : { angles: [...angles] }), point0: [...p0] });
+    save({ ...frame.state(), point0: [...p0] });
   }
 
   function setLanguage(next) {
@@ -224,7 +208,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     radios.querySelectorAll('label').forEach((label) => {
       label.querySelector('span').textContent = radioText[label.querySelector('input').value];
     });
-    (frameTurn ?? euler).setLanguage(next);
+    frame.setLanguage(next);
     matrix.setLanguage(next);
     [...inputs0, ...inputs1].forEach((input) => input.setLanguage(next));
     update();
