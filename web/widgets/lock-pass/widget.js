@@ -87,7 +87,11 @@ export function mount(host, { core, props, lang, saved, save }) {
     lang,
     name: 'outer-angles',
     question: 'lockPass.question',
-    choices: ['smooth', 'fast', 'stop'].map((value) => ({ value, label: `lockPass.${value}` })),
+    choices: [
+      { value: 'smooth', label: 'lockPass.smooth' },
+      { value: 'fast', label: 'lockPass.fast' },
+      { value: 'stop', label: 'lockPass.stop' },
+    ],
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -240,9 +244,14 @@ export function mount(host, { core, props, lang, saved, save }) {
   function setLanguage(next) {
     language = next;
     shell.setLanguage(next);
-    for (const key of ['sequence', 'time', 'anglesPlot', 'ratesPlot']) {
-      shell.$(`[data-label="${key}"]`).textContent = t(`lockPass.${key}`, next);
-    }
+    const labels = {
+      sequence: 'lockPass.sequence',
+      time: 'lockPass.time',
+      anglesPlot: 'lockPass.anglesPlot',
+      ratesPlot: 'lockPass.ratesPlot',
+    };
+    for (const [key, words] of Object.entries(labels))
+      shell.$(`[data-label="${key}"]`).textContent = t(words, next);
     shell.$('[data-plot="angles"]').setAttribute('aria-label', t('lockPass.anglesPlot', next));
     shell.$('[data-plot="rates"]').setAttribute('aria-label', t('lockPass.ratesPlot', next));
     timeInput.setAttribute('aria-label', t('lockPass.timeSpoken', next));
