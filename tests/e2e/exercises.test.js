@@ -370,6 +370,10 @@ describe('exercises in lesson 2', () => {
   it('orders a product with the keyboard and grades it', async () => {
     await gotoLesson(page, `${baseUrl}lesson.html?id=euler-angles#order-matters`);
     const id = 'euler-product-order';
+    // The deep link lands near the exercise, which opens the engine; read the list only once its panel is made
+    // (before, the list is not there yet, and a panel made mid-way would undo the moves already pressed).
+    await page.waitForSelector('.step-exercises[data-engine="ready"]');
+    await panel(id).locator('.ex-check').waitFor();
     const { expected } = variantOf('euler-angles', id);
     const list = panel(id).locator('.ex-order');
     for (let target = 0; target < expected.order.length; target++) {
