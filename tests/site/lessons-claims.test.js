@@ -623,3 +623,74 @@ describe('lessons 1 and 2: the quick check of every step', () => {
     }
   }
 });
+
+describe('euler-angles: gimbal lock lived through (the lock-pass widget and its prose)', () => {
+  // The path of the prose, rebuilt from reference matrices: the body Ry(d)·Rx(s) with s = ω (t − 3 s) turns about the
+  // fixed axis Ry(d) i₀ at ω, and its ZYZ angles are read here by atan2 of the third column and row, not by the core:
+  // R = Rz(φ) Ry(θ) Rz(ψ) has third column (cos φ sin θ, sin φ sin θ, cos θ), third row (−sin θ cos ψ, sin θ sin ψ, cos θ).
+  const omega = 30 * deg;
+  const zyz = (m) => [Math.atan2(m[5], m[2]), Math.acos(m[8]), Math.atan2(m[7], -m[6])];
+  function unwrapped(series) {
+    const out = [series[0]];
+    for (let k = 1; k < series.length; k++) {
+      const step = series[k] - series[k - 1];
+      out.push(out[k - 1] + step - 2 * Math.PI * Math.round(step / (2 * Math.PI)));
+    }
+    return out;
+  }
+  const largest = (values) => values.reduce((m, v) => Math.max(m, v), -Infinity);
+  /** the peak rates of φ and ψ (deg/s) and the smallest θ (deg) along the path, by central differences */
+  function peaks(d, dt = 1e-4) {
+    const n = Math.round(6 / dt);
+    const triples = Array.from({ length: n + 1 }, (_, k) => zyz(mul(Ry(d), Rx(omega * (k * dt - 3)))));
+    const rate = (i) => {
+      const s = unwrapped(triples.map((a) => a[i]));
+      return largest(s.slice(2).map((v, k) => Math.abs(v - s[k]) / (2 * dt))) / deg;
+    };
+    return { phi: rate(0), psi: rate(2), closest: -largest(triples.map((a) => -a[1])) / deg };
+  }
+  const { fr, en } = prose('euler-angles');
+  const step = readLesson('euler-angles').steps.find((s) => s.id === 'gimbal-lock');
+
+  it('the step shows the lock-pass widget with the prose’s ω = 30°/s and d = 5°, the quick check last', () => {
+    const names = step.widgets.map((w) => w.widget);
+    expect(names).toContain('lock-pass');
+    expect(names.at(-1)).toBe('quick-check');
+    const { props } = step.widgets.find((w) => w.widget === 'lock-pass');
+    expect(props).toMatchObject({ sequence: 'ZYZ', closestDeg: 5, speedDeg: 30 });
+    expect(fr).toContain('$\\omega = 30°/\\text{s}$');
+    expect(en).toContain('$\\omega = 30°/\\text{s}$');
+  });
+
+  it('d = 5°: θ comes within 5° of the lock; φ peaks at ω / sin d ≈ 344°/s, 11.5 times ω; ψ almost as fast', () => {
+    const { phi, psi, closest } = peaks(5 * deg);
+    expect(closest).toBeCloseTo(5, 6);
+    expect(Math.abs(phi / (30 / Math.sin(5 * deg)) - 1)).toBeLessThan(1e-3);
+    expect(Math.round(phi)).toBe(344);
+    expect((phi / 30).toFixed(1)).toBe('11.5');
+    expect(psi / phi).toBeGreaterThan(0.99);
+    expect(psi).toBeLessThan(phi);
+    for (const text of [fr, en]) expect(text).toContain('\\omega / \\sin d \\approx 344°/\\text{s}');
+    expect(fr).toContain('$11{,}5$ fois');
+    expect(en).toContain('$11.5$ times');
+  });
+
+  it('d = 0.5°: about 3,440°/s, ten times more (the peak grows like 1/d)', () => {
+    const near = peaks(0.5 * deg, 1e-5).phi;
+    expect(Math.abs(near / (30 / Math.sin(0.5 * deg)) - 1)).toBeLessThan(1e-3);
+    expect(Math.round(near / 10) * 10).toBe(3440);
+    expect(near / peaks(5 * deg).phi).toBeCloseTo(10, 1);
+    expect(fr).toContain('$3\\,440°/\\text{s}$');
+    expect(en).toContain('$3{,}440°/\\text{s}$');
+  });
+
+  it('d = 0: φ and ψ each jump by half a turn as the body passes the lock', () => {
+    const dt = 1e-3;
+    const series = Array.from({ length: 6001 }, (_, k) => zyz(mul(Ry(0), Rx(omega * (k * dt - 3.0005)))));
+    for (const i of [0, 2]) {
+      const s = unwrapped(series.map((a) => a[i]));
+      const jumps = s.slice(1).map((v, k) => Math.abs(v - s[k]));
+      expect(largest(jumps) / deg).toBeCloseTo(180, 6);
+    }
+  });
+});
