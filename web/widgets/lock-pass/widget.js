@@ -197,6 +197,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   function draw() {
     setObjectRotation(body, path.matrices[index]);
     timeInput.value = String(index);
+    // the slider moves by samples; a screen reader says the time they stand for, in seconds (its name says the unit)
+    timeInput.setAttribute('aria-valuetext', formatNumber(path.times[index], language, 2));
     const x = LEFT + ((W - LEFT - RIGHT) * index) / (SAMPLES - 1);
     for (const line of shell.$$('.lock-plot .cursor')) {
       line.setAttribute('x1', String(x));
