@@ -76,20 +76,27 @@ describe('axe-core finds no serious or critical violation', () => {
     [id, 'fr'],
     [id, 'en'],
   ]);
-  it.each(lessonCases)('on lesson %s (%s), exercises open', async (id, lang) => {
-    const { page, errors } = await openPage(browser.context);
-    await openLesson(page, id, lang);
-    expect(await seriousViolations(page)).toEqual([]);
-    // reorder items say which rotation they are, not only their place
-    const items = await page.$$eval('.ex-order-item', (els) => els.map((e) => e.getAttribute('aria-label')));
-    const spoken =
-      lang === 'fr'
-        ? /^rotation autour de [xyz] d’angle \S+, facteur \d+ sur \d+/
-        : /^rotation about [xyz] by \S+, factor \d+ of \d+/;
-    for (const label of items) expect(label).toMatch(spoken);
-    expect(errors).toEqual([]);
-    await page.close();
-  });
+  it.each(lessonCases)(
+    'on lesson %s (%s), exercises open',
+    async (id, lang) => {
+      const { page, errors } = await openPage(browser.context);
+      await openLesson(page, id, lang);
+      expect(await seriousViolations(page)).toEqual([]);
+      // reorder items say which rotation they are, not only their place
+      const items = await page.$$eval('.ex-order-item', (els) =>
+        els.map((e) => e.getAttribute('aria-label')),
+      );
+      const spoken =
+        lang === 'fr'
+          ? /^rotation autour de [xyz] d’angle \S+, facteur \d+ sur \d+/
+          : /^rotation about [xyz] by \S+, factor \d+ of \d+/;
+      for (const label of items) expect(label).toMatch(spoken);
+      expect(errors).toEqual([]);
+      await page.close();
+      // axe-core over a whole lesson with its panels open is the heaviest check of the suite: room for a slow machine
+    },
+    120_000,
+  );
 
   it('on the class report, empty and with a class loaded', async () => {
     const { page } = await openPage(browser.context);

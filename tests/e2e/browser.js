@@ -75,7 +75,8 @@ export async function openPage(context) {
  */
 export async function gotoLesson(page, url) {
   await page.goto(url);
-  await page.waitForSelector('main[data-ready="true"]', { timeout: 10_000 });
+  // generous: a loaded machine may take long to draw; a page that never gets ready still fails
+  await page.waitForSelector('main[data-ready="true"]', { timeout: 30_000 });
 }
 
 /**

@@ -7,7 +7,7 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { ACCENT } from '../../scene/colors.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
+import { makeVectorInputs } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
@@ -159,25 +159,23 @@ export function mount(host, { core, props, lang, saved, save }) {
     update();
   });
 
-  const vectorInputs = AXES.map((a, i) => {
-    const input = makeCoordinateInput({
-      labelHtml: renderTex(`v_{${i + 1}}`) + ` <span class="along">(${names(0)[i]})</span>`,
-      labelText: `v${'₁₂₃'[i]}`,
-      spoken: (l) => t('ap.coordinateSpoken', l, { n: i + 1 }),
-      lang,
-      value: vector[i],
-      min: -RANGE,
-      max: RANGE,
-      name: `v-${i + 1}`,
-      onChange: (value) => {
-        vector = vector.map((old, j) => (j === i ? value : old));
-        update();
-      },
-    });
-    input.element.classList.add(`axis-${a}`);
-    return input;
+  const vectorInputs = makeVectorInputs({
+    lang,
+    value: vector,
+    min: -RANGE,
+    max: RANGE,
+    label: (i) => ({
+      html: `${renderTex(`v_{${i + 1}}`)} <span class="along">(${names(0)[i]})</span>`,
+      text: `v${'₁₂₃'[i]}`,
+    }),
+    spoken: (l, i) => t('ap.coordinateSpoken', l, { n: i + 1 }),
+    name: (i) => `v-${i + 1}`,
+    onChange: (next) => {
+      vector = next;
+      update();
+    },
   });
-  shell.$('.ap-vector').append(...vectorInputs.map((input) => input.element));
+  shell.$('.ap-vector').append(...vectorInputs.elements);
 
   choiceButtons.forEach((button) =>
     button.addEventListener('click', () => {
@@ -279,7 +277,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     skip.textContent = t('ap.skip', next);
     hiddenNote.textContent = t('ap.hidden', next);
     matrix.setLanguage(next);
-    [angleInput, ...vectorInputs].forEach((input) => input.setLanguage(next));
+    [angleInput, vectorInputs].forEach((input) => input.setLanguage(next));
     update();
   }
 

@@ -7,7 +7,7 @@ import { disposeObject } from '../../scene/angle-arc.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
+import { makeVectorInputs } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
@@ -174,25 +174,23 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
   });
 
-  const pointInputs = AXES.map((axis, i) => {
-    const input = makeCoordinateInput({
-      labelHtml: renderTex(`p^{2}_{${i + 1}}`) + ` <span class="along">(${names(2)[i]})</span>`,
-      labelText: `p²${'₁₂₃'[i]}`,
-      spoken: (l) => t('chain.coordinateSpoken', l, { n: i + 1 }),
-      lang,
-      value: point2[i],
-      min: -RANGE,
-      max: RANGE,
-      name: `p2-${i + 1}`,
-      onChange: (value) => {
-        point2 = point2.map((old, j) => (j === i ? value : old));
-        update();
-      },
-    });
-    input.element.classList.add(`axis-${axis}`);
-    return input;
+  const pointInputs = makeVectorInputs({
+    lang,
+    value: point2,
+    min: -RANGE,
+    max: RANGE,
+    label: (i) => ({
+      html: `${renderTex(`p^{2}_{${i + 1}}`)} <span class="along">(${names(2)[i]})</span>`,
+      text: `p²${'₁₂₃'[i]}`,
+    }),
+    spoken: (l, i) => t('chain.coordinateSpoken', l, { n: i + 1 }),
+    name: (i) => `p2-${i + 1}`,
+    onChange: (next) => {
+      point2 = next;
+      update();
+    },
   });
-  shell.$('.chain-point').append(...pointInputs.map((input) => input.element));
+  shell.$('.chain-point').append(...pointInputs.elements);
 
   // A sideways drag of frame 2's body turns frame 2 about its axis of frame 1, as the θ₂ slider does (once shown).
   view.enableObjectDrag([body2], (dx) => {
@@ -320,7 +318,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       [...select.options].forEach((option, j) => (option.textContent = names(i)[j]));
     });
     Object.values(matrices).forEach((m) => m.setLanguage(next));
-    [...angleInputs, ...pointInputs].forEach((input) => input.setLanguage(next));
+    [...angleInputs, pointInputs].forEach((input) => input.setLanguage(next));
     update();
   }
 

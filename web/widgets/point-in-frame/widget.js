@@ -2,7 +2,7 @@ import { Group, Plane, Vector3 } from 'three';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeDashedLine, makePoint, makeProjections, makeSegment } from '../../scene/point-marker.js';
 import { disposeObject } from '../../scene/angle-arc.js';
-import { makeCoordinateInput, snapCoordinate } from '../../controls/coordinate-input/coordinate-input.js';
+import { makeVectorInputs, snapCoordinate } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector } from '../../controls/format/format-vector.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { renderTex } from '../../content/tex.js';
@@ -54,24 +54,20 @@ export function mount(host, { core, props, lang, save }) {
   const drawn = new Group(); // projections, rebuilt when the point moves
   view.scene.add(makeFrameAxes({ labelHeight: 0.26 }), point, drawn);
 
-  const inputs = AXES.map((axis, i) =>
-    makeCoordinateInput({
-      labelHtml: renderTex(`v_${i + 1}`),
-      labelText: `v${i + 1}`,
-      spoken: (l) => t('pointInFrame.coordinateSpoken', l, { n: i + 1, axis }),
-      lang,
-      value: v[i],
-      min: -RANGE,
-      max: RANGE,
-      name: `v${i + 1}`,
-      onChange: (value) => {
-        v = v.map((old, j) => (j === i ? value : old));
-        update();
-      },
-    }),
-  );
-  inputs.forEach((input, i) => input.element.classList.add(`axis-${AXES[i]}`));
-  host.querySelector('.coordinates').append(...inputs.map((input) => input.element));
+  const inputs = makeVectorInputs({
+    lang,
+    value: v,
+    min: -RANGE,
+    max: RANGE,
+    label: (i) => ({ html: renderTex(`v_${i + 1}`), text: `v${i + 1}` }),
+    spoken: (l, i) => t('pointInFrame.coordinateSpoken', l, { n: i + 1, axis: AXES[i] }),
+    name: (i) => `v${i + 1}`,
+    onChange: (next) => {
+      v = next;
+      update();
+    },
+  });
+  host.querySelector('.coordinates').append(...inputs.elements);
 
   // Dragging: the pointer's ray meets the horizontal plane through the point (Shift: the vertical motion of the
   // pointer lifts it). This only turns the pointer into a typed position; the coordinates are the core's.
@@ -87,7 +83,7 @@ export function mount(host, { core, props, lang, save }) {
     }
     const coordinates = core.matApply(core.matTranspose(axes), next);
     v = coordinates.map((c) => snapCoordinate(c, -RANGE, RANGE));
-    inputs.forEach((input, i) => input.show(v[i]));
+    inputs.show(v);
     update();
   });
 
@@ -126,7 +122,7 @@ export function mount(host, { core, props, lang, save }) {
     language = next;
     shell.setLanguage(next);
     legend.textContent = t('pointInFrame.legend', next);
-    inputs.forEach((input) => input.setLanguage(next));
+    inputs.setLanguage(next);
     update();
   }
 

@@ -6,7 +6,7 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
 import { mountFrameSetting } from '../../controls/frame-turn/frame-setting.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
-import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
+import { makeVectorInputs } from '../../controls/coordinate-input/coordinate-input.js';
 import { formatCombination, formatVector, frameAxisNames } from '../../controls/format/format-vector.js';
 import { renderTex } from '../../content/tex.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
@@ -120,32 +120,31 @@ export function mount(host, { core, props, lang, saved, save }) {
   });
 
   const coordinateInputs = (frame, names) =>
-    AXES.map((axis, i) => {
-      const input = makeCoordinateInput({
-        labelHtml: renderTex(`p^{${frame}}_{${i + 1}}`) + ` <span class="along">(${names[i]})</span>`,
-        labelText: `p${frame === 0 ? '⁰' : '¹'}${'₁₂₃'[i]}`,
-        spoken: (l) => t('twoFrames.coordinateSpoken', l, { n: i + 1, frame, axis: names[i] }),
-        lang,
-        value: 0,
-        min: -RANGE,
-        max: RANGE,
-        name: `p${frame}-${i + 1}`,
-        onChange: (value) => {
-          if (frame === 0) p0 = p0.map((old, j) => (j === i ? value : old));
-          else {
-            const p1 = core.matApply(core.matTranspose(R), p0).map((old, j) => (j === i ? value : old));
-            p0 = core.matApply(R, p1);
-          }
-          update(frame);
-        },
-      });
-      input.element.classList.add(`axis-${axis}`);
-      return input;
+    makeVectorInputs({
+      lang,
+      value: [0, 0, 0],
+      min: -RANGE,
+      max: RANGE,
+      label: (i) => ({
+        html: `${renderTex(`p^{${frame}}_{${i + 1}}`)} <span class="along">(${names[i]})</span>`,
+        text: `p${frame === 0 ? '⁰' : '¹'}${'₁₂₃'[i]}`,
+      }),
+      spoken: (l, i) => t('twoFrames.coordinateSpoken', l, { n: i + 1, frame, axis: names[i] }),
+      name: (i) => `p${frame}-${i + 1}`,
+      onChange: (_, i, value) => {
+        // the other two coordinates as the core has them, not as rounded in the fields
+        if (frame === 0) p0 = p0.map((old, j) => (j === i ? value : old));
+        else {
+          const p1 = core.matApply(core.matTranspose(R), p0).map((old, j) => (j === i ? value : old));
+          p0 = core.matApply(R, p1);
+        }
+        update(frame);
+      },
     });
   const inputs1 = coordinateInputs(1, names1);
   const inputs0 = coordinateInputs(0, names0);
-  host.querySelector('[data-frame="1"]').append(...inputs1.map((input) => input.element));
-  host.querySelector('[data-frame="0"]').append(...inputs0.map((input) => input.element));
+  host.querySelector('[data-frame="1"]').append(...inputs1.elements);
+  host.querySelector('[data-frame="0"]').append(...inputs0.elements);
 
   /** @param {0|1} [editing] the frame whose fields the student is typing in (left as typed) */
   function update(editing) {
@@ -154,8 +153,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     const p1 = core.matApply(core.matTranspose(R), p0);
     setObjectRotation(frame1, R);
     matrix.update(R);
-    if (editing !== 1) inputs1.forEach((input, i) => input.show(round(p1[i])));
-    if (editing !== 0) inputs0.forEach((input, i) => input.show(round(p0[i])));
+    if (editing !== 1) inputs1.show(p1.map(round));
+    if (editing !== 0) inputs0.show(p0.map(round));
 
     point.position.set(...p0);
     for (const child of [...drawn.children]) {
@@ -210,7 +209,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
     frame.setLanguage(next);
     matrix.setLanguage(next);
-    [...inputs0, ...inputs1].forEach((input) => input.setLanguage(next));
+    [inputs0, inputs1].forEach((input) => input.setLanguage(next));
     update();
   }
 

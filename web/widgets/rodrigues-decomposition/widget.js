@@ -8,7 +8,7 @@ import { disposeObject } from '../../scene/angle-arc.js';
 import { ACCENT } from '../../scene/colors.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
-import { makeCoordinateInput, snapCoordinate } from '../../controls/coordinate-input/coordinate-input.js';
+import { makeVectorInputs, snapCoordinate } from '../../controls/coordinate-input/coordinate-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';
@@ -134,23 +134,20 @@ export function mount(host, { core, props, lang, save }) {
       update();
     },
   });
-  const vectorInputs = [0, 1, 2].map((i) =>
-    makeCoordinateInput({
-      labelHtml: renderTex(`v_${'xyz'[i]}`),
-      labelText: `v${'xyz'[i]}`,
-      spoken: (l) => t('decomposition.coordinateSpoken', l, { component: 'xyz'[i] }),
-      lang,
-      value: v[i],
-      min: -RANGE,
-      max: RANGE,
-      name: `v-${'xyz'[i]}`,
-      onChange: (value) => {
-        v = v.map((old, j) => (j === i ? value : old));
-        update();
-      },
-    }),
-  );
-  shell.$('.coordinates').append(...vectorInputs.map((input) => input.element));
+  const vectorInputs = makeVectorInputs({
+    lang,
+    value: v,
+    min: -RANGE,
+    max: RANGE,
+    label: (i) => ({ html: renderTex(`v_${'xyz'[i]}`), text: `v${'xyz'[i]}` }),
+    spoken: (l, i) => t('decomposition.coordinateSpoken', l, { component: 'xyz'[i] }),
+    name: (i) => `v-${'xyz'[i]}`,
+    onChange: (next) => {
+      v = next;
+      update();
+    },
+  });
+  shell.$('.coordinates').append(...vectorInputs.elements);
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
     labelText: 'θ',
@@ -204,7 +201,7 @@ export function mount(host, { core, props, lang, save }) {
       next = [scratchHit.x, scratchHit.y, v[2]];
     }
     v = next.map((c) => snapCoordinate(c, -RANGE, RANGE));
-    vectorInputs.forEach((input, i) => input.show(v[i]));
+    vectorInputs.show(v);
     update();
   });
 
@@ -299,7 +296,7 @@ export function mount(host, { core, props, lang, save }) {
       item.querySelector('.derivation-tex').innerHTML = renderTex(line.tex);
     }
     axisInput.setLanguage(next);
-    vectorInputs.forEach((input) => input.setLanguage(next));
+    vectorInputs.setLanguage(next);
     angleInput.setLanguage(next);
     prediction.setLanguage(next);
     update();

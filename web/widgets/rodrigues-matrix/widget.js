@@ -6,7 +6,7 @@ import { makeTextSprite } from '../../scene/text-sprite.js';
 import { disposeObject } from '../../scene/angle-arc.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
-import { makeCoordinateInput } from '../../controls/coordinate-input/coordinate-input.js';
+import { makeVectorInputs } from '../../controls/coordinate-input/coordinate-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
@@ -104,23 +104,20 @@ export function mount(host, { core, props, lang, save }) {
       update();
     },
   });
-  const vectorInputs = [0, 1, 2].map((i) =>
-    makeCoordinateInput({
-      labelHtml: renderTex(`v_${'xyz'[i]}`),
-      labelText: `v${'xyz'[i]}`,
-      spoken: (l) => t('rodriguesMatrix.coordinateSpoken', l, { component: 'xyz'[i] }),
-      lang,
-      value: v[i],
-      min: -RANGE,
-      max: RANGE,
-      name: `v-${'xyz'[i]}`,
-      onChange: (value) => {
-        v = v.map((old, j) => (j === i ? value : old));
-        update();
-      },
-    }),
-  );
-  shell.$('.coordinates').append(...vectorInputs.map((input) => input.element));
+  const vectorInputs = makeVectorInputs({
+    lang,
+    value: v,
+    min: -RANGE,
+    max: RANGE,
+    label: (i) => ({ html: renderTex(`v_${'xyz'[i]}`), text: `v${'xyz'[i]}` }),
+    spoken: (l, i) => t('rodriguesMatrix.coordinateSpoken', l, { component: 'xyz'[i] }),
+    name: (i) => `v-${'xyz'[i]}`,
+    onChange: (next) => {
+      v = next;
+      update();
+    },
+  });
+  shell.$('.coordinates').append(...vectorInputs.elements);
   shell.$('.matrix-inputs').prepend(axisInput.element, angleInput.element);
 
   const views = MATRICES.map((m) => {
@@ -240,7 +237,7 @@ export function mount(host, { core, props, lang, save }) {
     shell.$('.show-half-turn').textContent = t('rodriguesMatrix.show180', next);
     axisInput.setLanguage(next);
     angleInput.setLanguage(next);
-    vectorInputs.forEach((input) => input.setLanguage(next));
+    vectorInputs.setLanguage(next);
     views.forEach((matrixView) => matrixView.setLanguage(next));
     prediction.setLanguage(next);
     update();
