@@ -1,73 +1,113 @@
 /**
- * Turns the grader's command-line inputs (submission files, folders, and the .zip an LMS's "download
- * all submissions" gives, folders inside it included) into a flat list of named files in memory.
- * Nothing is extracted to disk, so a zip entry named "../x" cannot write anywhere; it is listed as
- * rejected like every other file that cannot be a submission.
+ * Turns the grader's command-line inputs (submission files, folders, and the .zip an LMS's "download all
+ * submissions" gives, folders and zips inside it included) into a flat list of named files in memory, and a line
+ * for everything that is not one. Nothing is extracted to disk, so a zip entry named "../x" cannot write anywhere.
+ * Zips are read by web/grader/zip-entries.js (sizes checked before inflating, a running cap). On disk, a symbolic
+ * link is followed only to a place inside the inputs given and never twice (so a loop ends), hidden files get a
+ * line, and a file is sized before it is read.
  */
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { basename, join } from 'node:path';
-import { unzipSync } from 'fflate';
+import { lstatSync, readdirSync, readFileSync, realpathSync, statSync } from 'node:fs';
+import { basename, dirname, isAbsolute, join, relative, sep } from 'node:path';
+import { reason } from '../web/grader/messages.js';
 import { MAX_BYTES } from '../web/grader/safe-json.js';
+import { isHidden, LIMITS, readZip } from '../web/grader/zip-entries.js';
 
-const MAX_ZIP_DEPTH = 3;
-const isUnsafe = (name) =>
-  name.startsWith('/') || /^[a-zA-Z]:/.test(name) || name.split(/[\\/]/).includes('..');
+/** A zip on disk larger than this is not read at all (a class's download is a few hundred megabytes at most). */
+export const MAX_ZIP_FILE_BYTES = 1024 * 1024 * 1024;
 
 /**
  * @param {string[]} paths
- * @returns {{ files: { name: string, content: Uint8Array }[], rejected: { file: string, reason: string }[] }}
+ * @param {{ limits?: typeof LIMITS }} [options]
+ * @returns {{ files: { name: string, content: Uint8Array }[], rejected: { file: string, code: string,
+ *   params: object }[] }}
  */
-export function collectInputs(paths) {
+export function collectInputs(paths, { limits = LIMITS } = {}) {
   const files = [];
   const rejected = [];
+  const refuse = (file, code, params) => rejected.push({ file, ...reason(code, params) });
 
-  function addZip(name, bytes, depth) {
-    if (depth > MAX_ZIP_DEPTH) return rejected.push({ file: name, reason: 'zip nested too deeply' });
-    let entries;
+  function addZip(name, bytes, depth, budget) {
+    if (depth > limits.depth) return refuse(name, 'zip.too-deep', { limit: limits.depth });
+    const zip = readZip(bytes, { budget, limits });
+    if (!zip.ok) return rejected.push({ file: name, ...zip.reason });
+    if (zip.entries.length === 0) return refuse(name, 'zip.empty');
+    for (const entry of zip.entries) {
+      const full = `${name}!${entry.name}`;
+      if (entry.reason) rejected.push({ file: full, ...entry.reason });
+      else if (entry.name.toLowerCase().endsWith('.zip')) addZip(full, entry.content, depth + 1, budget);
+      else files.push({ name: full, content: entry.content });
+    }
+  }
+
+  const roots = [];
+  const visited = new Set();
+  const inside = (real) =>
+    roots.some((root) => {
+      const rel = relative(root, real);
+      return rel === '' || !(rel === '..' || rel.startsWith(`..${sep}`) || isAbsolute(rel));
+    });
+
+  function addFile(path, stat) {
+    const lower = path.toLowerCase();
+    const isZip = lower.endsWith('.zip');
+    if (!isZip && !lower.endsWith('.json')) return refuse(path, 'input.not-json');
+    const limit = isZip ? MAX_ZIP_FILE_BYTES : MAX_BYTES;
+    if (stat.size > limit) return refuse(path, 'input.too-large', { size: stat.size, limit });
+    let bytes;
     try {
-      entries = unzipSync(bytes);
+      bytes = readFileSync(path);
     } catch (error) {
-      return rejected.push({ file: name, reason: `not a readable zip (${error.message})` });
+      return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
     }
-    const names = Object.keys(entries).filter((n) => !n.endsWith('/'));
-    if (names.length === 0) rejected.push({ file: name, reason: 'the zip holds no files' });
-    for (const entry of names) {
-      const full = `${name}!${entry}`;
-      if (isUnsafe(entry))
-        rejected.push({ file: full, reason: 'unsafe path in the zip (absolute or with "..")' });
-      else addBytes(full, entries[entry], depth + 1);
-    }
+    if (isZip) addZip(path, bytes, 1, { left: limits.totalBytes });
+    else files.push({ name: path, content: bytes });
   }
 
-  function addBytes(name, bytes, depth) {
-    const lower = name.toLowerCase();
-    if (lower.endsWith('.zip')) return addZip(name, bytes, depth);
-    if (basename(lower).startsWith('.') || lower.includes('__macosx/')) return; // OS metadata, not handed in
-    if (!lower.endsWith('.json')) return rejected.push({ file: name, reason: 'not a .json or .zip file' });
-    if (bytes.length > MAX_BYTES)
-      return rejected.push({ file: name, reason: `file too large (${bytes.length} bytes)` });
-    files.push({ name, content: bytes });
-  }
-
-  function addPath(path) {
-    let stat;
+  function addPath(path, given) {
+    let link;
     try {
-      stat = statSync(path);
+      link = lstatSync(path);
     } catch {
-      return rejected.push({ file: path, reason: 'no such file or folder' });
+      return refuse(path, 'input.missing');
     }
+    let real;
+    try {
+      real = realpathSync(path);
+    } catch (error) {
+      return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+    }
+    if (link.isSymbolicLink() && !given) {
+      if (!inside(real)) return refuse(path, 'input.symlink-outside', { target: real });
+      if (visited.has(real)) return refuse(path, 'input.symlink-seen', { target: real });
+    }
+    if (visited.has(real)) return undefined; // the same file named twice on the command line: read once
+    visited.add(real);
+    if (!given && isHidden(basename(path))) return refuse(path, 'input.hidden');
+    const stat = statSync(real);
     if (stat.isDirectory()) {
+      let names;
+      try {
+        names = readdirSync(path).sort();
+      } catch (error) {
+        return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+      }
       const before = files.length + rejected.length;
-      for (const entry of readdirSync(path).sort()) addPath(join(path, entry));
-      if (files.length + rejected.length === before)
-        rejected.push({ file: path, reason: 'empty folder: no submission files' });
-    } else if (stat.size > 200 * MAX_BYTES) {
-      rejected.push({ file: path, reason: `file too large (${stat.size} bytes)` });
-    } else {
-      addBytes(path, readFileSync(path), 0);
+      for (const entry of names) addPath(join(path, entry), false);
+      if (files.length + rejected.length === before) refuse(path, 'input.empty-folder');
+      return undefined;
     }
+    if (!stat.isFile()) return refuse(path, 'input.special');
+    return addFile(path, stat);
   }
 
-  for (const p of paths) addPath(p);
+  for (const p of paths) {
+    try {
+      const real = realpathSync(p);
+      roots.push(statSync(real).isDirectory() ? real : dirname(real));
+    } catch {
+      // reported by addPath
+    }
+  }
+  for (const p of paths) addPath(p.endsWith(sep) && p.length > 1 ? p.slice(0, -1) : p, true);
   return { files, rejected };
 }

@@ -119,7 +119,7 @@ describe('grade-submissions', () => {
     const lines = r.stdout.split('\n');
     const reasonOf = (name) => lines.find((l) => l.includes(name) && l.includes(': '));
     expect(reasonOf('malformed.json')).toMatch(/not valid JSON/);
-    expect(reasonOf('wrong-types.json')).toMatch(/missing student id/);
+    expect(reasonOf('wrong-types.json')).toMatch(/the field student\.id should be text \(1 to 200 characters\), it is a number/);
     expect(reasonOf('huge.json')).toMatch(/too large/);
     expect(reasonOf('deep.json')).toMatch(/nested deeper than/);
     expect(reasonOf('proto.json')).toMatch(/forbidden key "__proto__"/);
@@ -156,7 +156,7 @@ describe('grade-submissions', () => {
       join(dir, 'subs', 'alice.json'),
     );
     expect(r.status).toBe(2);
-    expect(r.stderr).toMatch(/no ID number or email column \(columns found: prénom, groupe\)/);
+    expect(r.stderr).toMatch(/no ID number column \(columns found: prénom, groupe\)/);
   });
 
   test('no input, a missing course file, or an unknown option: usage errors, not crashes', () => {

@@ -2,7 +2,9 @@
 // other courses, off-roster students) and Moodle's CSV.
 import { beforeAll, describe, expect, test } from 'vitest';
 import { engine as loadEngine } from '../core/load.js';
-import { detailsCsv, detailsJson, gradeClass, gradebookCsv } from '../../web/grader/gradebook.js';
+import { detailsCsv, detailsJson, gradeClass } from '../../web/grader/gradebook.js';
+import { gradebookCsv } from '../../web/grader/lms-exports.js';
+import { say } from '../../web/grader/messages.js';
 import { gradeSubmission } from '../../web/grader/grade.js';
 import { course, studentSubmission } from './fixtures.js';
 
@@ -73,9 +75,9 @@ describe('grading one submission', () => {
 
 describe('grading a class', () => {
   const roster = [
-    { id: 'e001', email: 'alice@example.org', name: 'Alice Martin' },
-    { id: 'e002', email: 'bob@example.org', name: 'Bob Durand' },
-    { id: 'e003', email: 'chloe@example.org', name: 'Chloé Petit' },
+    { idnumber: 'e001', email: 'alice@example.org', name: 'Alice Martin', row: 2 },
+    { idnumber: 'e002', email: 'bob@example.org', name: 'Bob Durand', row: 3 },
+    { idnumber: 'e003', email: 'chloe@example.org', name: 'Chloé Petit', row: 4 },
   ];
 
   test('latest wins by default; best when the course says so; superseded files are listed', () => {
@@ -95,7 +97,7 @@ describe('grading a class', () => {
   test('roster students without a submission are listed and graded 0 or blank', () => {
     const files = [file('a.json', studentSubmission(engine, course(), alice, { 'l1/frame': 'right' }))];
     const r = gradeClass(engine, course(), files, roster);
-    expect(r.missing.map((m) => m.id)).toEqual(['e002', 'e003']);
+    expect(r.missing.map((m) => m.idnumber)).toEqual(['e002', 'e003']);
     const csv = gradebookCsv(course(), r, roster).split('\r\n');
     expect(csv[0]).toBe('ID number,Full name,Test total');
     expect(csv).toContain('e001,Alice Martin,2');
@@ -113,9 +115,13 @@ describe('grading a class', () => {
       { 'l1/frame': 'right' },
     );
     const r = gradeClass(engine, course(), [file('other.json', other), file('eve.json', stranger)], roster);
-    expect(r.rejected).toEqual([
-      { file: 'other.json', reason: 'for course "another-course", not "test-course"' },
-      { file: 'eve.json', reason: 'student "x999" is not on the roster' },
+    expect(r.rejected.map((x) => [x.file, x.code])).toEqual([
+      ['other.json', 'grade.other-course'],
+      ['eve.json', 'grade.not-on-roster'],
+    ]);
+    expect(r.rejected.map((x) => say(x, 'en'))).toEqual([
+      'for course "another-course", not "test-course"',
+      'student "x999" is not on the roster (ID number)',
     ]);
     expect(r.students).toEqual([]);
   });

@@ -13,6 +13,7 @@ import { CONFIG, LESSONS, course, studentSubmission } from './fixtures.js';
 import { detailsCsv, gradeClass } from '../../web/grader/gradebook.js';
 import { gradeSubmission } from '../../web/grader/grade.js';
 import { validateSubmission } from '../../web/grader/submission.js';
+import { say } from '../../web/grader/messages.js';
 import { Store } from '../../web/state/store.js';
 import { exportSubmission } from '../../web/exercises/export-submission.js';
 import { courseId } from '../../web/app/course-config.js';
@@ -72,7 +73,7 @@ describe('attempts after the worked solution', () => {
     sub.exercises[0].solutionShownAt = 'yesterday';
     expect(validateSubmission(sub)).toEqual({
       ok: false,
-      reason: 'exercises[0]: invalid solutionShownAt date',
+      reason: { code: 'sub.bad-date', params: { field: 'exercises[0].solutionShownAt', value: 'yesterday' } },
     });
   });
 });
@@ -157,12 +158,12 @@ describe('anonymous work', () => {
     const result = gradeClass(engine, c, [file('anon.json', sub)], null);
     expect(result.students).toEqual([]);
     expect(result.rejected).toEqual([
-      {
-        file: 'anon.json',
-        reason:
-          'anonymous (exported before the student entered their id; browser id "anonymous-00112233aabb"): not graded, ask the student to enter their id in a lesson and export again',
-      },
+      { file: 'anon.json', code: 'grade.anonymous', params: { id: 'anonymous-00112233aabb' } },
     ]);
+    expect(say(result.rejected[0], 'en')).toBe(
+      'anonymous (exported before the student entered their id; browser id "anonymous-00112233aabb"): not graded, ask the student to enter their id in a lesson and export again',
+    );
+    expect(say(result.rejected[0], 'fr')).toMatch(/^anonyme \(exporté avant/);
   });
 
   test('kept as practice is exported as practice, never graded', () => {

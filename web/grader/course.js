@@ -2,11 +2,12 @@
  * What counts in a course: the course configuration (course.json) over the lessons' own exercise
  * settings. Pure data in, pure data out, so the site, the grader and the tests read it alike.
  */
+import { IDENTIFIERS } from './identifiers.js';
 
 /**
  * @param {object} config course.json
  * @param {Record<string, object>} lessons lesson id → lesson.json
- * @returns {{ id: string, title: object, showSolutions: boolean, multipleSubmissions: 'latest' | 'best',
+ * @returns {{ id: string, title: object, studentIdentifier: 'idnumber' | 'email' | 'username', showSolutions: boolean, multipleSubmissions: 'latest' | 'best',
  *   missingSubmission: 'zero' | 'blank', exercises: { key: string, lessonId: string, exerciseId: string,
  *   kind: string, params: object, partialCredit: object, points: number, attempts: number }[] }}
  */
@@ -45,8 +46,14 @@ export function courseDefinition(config, lessons) {
   const missing = config.missingSubmission ?? 'zero';
   if (!['zero', 'blank'].includes(missing))
     throw new Error('course.json: missingSubmission is "zero" or "blank"');
+  const identifier = config.studentIdentifier ?? 'idnumber';
+  if (!IDENTIFIERS.includes(identifier))
+    throw new Error(
+      `course.json: studentIdentifier is one of ${IDENTIFIERS.map((i) => `"${i}"`).join(', ')}`,
+    );
   return {
     id: config.id,
+    studentIdentifier: identifier,
     title: config.title ?? { fr: config.id, en: config.id },
     showSolutions: config.showSolutions ?? true,
     multipleSubmissions: multiple,

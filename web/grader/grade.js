@@ -4,27 +4,33 @@
  * its first `attempts` graded attempts; invalid input never counted in the page and does not here.
  * Honest records (docs/submissions.md): an attempt made after the worked solution was shown does not count and is
  * reported; the file's history (the browser's ledger) says how many graded attempts were made under the id and
- * when the progress was erased, and the attempts it holds fewer than that are reported as missing.
+ * when the progress was erased, and the attempts it holds fewer than that are reported as missing. Which attempts
+ * count, in which order, and what is flagged about their dates: attempts.js.
  */
+
+import { CLOCK_DRIFT_MS, orderedAttempts, parseDate } from './attempts.js';
 
 /**
  * @param {import('../core/exercise-engine').ExerciseEngine} engine
  * @param {ReturnType<import('./course.js').courseDefinition>} course
  * @param {object} submission a validated submission
+ * @param {{ now?: number }} [options] now: the grading time (ms), for future dates
  */
-export function gradeSubmission(engine, course, submission) {
+export function gradeSubmission(engine, course, submission, { now = Date.now() } = {}) {
+  // An exercise listed twice is one exercise (attempts.js): its entries are graded together.
   const byKey = new Map();
-  for (const ex of submission.exercises) byKey.set(`${ex.lessonId}/${ex.exerciseId}`, ex);
+  for (const ex of submission.exercises) {
+    const key = `${ex.lessonId}/${ex.exerciseId}`;
+    byKey.set(key, [...(byKey.get(key) ?? []), ex]);
+  }
   const studentId = submission.student.id;
   const results = course.exercises.map((ex) => {
-    const handed = byKey.get(ex.key);
+    const taken = orderedAttempts(byKey.get(ex.key) ?? [], now);
     const seed = engine.deriveSeed(course.id, studentId, ex.key, 0);
     const graded = [];
-    const solutionShownAt = handed?.solutionShownAt ?? null;
-    const shownAt = solutionShownAt === null ? Infinity : Date.parse(solutionShownAt);
     let afterSolution = 0;
-    for (const attempt of handed?.attempts ?? []) {
-      if (attempt.at !== undefined && Date.parse(attempt.at) > shownAt) {
+    for (const attempt of taken.attempts) {
+      if (attempt.afterSolution) {
         afterSolution += 1;
         continue;
       }
@@ -43,21 +49,28 @@ export function gradeSubmission(engine, course, submission) {
       attemptsGraded: graded.length,
       correct: graded.some((r) => r.correct),
       misconceptions: graded.map((r) => r.misconception).filter(Boolean),
-      solutionShownAt,
+      solutionShownAt: taken.solutionShownAt,
       attemptsAfterSolution: afterSolution,
+      copies: taken.copies,
+      undatedAttempts: taken.undated,
+      futureAttempts: taken.future,
     };
   });
   const inFile = submission.exercises.reduce((n, ex) => n + ex.attempts.length, 0);
   const history = submission.history ?? null;
   const total = results.reduce((s, r) => s + r.earned, 0);
+  const exported = Number.isNaN(parseDate(submission.exportedAt)) ? null : parseDate(submission.exportedAt);
   const max = results.reduce((s, r) => s + r.points, 0);
   return {
     studentId,
     name: submission.student.name ?? '',
     email: submission.student.email ?? '',
+    username: submission.student.username ?? '',
     total,
     max,
     results,
+    exportedAtTime: exported,
+    futureExport: exported !== null && exported > now + CLOCK_DRIFT_MS,
     // null when the file has no history (exported before the ledger existed)
     resets: history ? history.resets : null,
     attemptsMissing: history ? Math.max(0, history.gradedAttempts - inFile) : null,
