@@ -8,9 +8,27 @@
  */
 import { lstatSync, readdirSync, readFileSync, realpathSync, statSync } from 'node:fs';
 import { basename, dirname, isAbsolute, join, relative, sep } from 'node:path';
+import { inflateRawSync } from 'node:zlib';
 import { reason } from '../web/grader/messages.js';
 import { MAX_BYTES } from '../web/grader/safe-json.js';
 import { isHidden, LIMITS, readZip } from '../web/grader/zip-entries.js';
+
+/**
+ * Node's zlib as the zip reader's capped inflater: it stops as soon as the output passes the cap
+ * (maxOutputLength), natively, so a bomb costs milliseconds.
+ * @param {Uint8Array} data @param {number} cap
+ */
+export function zlibInflateCapped(data, cap) {
+  try {
+    const out = inflateRawSync(data, { maxOutputLength: Math.max(1, cap + 1) });
+    return out.length > cap
+      ? { over: true, spent: out.length }
+      : { content: new Uint8Array(out.buffer, out.byteOffset, out.length) };
+  } catch (error) {
+    if (error.code === 'ERR_BUFFER_TOO_LARGE') return { over: true, spent: cap };
+    throw error;
+  }
+}
 
 /** A zip on disk larger than this is not read at all (a class's download is a few hundred megabytes at most). */
 export const MAX_ZIP_FILE_BYTES = 1024 * 1024 * 1024;
@@ -28,7 +46,7 @@ export function collectInputs(paths, { limits = LIMITS } = {}) {
 
   function addZip(name, bytes, depth, budget) {
     if (depth > limits.depth) return refuse(name, 'zip.too-deep', { limit: limits.depth });
-    const zip = readZip(bytes, { budget, limits });
+    const zip = readZip(bytes, { budget, limits, inflateRaw: zlibInflateCapped });
     if (!zip.ok) return rejected.push({ file: name, ...zip.reason });
     if (zip.entries.length === 0) return refuse(name, 'zip.empty');
     for (const entry of zip.entries) {

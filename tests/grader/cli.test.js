@@ -119,7 +119,9 @@ describe('grade-submissions', () => {
     const lines = r.stdout.split('\n');
     const reasonOf = (name) => lines.find((l) => l.includes(name) && l.includes(': '));
     expect(reasonOf('malformed.json')).toMatch(/not valid JSON/);
-    expect(reasonOf('wrong-types.json')).toMatch(/the field student\.id should be text \(1 to 200 characters\), it is a number/);
+    expect(reasonOf('wrong-types.json')).toMatch(
+      /the field student\.id should be text \(1 to 200 characters\), it is a number/,
+    );
     expect(reasonOf('huge.json')).toMatch(/too large/);
     expect(reasonOf('deep.json')).toMatch(/nested deeper than/);
     expect(reasonOf('proto.json')).toMatch(/forbidden key "__proto__"/);

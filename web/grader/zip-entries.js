@@ -20,8 +20,8 @@ import { MAX_BYTES } from './safe-json.js';
 export const LIMITS = Object.freeze({
   /** a submission file, inflated */
   entryBytes: MAX_BYTES,
-  /** a zip inside the zip, inflated */
-  nestedZipBytes: 64 * 1024 * 1024,
+  /** a zip inside the zip, inflated (800 submissions of 20 kB) */
+  nestedZipBytes: 16 * 1024 * 1024,
   /** everything inflated from one input, nested zips included */
   totalBytes: 160 * 1024 * 1024,
   /** entries in one zip's directory (a class of 2,000 with a folder and a file each fits) */
@@ -30,7 +30,9 @@ export const LIMITS = Object.freeze({
   depth: 3,
 });
 
-const SLICE = 16 * 1024; // compressed bytes fed to the inflater at a time: at most ~16 MB out per slice
+// Compressed bytes fed to the inflater at a time: at most ~1 MB out per slice past the cap. fflate inflates a
+// bomb's distance-1 copies at about 30 MB/s, so the cap, not the bomb's size, sets the time: 5 MB, under 0.2 s.
+const SLICE = 1024;
 const SIG_EOCD = 0x06054b50;
 const SIG_ZIP64_LOCATOR = 0x07064b50;
 const SIG_ZIP64_EOCD = 0x06064b50;
@@ -131,7 +133,7 @@ function centralDirectory(bytes, r, count) {
 }
 
 let crcTable = null;
-function crc32(chunks) {
+function crc32(bytes) {
   if (!crcTable) {
     crcTable = new Int32Array(256);
     for (let n = 0; n < 256; n++) {
@@ -141,8 +143,7 @@ function crc32(chunks) {
     }
   }
   let c = -1;
-  for (const chunk of chunks)
-    for (let i = 0; i < chunk.length; i++) c = crcTable[(c ^ chunk[i]) & 0xff] ^ (c >>> 8);
+  for (let i = 0; i < bytes.length; i++) c = crcTable[(c ^ bytes[i]) & 0xff] ^ (c >>> 8);
   return (c ^ -1) >>> 0;
 }
 
@@ -154,49 +155,69 @@ function compressedData(r, entry) {
 }
 
 /**
- * Inflates one entry with a running cap.
- * @returns {{ ok: true, content: Uint8Array } | { ok: false, reason: object }}
+ * Raw deflate with a running cap, by fflate's streaming Inflate fed a slice at a time (works in the browser and in
+ * node). The command line passes node's zlib instead (bin/collect-inputs.js), which stops natively and ~50 times
+ * faster on a bomb's distance-1 copies.
+ * @param {Uint8Array} data @param {number} cap
+ * @returns {{ content: Uint8Array } | { over: true, spent: number }} throws on damaged data
  */
-function inflateEntry(r, entry, cap) {
+export function inflateRawCapped(data, cap) {
+  const chunks = [];
+  let produced = 0;
+  let over = false;
+  const inflater = new Inflate((chunk) => {
+    produced += chunk.length;
+    if (produced > cap) over = true;
+    else chunks.push(chunk);
+  });
+  for (let at = 0; at < data.length && !over; at += SLICE)
+    inflater.push(data.subarray(at, at + SLICE), at + SLICE >= data.length);
+  if (data.length === 0) inflater.push(new Uint8Array(0), true);
+  if (over) return { over: true, spent: produced };
+  const content = new Uint8Array(produced);
+  let at = 0;
+  for (const chunk of chunks) (content.set(chunk, at), (at += chunk.length));
+  return { content };
+}
+
+/**
+ * Inflates one entry with a running cap and checks its size and CRC.
+ * @returns {{ ok: true, content: Uint8Array, spent: number } | { ok: false, reason: object, spent: number }} spent:
+ *   the bytes inflated, counted against the budget whether the entry is kept or not (so many lying entries cannot
+ *   each cost a cap's worth of work for free)
+ */
+function inflateEntry(r, entry, cap, inflateRaw) {
+  const damaged = (detail, spent = 0) => ({ ok: false, reason: reason('zip.damaged', { detail }), spent });
   let data;
   try {
     data = compressedData(r, entry);
   } catch (error) {
-    return { ok: false, reason: reason('zip.damaged', { detail: error.message }) };
+    return damaged(error.message);
   }
-  const chunks = [];
-  let produced = 0;
-  let over = false;
+  let content;
   if (entry.method === 0) {
-    if (data.length > cap) return { ok: false, reason: reason('zip.inflates-past', { limit: cap }) };
-    chunks.push(data);
-    produced = data.length;
+    if (data.length > cap)
+      return { ok: false, reason: reason('zip.inflates-past', { limit: cap }), spent: 0 };
+    content = data;
   } else {
-    const inflater = new Inflate((chunk) => {
-      produced += chunk.length;
-      if (produced > cap) over = true;
-      else chunks.push(chunk);
-    });
+    let out;
     try {
-      for (let at = 0; at < data.length && !over; at += SLICE)
-        inflater.push(data.subarray(at, at + SLICE), at + SLICE >= data.length);
-      if (data.length === 0) inflater.push(new Uint8Array(0), true);
+      out = inflateRaw(data, cap);
     } catch (error) {
-      return { ok: false, reason: reason('zip.damaged', { detail: error.message }) };
+      return damaged(error.message);
     }
-    if (over) return { ok: false, reason: reason('zip.inflates-past', { limit: cap }) };
+    if (out.over) return { ok: false, reason: reason('zip.inflates-past', { limit: cap }), spent: out.spent };
+    content = out.content;
   }
-  if (produced !== entry.originalSize)
+  const spent = content.length;
+  if (content.length !== entry.originalSize)
     return {
       ok: false,
-      reason: reason('zip.size-mismatch', { actual: produced, declared: entry.originalSize }),
+      reason: reason('zip.size-mismatch', { actual: content.length, declared: entry.originalSize }),
+      spent,
     };
-  if (crc32(chunks) !== entry.crc)
-    return { ok: false, reason: reason('zip.damaged', { detail: 'CRC-32 does not match' }) };
-  const content = new Uint8Array(produced);
-  let at = 0;
-  for (const chunk of chunks) (content.set(chunk, at), (at += chunk.length));
-  return { ok: true, content };
+  if (crc32(content) !== entry.crc) return damaged('CRC-32 does not match', spent);
+  return { ok: true, content, spent };
 }
 
 const isUnsafe = (name) =>
@@ -222,12 +243,13 @@ function capFor(name, limits) {
 /**
  * Reads a zip's entries, within a budget shared with the zips nested in it.
  * @param {Uint8Array} bytes
- * @param {{ budget?: { left: number }, limits?: typeof LIMITS }} [options] budget: bytes left to inflate for the
- *   whole input (decreased by what this zip inflates)
+ * @param {{ budget?: { left: number }, limits?: typeof LIMITS, inflateRaw?: typeof inflateRawCapped }} [options]
+ *   budget: bytes left to inflate for the whole input (decreased by what this zip inflates); inflateRaw: the
+ *   capped inflater (default: fflate's)
  * @returns {{ ok: false, reason: object } | { ok: true, entries: ({ name: string, content: Uint8Array } |
  *   { name: string, reason: object })[] }} entries: directories left out; every other entry, read or refused
  */
-export function readZip(bytes, { budget, limits = LIMITS } = {}) {
+export function readZip(bytes, { budget, limits = LIMITS, inflateRaw = inflateRawCapped } = {}) {
   const left = budget ?? { left: limits.totalBytes };
   const r = reader(bytes);
   let directory;
@@ -265,9 +287,9 @@ export function readZip(bytes, { budget, limits = LIMITS } = {}) {
     // Deflate cannot expand more than 1032 times: a larger declared ratio is a forged header.
     if (entry.method === 8 && entry.originalSize > entry.size * 1032 + 1024)
       return refuse('zip.damaged', { detail: 'declared sizes impossible for deflate' });
-    const read = inflateEntry(r, entry, Math.min(cap, left.left));
+    const read = inflateEntry(r, entry, Math.min(cap, left.left), inflateRaw);
+    left.left = Math.max(0, left.left - read.spent);
     if (!read.ok) return { name, reason: read.reason };
-    left.left -= read.content.length;
     return { name, content: read.content };
   });
   return { ok: true, entries };
