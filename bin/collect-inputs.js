@@ -110,7 +110,16 @@ export function collectInputs(paths, { limits = LIMITS } = {}) {
         return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
       }
       const before = files.length + rejected.length;
-      for (const entry of names) addPath(join(path, entry), false);
+      // The real files first, then the links: a link to a file of the inputs is then the one not read twice.
+      const isLink = (entry) => {
+        try {
+          return lstatSync(join(path, entry)).isSymbolicLink();
+        } catch {
+          return false;
+        }
+      };
+      for (const entry of [...names.filter((n) => !isLink(n)), ...names.filter(isLink)])
+        addPath(join(path, entry), false);
       if (files.length + rejected.length === before) refuse(path, 'input.empty-folder');
       return undefined;
     }
