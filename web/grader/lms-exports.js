@@ -104,7 +104,13 @@ export function worksheetCsv(course, result, worksheet, { scaleTo, lang = 'en' }
   const byParticipant = new Map();
   for (const s of result.students)
     if (s.rosterEntry?.participant) byParticipant.set(s.rosterEntry.participant, s);
-  const missingRows = new Set(result.missing.map((m) => m.participant).filter(Boolean));
+  // Zero for a roster student without a submission only when the roster names them by the course's identifier: one
+  // without it may well have handed in a file no one could match (unmatched.csv), so their row is left to the
+  // instructor.
+  const identifier = course.studentIdentifier ?? 'idnumber';
+  const missingRows = new Set(
+    result.missing.filter((m) => m.participant && identifierKey(m[identifier])).map((m) => m.participant),
+  );
   const max = courseMax(course);
   const rows = [fields];
   for (const row of worksheet.rows) {
