@@ -120,9 +120,10 @@ export function mountExercise(host, options) {
       failure = error.message;
       variant = null;
     }
-    const saved = graded() ? store.exerciseRecord(lessonId, exercise.id) : undefined;
-    // A record made for another student id is another variant: start afresh (it is replaced on the first action).
-    record = saved && saved.studentId === student.id ? structuredClone(saved) : emptyRecord(student.id);
+    // This student's record: the current one, or the one kept while another id worked here (store.js); a record of
+    // another id is another variant, kept beside this one, never replaced.
+    const saved = graded() ? store.exerciseRecordFor(lessonId, exercise.id, student.id) : undefined;
+    record = saved ? structuredClone(saved) : emptyRecord(student.id);
     const slot = $('.ex-inputs-slot');
     slot.replaceChildren();
     inputs = null;

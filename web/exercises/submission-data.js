@@ -22,8 +22,17 @@ function submissionOf(attempt) {
 export function submittedExercises(state, studentId) {
   const exercises = [];
   for (const [lessonId, lesson] of Object.entries(state.lessons ?? {}))
-    for (const [exerciseId, record] of Object.entries(lesson.answers ?? {})) {
-      if (record.studentId !== studentId || record.attempts.length === 0) continue;
+    for (const exerciseId of new Set([
+      ...Object.keys(lesson.answers ?? {}),
+      ...Object.keys(lesson.others ?? {}),
+    ])) {
+      // the current record, or the one kept for this id while another id worked in this browser
+      const current = lesson.answers?.[exerciseId];
+      const record =
+        current?.studentId === studentId
+          ? current
+          : lesson.others?.[exerciseId]?.find((r) => r.studentId === studentId);
+      if (!record || record.attempts.length === 0) continue;
       exercises.push({
         lessonId,
         exerciseId,

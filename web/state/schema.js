@@ -18,6 +18,9 @@
  *     answers: { [exerciseId]: ExerciseRecord },      // the graded record of each exercise
  *     practice?: { [exerciseId]: ExerciseRecord[] },  // work kept as practice: answers given under the anonymous
  *                                                     //   id to another variant than the student's (docs/site.md)
+ *     others?: { [exerciseId]: ExerciseRecord[] },    // the graded records of the other student ids entered in this
+ *                                                     //   browser, one per id, kept while another id works (and
+ *                                                     //   back in `answers` when that id is entered again)
  *     updatedAt: number                               // ms since the epoch
  *   } },
  *   ledger?: { [studentId]: {                         // what "Erase everything" and an import never remove:
@@ -202,6 +205,17 @@ export function stateProblems(state) {
               problems.push(
                 ...recordProblems(record).map((p) => `${where}.practice.${exerciseId}[${i}] ${p}`),
               ),
+            );
+        }
+    }
+    if (lesson.others !== undefined) {
+      if (!isPlainObject(lesson.others)) problems.push(`${where}.others is not an object`);
+      else
+        for (const [exerciseId, kept] of Object.entries(lesson.others)) {
+          if (!Array.isArray(kept)) problems.push(`${where}.others.${exerciseId} is not a list`);
+          else
+            kept.forEach((record, i) =>
+              problems.push(...recordProblems(record).map((p) => `${where}.others.${exerciseId}[${i}] ${p}`)),
             );
         }
     }

@@ -232,6 +232,19 @@ export class Store {
   }
 
   /**
+   * The record of an exercise for one student id: the current one, or the one kept for that id while another id
+   * worked in this browser (schema.js, `others`).
+   * @param {string} lessonId @param {string} exerciseId @param {string} studentId
+   * @returns {object|undefined} read only
+   */
+  exerciseRecordFor(lessonId, exerciseId, studentId) {
+    const lesson = this.lesson(lessonId);
+    const current = lesson.answers[exerciseId];
+    if (current?.studentId === studentId) return current;
+    return lesson.others?.[exerciseId]?.find((r) => r.studentId === studentId);
+  }
+
+  /**
    * Saves this tab's view of an exercise record. Attempts another tab made meanwhile are kept: the stored record and
    * this one are merged (mergeExerciseRecords), never replaced.
    * @param {string} lessonId @param {string} exerciseId @param {object} record a whole ExerciseRecord
@@ -239,7 +252,17 @@ export class Store {
   setExerciseRecord(lessonId, exerciseId, record) {
     const ours = structuredClone(record);
     this.updateLesson(lessonId, (lesson) => {
-      lesson.answers[exerciseId] = mergeExerciseRecords(lesson.answers[exerciseId], ours);
+      // Another student id's record is kept beside, never replaced (switching ids loses nothing); this id's own
+      // kept record, if any, comes back and is merged.
+      const stored = lesson.answers[exerciseId];
+      const kept = lesson.others?.[exerciseId] ?? [];
+      const mine =
+        stored?.studentId === ours.studentId ? stored : kept.find((r) => r.studentId === ours.studentId);
+      const rest = kept.filter((r) => r.studentId !== ours.studentId);
+      if (stored && stored.studentId !== ours.studentId && stored.attempts.length) rest.push(stored);
+      if (rest.length) (lesson.others ??= {})[exerciseId] = rest;
+      else if (lesson.others) delete lesson.others[exerciseId];
+      lesson.answers[exerciseId] = mergeExerciseRecords(mine, ours);
     });
     const times = ours.attempts.map((a) => a.at);
     if (times.length) this.change((state) => noteInLedger(state, ours.studentId, 'attempts', times));
