@@ -5,7 +5,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { gotoLesson, launchBrowser, openPage, screenshot } from './browser.js';
+import { launchBrowser, openPage, screenshot } from './browser.js';
 
 const baseUrl = inject('baseUrl');
 const dir = mkdtempSync(join(tmpdir(), 'identity-switch-'));
@@ -24,7 +24,8 @@ beforeAll(async () => {
 afterAll(() => browser?.close());
 
 async function openExercises() {
-  await gotoLesson(page, LESSON);
+  await page.goto(LESSON);
+  await page.waitForSelector('main[data-ready="true"]', { timeout: WAIT });
   await page.locator('.step-exercises').first().scrollIntoViewIfNeeded();
   await page.waitForSelector('.step-exercises[data-engine="ready"]', { timeout: WAIT });
   await page.waitForSelector(`${EXERCISE} .ex-check`, { timeout: WAIT });
