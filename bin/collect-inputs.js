@@ -9,9 +9,8 @@
 import { lstatSync, readdirSync, readFileSync, realpathSync, statSync } from 'node:fs';
 import { basename, dirname, isAbsolute, join, relative, sep } from 'node:path';
 import { inflateRawSync } from 'node:zlib';
-import { reason } from '../web/grader/messages.js';
-import { MAX_BYTES } from '../web/grader/safe-json.js';
-import { isHidden, LIMITS, readZip } from '../web/grader/zip-entries.js';
+import { collector } from '../web/grader/collect-bytes.js';
+import { isHidden, LIMITS } from '../web/grader/zip-entries.js';
 
 /**
  * Node's zlib as the zip reader's capped inflater: it stops as soon as the output passes the cap
@@ -30,9 +29,6 @@ export function zlibInflateCapped(data, cap) {
   }
 }
 
-/** A zip on disk larger than this is not read at all (a class's download is a few hundred megabytes at most). */
-export const MAX_ZIP_FILE_BYTES = 1024 * 1024 * 1024;
-
 /**
  * @param {string[]} paths
  * @param {{ limits?: typeof LIMITS }} [options]
@@ -40,22 +36,13 @@ export const MAX_ZIP_FILE_BYTES = 1024 * 1024 * 1024;
  *   params: object }[] }}
  */
 export function collectInputs(paths, { limits = LIMITS } = {}) {
-  const files = [];
-  const rejected = [];
-  const refuse = (file, code, params) => rejected.push({ file, ...reason(code, params) });
-
-  function addZip(name, bytes, depth, budget) {
-    if (depth > limits.depth) return refuse(name, 'zip.too-deep', { limit: limits.depth });
-    const zip = readZip(bytes, { budget, limits, inflateRaw: zlibInflateCapped });
-    if (!zip.ok) return rejected.push({ file: name, ...zip.reason });
-    if (zip.entries.length === 0) return refuse(name, 'zip.empty');
-    for (const entry of zip.entries) {
-      const full = `${name}!${entry.name}`;
-      if (entry.reason) rejected.push({ file: full, ...entry.reason });
-      else if (entry.name.toLowerCase().endsWith('.zip')) addZip(full, entry.content, depth + 1, budget);
-      else files.push({ name: full, content: entry.content });
-    }
-  }
+  const {
+    files,
+    rejected,
+    refuse,
+    tooLarge,
+    addFile: addBytes,
+  } = collector({ limits, inflateRaw: zlibInflateCapped });
 
   const roots = [];
   const visited = new Set();
@@ -66,19 +53,15 @@ export function collectInputs(paths, { limits = LIMITS } = {}) {
     });
 
   function addFile(path, stat) {
-    const lower = path.toLowerCase();
-    const isZip = lower.endsWith('.zip');
-    if (!isZip && !lower.endsWith('.json')) return refuse(path, 'input.not-json');
-    const limit = isZip ? MAX_ZIP_FILE_BYTES : MAX_BYTES;
-    if (stat.size > limit) return refuse(path, 'input.too-large', { size: stat.size, limit });
+    if (tooLarge(path, stat.size)) return;
     let bytes;
     try {
       bytes = readFileSync(path);
     } catch (error) {
-      return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+      refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+      return;
     }
-    if (isZip) addZip(path, bytes, 1, { left: limits.totalBytes });
-    else files.push({ name: path, content: bytes });
+    addBytes(path, bytes);
   }
 
   function addPath(path, given) {

@@ -10,8 +10,8 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 import { courseDefinition } from '../web/grader/course.js';
-import { detailsCsv, detailsJson, gradeClass } from '../web/grader/gradebook.js';
-import { canvasCsv, gradebookCsv, unmatchedCsv, worksheetCsv } from '../web/grader/lms-exports.js';
+import { gradeClass } from '../web/grader/gradebook.js';
+import { outputFiles, summaryLines } from '../web/grader/outputs.js';
 import { languageOf, reason, say } from '../web/grader/messages.js';
 import { printable } from '../web/grader/printable.js';
 import { parseRoster } from '../web/grader/roster.js';
@@ -223,58 +223,20 @@ export async function main(argv, env, { stdout = process.stdout, stderr = proces
 
   const out = resolve(values.out);
   mkdirSync(out, { recursive: true });
-  const written = {
-    'gradebook.csv': gradebookCsv(course, result, roster, { scaleTo }),
-    'unmatched.csv': unmatchedCsv(course, result, { lang }),
-    'canvas-gradebook.csv': canvasCsv(course, result, roster, { scaleTo }),
-    ...(worksheet
-      ? { 'grading-worksheet.csv': worksheetCsv(course, result, worksheet, { scaleTo, lang }) }
-      : {}),
-    'details.csv': detailsCsv(result),
-    'details.json': `${JSON.stringify(detailsJson(course, result, engine.version, { lang }), null, 2)}\n`,
-  };
+  const written = outputFiles(course, result, {
+    roster,
+    worksheet,
+    scaleTo,
+    lang,
+    coreVersion: engine.version,
+  });
   for (const [name, text] of Object.entries(written)) writeFileSync(join(out, name), text);
-
-  const log = (line = '') => stdout.write(`${line}\n`);
-  const line = (code, params) => log(say(reason(code, params), lang));
-  const max = course.exercises.reduce((s, e) => s + e.points, 0);
-  const mean = result.students.length
-    ? result.students.reduce((s, x) => s + x.total, 0) / result.students.length
-    : 0;
-  const p = printable;
-  line('cli.course', { course: p(course.id), exercises: course.exercises.length, max });
-  line('cli.graded', { count: result.students.length, mean: mean.toFixed(2), max });
-  if (scaleTo) line('cli.scaled', { scale: scaleTo });
-  for (const s of result.superseded)
-    line('cli.superseded', { rule: s.rule, kept: p(s.keptFile), file: p(s.file) });
-  if (result.missing.length) {
-    line(course.missingSubmission === 'zero' ? 'cli.missing-zero' : 'cli.missing-blank', {
-      count: result.missing.length,
-    });
-    for (const m of result.missing)
-      log(`  ${p(m[course.studentIdentifier] || m.email || m.idnumber || `#${m.row}`)} ${p(m.name)}`);
-  }
-  const mismatched = result.spoofed;
-  if (mismatched.length) {
-    line('cli.spoofed', { count: mismatched.length });
-    for (const s of mismatched)
-      log(
-        `  ${p(s.file)}: ${p(s.uploader.name)} → ${p(s.claimed[course.studentIdentifier])} ${p(s.claimed.name)}`,
-      );
-  }
-  // Honest records (docs/submissions.md): what the files themselves say happened.
-  const flagged = result.students.filter((st) => st.notes.length);
-  if (flagged.length) {
-    line('cli.look-at', { count: flagged.length });
-    for (const st of flagged)
-      log(`  ${p(st.studentId)} (${p(st.file)}): ${st.notes.map((n) => p(say(n, lang), 400)).join('; ')}`);
-  }
-  if (result.rejected.length) {
-    line('cli.rejected', { count: result.rejected.length });
-    for (const r of result.rejected) log(`  ${p(r.file, 400)}: ${p(say(r, lang), 400)}`);
-  }
-  line('cli.wrote', { dir: out, files: Object.keys(written).join(', ') });
+  const lines = summaryLines(course, result, { lang, scaleTo });
+  // the nothing-graded line last, after where the files are
+  const nothing = result.students.length === 0 ? lines.pop() : null;
+  for (const l of lines) stdout.write(`${l}\n`);
+  stdout.write(`${say(reason('cli.wrote', { dir: out, files: Object.keys(written).join(', ') }), lang)}\n`);
+  if (nothing) stdout.write(`${nothing}\n`);
   const missingInput = inputs.rejected.some((r) => r.code === 'input.missing');
-  if (result.students.length === 0) line('cli.nothing');
   return result.students.length === 0 || missingInput ? 1 : 0;
 }

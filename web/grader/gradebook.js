@@ -61,21 +61,16 @@ function notesOf(g) {
 }
 
 /**
+ * The grading of a class, one file at a time (so a page can show its progress between files): `add` grades or
+ * rejects a file, `finish` keeps one submission per student and lists the missing.
  * @param {import('../core/exercise-engine').ExerciseEngine} engine
  * @param {ReturnType<import('./course.js').courseDefinition>} course
- * @param {{ name: string, content: string | Uint8Array }[]} files
  * @param {{ idnumber: string, email: string, username: string, participant: string, name: string }[] | null}
  *   roster
- * @param {{ onProgress?: (done: number, total: number) => void, allowMismatch?: boolean, now?: number }} [options]
- *   allowMismatch: grade a file for the student it claims even when another student uploaded it (flagged)
+ * @param {{ allowMismatch?: boolean, now?: number }} [options] allowMismatch: grade a file for the student it claims
+ *   even when another student uploaded it (flagged)
  */
-export function gradeClass(
-  engine,
-  course,
-  files,
-  roster,
-  { onProgress, allowMismatch = false, now = Date.now() } = {},
-) {
+export function classGrader(engine, course, roster, { allowMismatch = false, now = Date.now() } = {}) {
   const identifier = course.studentIdentifier ?? 'idnumber';
   const rejected = [];
   const spoofed = [];
@@ -86,8 +81,8 @@ export function gradeClass(
   const uploaders = uploaderIndex(roster ?? []);
   const refuse = (file, r) => rejected.push({ file, ...r });
 
-  files.forEach((file, i) => {
-    onProgress?.(i, files.length);
+  /** @param {{ name: string, content: string | Uint8Array }} file */
+  function add(file) {
     const parsed = parseSafeJson(file.content);
     if (!parsed.ok) return refuse(file.name, parsed.reason);
     const valid = validateSubmission(parsed.value);
@@ -140,36 +135,58 @@ export function gradeClass(
     } catch (error) {
       refuse(file.name, reason('grade.failed', { detail: error.message }));
     }
+    return undefined;
+  }
+
+  function finish() {
+    // One submission per student: the latest, or the best, as the course says (preferred above).
+    const kept = new Map();
+    const superseded = [];
+    const key = (g) => (g.rosterEntry ? `roster ${g.rosterEntry.row}` : `id ${identifierKey(g.studentId)}`);
+    for (const g of graded) {
+      const k = key(g);
+      const other = kept.get(k);
+      if (!other) {
+        kept.set(k, g);
+        continue;
+      }
+      const win = preferred(g, other, course.multipleSubmissions);
+      const lose = win === g ? other : g;
+      kept.set(k, win);
+      superseded.push({
+        file: lose.file,
+        student: lose.studentId,
+        keptFile: win.file,
+        rule: course.multipleSubmissions,
+      });
+    }
+    const students = [...kept.values()].sort((a, b) =>
+      a.studentId < b.studentId ? -1 : a.studentId > b.studentId ? 1 : 0,
+    );
+    const keptRows = new Set(students.map((s) => s.rosterEntry).filter(Boolean));
+    const missing = (roster ?? []).filter((s) => !keptRows.has(s));
+    return { students, rejected, superseded, missing, spoofed, identifier };
+  }
+
+  return { add, finish };
+}
+
+/**
+ * Grades a class at once (the command line): every file through classGrader.
+ * @param {import('../core/exercise-engine').ExerciseEngine} engine
+ * @param {ReturnType<import('./course.js').courseDefinition>} course
+ * @param {{ name: string, content: string | Uint8Array }[]} files
+ * @param {Parameters<typeof classGrader>[2]} roster
+ * @param {{ onProgress?: (done: number, total: number) => void, allowMismatch?: boolean, now?: number }} [options]
+ */
+export function gradeClass(engine, course, files, roster, { onProgress, ...options } = {}) {
+  const grader = classGrader(engine, course, roster, options);
+  files.forEach((file, i) => {
+    onProgress?.(i, files.length);
+    grader.add(file);
   });
   onProgress?.(files.length, files.length);
-
-  // One submission per student: the latest, or the best, as the course says (preferred above).
-  const kept = new Map();
-  const superseded = [];
-  const key = (g) => (g.rosterEntry ? `roster ${g.rosterEntry.row}` : `id ${identifierKey(g.studentId)}`);
-  for (const g of graded) {
-    const k = key(g);
-    const other = kept.get(k);
-    if (!other) {
-      kept.set(k, g);
-      continue;
-    }
-    const win = preferred(g, other, course.multipleSubmissions);
-    const lose = win === g ? other : g;
-    kept.set(k, win);
-    superseded.push({
-      file: lose.file,
-      student: lose.studentId,
-      keptFile: win.file,
-      rule: course.multipleSubmissions,
-    });
-  }
-  const students = [...kept.values()].sort((a, b) =>
-    a.studentId < b.studentId ? -1 : a.studentId > b.studentId ? 1 : 0,
-  );
-  const keptRows = new Set(students.map((s) => s.rosterEntry).filter(Boolean));
-  const missing = (roster ?? []).filter((s) => !keptRows.has(s));
-  return { students, rejected, superseded, missing, spoofed, identifier };
+  return grader.finish();
 }
 
 /** The reasons of a result in words, for outputs that carry both (details.json keeps the code and the words). */
