@@ -40,6 +40,13 @@ const header = mountSiteHeader(document.getElementById('site-header'), {
   },
 });
 
+// The engine and the lessons are fetched as the page opens, so grading needs no network afterwards (offline).
+const ready = Promise.all([
+  getExerciseEngine(),
+  Promise.all(courseConfig.lessons.map(async (id) => [id, await loadLesson(id)])).then(Object.fromEntries),
+]);
+ready.catch(() => {}); // reported when the instructor grades
+
 /** Lets the page draw (the progress bar) between batches of files. */
 const pause = () => new Promise((resolve) => setTimeout(resolve, 0));
 
@@ -49,12 +56,18 @@ function downloads(files) {
   return Object.entries(files)
     .map(([name, text]) => {
       const type = name.endsWith('.json') ? 'application/json' : 'text/csv';
-      const url = URL.createObjectURL(new Blob([name.endsWith('.csv') ? '\ufeff' : '', text], { type }));
+      const url = URL.createObjectURL(new Blob([text], { type }));
       links.push(url);
       return `<li><a href="${url}" download="${esc(name)}">${esc(name)}</a></li>`;
     })
     .join('');
 }
+
+/** The files chosen (a re-drawn form's file inputs are empty, the choice is kept here). */
+const chosen = (files) =>
+  files.length
+    ? `${t('grade.chosen', lang)} ${files.map((f) => `<code>${esc(f.name)}</code>`).join(', ')}`
+    : '';
 
 function render() {
   applyDocumentLanguage(lang);
@@ -72,8 +85,10 @@ function render() {
     <form class="grade-form" novalidate>
       <label>${t('grade.submissions', lang)}
         <input type="file" name="submissions" multiple accept=".zip,.json,application/zip,application/json"></label>
+      <p class="grade-chosen" data-for="submissions">${chosen(submissions)}</p>
       <label>${t('grade.roster', lang)}
         <input type="file" name="roster" accept=".csv,text/csv"></label>
+      <p class="grade-chosen" data-for="roster">${chosen(roster ? [roster] : [])}</p>
       <label>${t('grade.scaleTo', lang)}
         <input type="number" name="scaleTo" min="0" step="any" inputmode="decimal" value="${esc(String(scale))}"></label>
       <label class="grade-check"><input type="checkbox" name="allowMismatch"${run?.options?.allowMismatch ? ' checked' : ''}>
@@ -82,11 +97,21 @@ function render() {
       <button type="submit" class="grade-go"${busy ? ' disabled' : ''}>${t('grade.go', lang)}</button>
     </form>
     <progress class="grade-progress" hidden></progress>
-    <p class="grade-message" role="status">${esc(message)}</p>
-    <div class="grade-results">${results}</div>`;
+    <p class="grade-message" role="status" tabindex="-1">${esc(message)}</p>
+    <div class="grade-results" tabindex="-1">${results}</div>`;
   const form = main.querySelector('form');
-  form.submissions.addEventListener('change', () => (submissions = [...form.submissions.files]));
-  form.roster.addEventListener('change', () => (roster = form.roster.files[0] ?? null));
+  const showChosen = () => {
+    form.querySelector('[data-for="submissions"]').innerHTML = chosen(submissions);
+    form.querySelector('[data-for="roster"]').innerHTML = chosen(roster ? [roster] : []);
+  };
+  form.submissions.addEventListener('change', () => {
+    submissions = [...form.submissions.files];
+    showChosen();
+  });
+  form.roster.addEventListener('change', () => {
+    roster = form.roster.files[0] ?? null;
+    showChosen();
+  });
   form.addEventListener('dragover', (event) => {
     event.preventDefault();
     form.classList.add('dragging');
@@ -100,6 +125,7 @@ function render() {
     if (csv.length) roster = csv[0];
     const rest = dropped.filter((f) => !csv.includes(f));
     if (rest.length) submissions = rest;
+    showChosen();
   });
   form.addEventListener('submit', (event) => {
     event.preventDefault();
@@ -168,7 +194,10 @@ async function grade(options) {
     });
   }
   render();
-  main.querySelector('.grade-results')?.setAttribute('data-state', outcome.ok ? 'done' : 'failed');
+  const results = main.querySelector('.grade-results');
+  results.setAttribute('data-state', outcome.ok ? 'done' : 'failed');
+  // the reader goes on to what the run gave (or why it gave nothing)
+  (outcome.ok ? results : main.querySelector('.grade-message')).focus({ preventScroll: false });
 }
 
 render();

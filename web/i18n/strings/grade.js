@@ -12,6 +12,7 @@ export const STRINGS = {
     fr: 'Noter aussi un fichier déposé par un autre étudiant que celui qu’il nomme (signalé)',
     en: 'Also grade a file uploaded by another student than the one it names (flagged)',
   },
+  'grade.chosen': { fr: 'Choisi(s) :', en: 'Chosen:' },
   'grade.go': { fr: 'Noter', en: 'Grade' },
   'grade.drop': {
     fr: 'Ou déposez les fichiers sur ce cadre : les .csv vont à la liste, les autres aux remises.',
