@@ -2,6 +2,7 @@
 // and downloads the same gradebook the command line writes from the same files; a bad roster gets its reason in the
 // page's language.
 import { spawnSync } from 'node:child_process';
+import { createRequire } from 'node:module';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -19,6 +20,18 @@ const bin = fileURLToPath(new URL('../../bin/grade-submissions.js', import.meta.
 const COURSE = JSON.parse(readFileSync(new URL('../../course.json', import.meta.url), 'utf8'));
 const WAIT = 60_000;
 const dir = mkdtempSync(join(tmpdir(), 'grade-page-'));
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+/** axe-core's serious and critical violations on the page as it is now. */
+async function seriousViolations() {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
+  return page.evaluate(async () => {
+    const result = await window.axe.run(document, { resultTypes: ['violations'] });
+    return result.violations
+      .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+      .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+  });
+}
 
 let browser;
 let page;
@@ -117,6 +130,7 @@ describe('grade.html', () => {
     const strip = (json) => ({ ...JSON.parse(json), generatedAt: 'x' });
     expect(strip(await text('details.json'))).toEqual(strip(readFileSync(join(out, 'details.json'), 'utf8')));
 
+    expect(await seriousViolations()).toEqual([]);
     await screenshot(page, 'grade-page-desktop');
     await page.setViewportSize(PHONE);
     expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
