@@ -80,3 +80,16 @@ test('a student’s submission opened instead of details.json is named as such',
     reason: 'submission',
   });
 });
+
+test('the files not graded, with their reason’s code to be said in the page’s language', async () => {
+  const { say } = await import('../../web/grader/messages.js');
+  const c = course();
+  const files = [
+    { name: 'ok.json', content: JSON.stringify(studentSubmission(engine, c, { id: 's1' }, {})) },
+    { name: 'bad.json', content: '' },
+  ];
+  const grades = JSON.parse(JSON.stringify(detailsJson(c, gradeClass(engine, c, files, null), engine.version)));
+  const r = classReport(validateGrades(grades).grades, 4);
+  expect(r.rejectedFiles).toEqual([{ file: 'bad.json', code: 'json.empty', params: {}, words: 'empty file' }]);
+  expect(say(r.rejectedFiles[0], 'fr')).toBe('fichier vide');
+});

@@ -81,9 +81,18 @@ export function classReport(grades, bins = 10) {
         .map((r) => ({ key: r.key, count: r.attemptsAfterSolution })),
     }))
     .filter((r) => r.resets || r.attemptsMissing || r.afterSolution.length);
+  // Files not graded, with their reason's code (said in the page's language) or, from an older grader, its words.
+  const rejectedFiles = (grades.rejected ?? [])
+    .filter((r) => isObject(r) && typeof r.file === 'string')
+    .map((r) => ({
+      file: r.file,
+      ...(typeof r.code === 'string' ? { code: r.code, params: isObject(r.params) ? r.params : {} } : {}),
+      words: typeof r.reason === 'string' ? r.reason : '',
+    }));
   return {
     students: students.length,
     records,
+    rejectedFiles,
     missing: (grades.missing ?? []).length,
     rejected: (grades.rejected ?? []).length,
     max,

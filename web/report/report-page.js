@@ -7,6 +7,7 @@ import { mountSiteHeader, renderSiteFooter } from '../app/site-header.js';
 import { escapeHtml as esc } from '../lib/html.js';
 import { classReport, validateGrades } from './class-report.js';
 import { explainMisconception } from './explanations.js';
+import { say } from '../grader/messages.js';
 
 /**
  * The instructor's class report: opens the grader's details.json from the instructor's disk (a file
@@ -105,6 +106,16 @@ function records(r) {
     <p class="muted">${t('report.recordsIntro', lang)}</p><ul class="report-records">${items}</ul></section>`;
 }
 
+/** The files the grader did not grade, each with its reason in the page's language. */
+function rejectedFiles(r) {
+  if (r.rejectedFiles.length === 0) return '';
+  const items = r.rejectedFiles
+    .map((x) => `<li><code>${esc(x.file)}</code> — ${esc(x.code ? say(x, lang) : x.words)}</li>`)
+    .join('');
+  return `<section aria-labelledby="rejected"><h2 id="rejected">${t('report.rejected', lang)}</h2>
+    <ul class="report-records">${items}</ul></section>`;
+}
+
 function render() {
   applyDocumentLanguage(lang);
   document.title = t('report.title', lang);
@@ -117,7 +128,7 @@ function render() {
         median: number(report.median),
         missing: report.missing,
         rejected: report.rejected,
-      })}</p>${distribution(report)}${successRates(report)}${misconceptions(report)}${records(report)}`
+      })}</p>${distribution(report)}${successRates(report)}${misconceptions(report)}${records(report)}${rejectedFiles(report)}`
     : '';
   main.innerHTML = `<h1>${t('report.title', lang)}</h1>
     <p>${t('report.intro', lang)}</p>

@@ -42,6 +42,7 @@ export const STRINGS = {
   'report.times': { fr: '{count} fois', en: '{count} times' },
   'report.unknownCode': { fr: 'Code {code} (sans explication)', en: 'Code {code} (no explanation)' },
   'report.records': { fr: 'Relevés à examiner', en: 'Records to look at' },
+  'report.rejected': { fr: 'Fichiers non notés', en: 'Files not graded' },
   'report.recordsIntro': {
     fr: 'Ce que disent les fichiers des étudiants eux-mêmes. Les essais faits après l’affichage de la solution ne sont pas comptés.',
     en: 'What the students’ own files say. Attempts made after the solution was shown are not counted.',
