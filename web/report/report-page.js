@@ -131,7 +131,7 @@ function render() {
       })}</p>${distribution(report)}${successRates(report)}${misconceptions(report)}${records(report)}${rejectedFiles(report)}`
     : '';
   main.innerHTML = `<h1>${t('report.title', lang)}</h1>
-    <p>${t('report.intro', lang)}</p>
+    <p>${t('report.intro', lang)} <a href="./grade.html">${t('report.gradeLink', lang)}</a></p>
     <p><label class="file-button">${t('report.open', lang)}
       <input type="file" accept=".json,application/json" id="grades-file"></label></p>
     <p class="report-message" role="alert">${esc(message)}</p>

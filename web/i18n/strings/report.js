@@ -5,6 +5,10 @@ export const STRINGS = {
     fr: 'Ouvrez le fichier details.json écrit par le correcteur (npm run grade). Il reste sur votre machine : rien n’est envoyé.',
     en: 'Open the details.json file written by the grader (npm run grade). It stays on your machine: nothing is sent anywhere.',
   },
+  'report.gradeLink': {
+    fr: 'Pas encore de details.json ? Notez la classe dans le navigateur.',
+    en: 'No details.json yet? Grade the class in the browser.',
+  },
   'report.open': { fr: 'Ouvrir details.json', en: 'Open details.json' },
   'report.notJson': { fr: 'Ce fichier n’est pas du JSON lisible.', en: 'This file is not readable JSON.' },
   'report.error.not-grades': {
