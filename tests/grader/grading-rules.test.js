@@ -115,7 +115,7 @@ describe('attempts and dates that cannot be gamed', () => {
     expect(g.results[2]).toMatchObject({ futureAttempts: 1 });
     const r = gradeClass(engine, c, [file('a.json', sub)], null, { now: NOW });
     expect(r.students[0].notes.map((n) => say(n, 'en'))).toEqual([
-      'attempts without a readable date, taken last: l1/frame',
+      'attempts without a readable date, kept in their place in the file: l1/frame',
       'dates in the future (after 2026-12-10T12:00:00.000Z): l2/order',
     ]);
   });

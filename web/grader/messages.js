@@ -175,8 +175,8 @@ export const STRINGS = {
     en: 'exercises listed more than once, merged (the attempt limit holds): {list}',
   },
   'grader.note.bad-dates': {
-    fr: 'essais sans date lisible, comptés en dernier : {list}',
-    en: 'attempts without a readable date, taken last: {list}',
+    fr: 'essais sans date lisible, gardés à leur place dans le fichier : {list}',
+    en: 'attempts without a readable date, kept in their place in the file: {list}',
   },
   'grader.note.future-dates': {
     fr: 'dates dans le futur (après {now}) : {list}',
