@@ -88,8 +88,12 @@ test('the files not graded, with their reason’s code to be said in the page’
     { name: 'ok.json', content: JSON.stringify(studentSubmission(engine, c, { id: 's1' }, {})) },
     { name: 'bad.json', content: '' },
   ];
-  const grades = JSON.parse(JSON.stringify(detailsJson(c, gradeClass(engine, c, files, null), engine.version)));
+  const grades = JSON.parse(
+    JSON.stringify(detailsJson(c, gradeClass(engine, c, files, null), engine.version)),
+  );
   const r = classReport(validateGrades(grades).grades, 4);
-  expect(r.rejectedFiles).toEqual([{ file: 'bad.json', code: 'json.empty', params: {}, words: 'empty file' }]);
+  expect(r.rejectedFiles).toEqual([
+    { file: 'bad.json', code: 'json.empty', params: {}, words: 'empty file' },
+  ]);
   expect(say(r.rejectedFiles[0], 'fr')).toBe('fichier vide');
 });

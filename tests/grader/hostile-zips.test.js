@@ -2,11 +2,14 @@
 // anything is inflated, inflating runs with a cap, nested zips count against the total, and an encrypted, unknown,
 // damaged, linked, hidden or doubled entry is refused alone, with its reason.
 import { inflateSync, strToU8, zipSync } from 'fflate';
-import { describe, expect, test } from 'vitest';
+import { describe, expect, test, vi } from 'vitest';
 import { LIMITS, readZip } from '../../web/grader/zip-entries.js';
 import { say } from '../../web/grader/messages.js';
 import { zlibInflateCapped } from '../../bin/collect-inputs.js';
 import { crc32, deflateBomb, rawZip } from './hostile-zips.js';
+
+// These spawn the command line or inflate megabytes: room for a loaded 2-core machine.
+vi.setConfig({ testTimeout: 120_000, hookTimeout: 120_000 });
 
 const GIB = 1024 ** 3;
 const good = { name: 'Alice_1_assignsubmission_file_/alice.json', content: '{"format":"x"}' };
