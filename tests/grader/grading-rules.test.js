@@ -212,6 +212,11 @@ describe('identity you can trust', () => {
     expect(r.spoofed.map((s) => [s.uploader.name, s.claimed.name, s.allowed])).toEqual([
       ['Bob Durand', 'Alice Martin', false],
     ]);
+    // Bob handed in nothing of his own that could be graded: his grade is left blank (not 0), and said why
+    expect(gradebookCsv(c, r, roster).split('\r\n')).toContain('e002,Bob Durand,');
+    expect(unmatchedCsv(c, r, { lang: 'en' })).toContain(
+      'e002,Bob Durand,,unmatched.rejected-only,"uploaded files, none of which could be graded (see the rejected): grade left blank"',
+    );
     // the explicit override grades it, and says so
     const allowed = gradeClass(engine, c, files, roster, { now: NOW, allowMismatch: true });
     expect(allowed.students[0]).toMatchObject({ file: files[1].name, total: 0 });

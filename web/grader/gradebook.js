@@ -80,9 +80,21 @@ export function classGrader(engine, course, roster, { allowMismatch = false, now
     if (identifierKey(s[identifier])) onRoster.set(identifierKey(s[identifier]), s);
   const uploaders = uploaderIndex(roster ?? []);
   const refuse = (file, r) => rejected.push({ file, ...r });
+  // roster rows that uploaded a file not graded: without a graded one, their grade is left to the instructor
+  const uploadedRejected = new Set();
 
   /** @param {{ name: string, content: string | Uint8Array }} file */
   function add(file) {
+    const before = rejected.length;
+    addFile(file);
+    if (rejected.length > before && roster) {
+      const row = uploaders.find(uploaderOf(file.name));
+      if (row) uploadedRejected.add(row);
+    }
+  }
+
+  /** @param {{ name: string, content: string | Uint8Array }} file */
+  function addFile(file) {
     const parsed = parseSafeJson(file.content);
     if (!parsed.ok) return refuse(file.name, parsed.reason);
     const valid = validateSubmission(parsed.value);
@@ -164,7 +176,9 @@ export function classGrader(engine, course, roster, { allowMismatch = false, now
       a.studentId < b.studentId ? -1 : a.studentId > b.studentId ? 1 : 0,
     );
     const keptRows = new Set(students.map((s) => s.rosterEntry).filter(Boolean));
-    const missing = (roster ?? []).filter((s) => !keptRows.has(s));
+    const missing = (roster ?? [])
+      .filter((s) => !keptRows.has(s))
+      .map((s) => (uploadedRejected.has(s) ? { ...s, uploadedRejected: true } : s));
     return { students, rejected, superseded, missing, spoofed, identifier };
   }
 

@@ -26,7 +26,9 @@ export function scaled(total, max, scaleTo) {
 
 const courseMax = (course) => course.exercises.reduce((s, e) => s + e.points, 0);
 const title = (course) => course.title.en ?? course.id;
-const missingGrade = (course) => (course.missingSubmission === 'zero' ? 0 : '');
+/** A roster student without a graded submission: 0 or blank as the course says, blank when they uploaded files that
+ * could not be graded (a spoofed, damaged or foreign file: the instructor decides, unmatched.csv says why). */
+const missingGrade = (course, m) => (course.missingSubmission === 'zero' && !m?.uploadedRejected ? 0 : '');
 
 /** The students who can go into an import: on the roster with the identifier, or (no roster) with the file's id. */
 function importable(result, roster, identifier) {
@@ -48,7 +50,11 @@ export function gradebookCsv(course, result, roster, { scaleTo } = {}) {
   const max = courseMax(course);
   const rows = [[MOODLE_COLUMN[identifier], 'Full name', `${title(course)} total`]];
   for (const r of importable(result, roster, identifier))
-    rows.push([r.value, r.name, r.graded ? scaled(r.graded.total, max, scaleTo) : missingGrade(course)]);
+    rows.push([
+      r.value,
+      r.name,
+      r.graded ? scaled(r.graded.total, max, scaleTo) : missingGrade(course, r.entry),
+    ]);
   return toCsv(rows);
 }
 
@@ -68,6 +74,9 @@ export function unmatchedCsv(course, result, { lang = 'en' } = {}) {
         '',
         reason('unmatched.no-identifier', { identifier: reason(`identifier.${identifier}`) }),
       );
+  for (const m of result.missing)
+    if (m.uploadedRejected && identifierKey(m[identifier]))
+      add(m[identifier], m.name, '', reason('unmatched.rejected-only'));
   for (const r of result.rejected)
     if (['grade.not-on-roster', 'grade.spoofed', 'grade.anonymous'].includes(r.code))
       add(r.params.id ?? r.params.claimed ?? '', r.params.claimedName ?? '', r.file, r);
@@ -109,7 +118,9 @@ export function worksheetCsv(course, result, worksheet, { scaleTo, lang = 'en' }
   // instructor.
   const identifier = course.studentIdentifier ?? 'idnumber';
   const missingRows = new Set(
-    result.missing.filter((m) => m.participant && identifierKey(m[identifier])).map((m) => m.participant),
+    result.missing
+      .filter((m) => m.participant && identifierKey(m[identifier]) && !m.uploadedRejected)
+      .map((m) => m.participant),
   );
   const max = courseMax(course);
   const rows = [fields];

@@ -203,6 +203,10 @@ export const STRINGS = {
   'grader.feedback.none': { fr: 'Aucune remise.', en: 'No submission.' },
 
   // Rows of the unmatched file (unmatched.csv)
+  'grader.unmatched.rejected-only': {
+    fr: 'a déposé des fichiers dont aucun n’a pu être noté (voir les rejetés) : note laissée vide',
+    en: 'uploaded files, none of which could be graded (see the rejected): grade left blank',
+  },
   'grader.unmatched.no-identifier': {
     fr: 'sur la liste sans {identifier} : aucune ligne d’import ne peut le désigner',
     en: 'on the roster without a {identifier}: no import row can name them',
