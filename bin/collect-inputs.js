@@ -1,73 +1,123 @@
 /**
- * Turns the grader's command-line inputs (submission files, folders, and the .zip an LMS's "download
- * all submissions" gives, folders inside it included) into a flat list of named files in memory.
- * Nothing is extracted to disk, so a zip entry named "../x" cannot write anywhere; it is listed as
- * rejected like every other file that cannot be a submission.
+ * Turns the grader's command-line inputs (submission files, folders, and the .zip an LMS's "download all
+ * submissions" gives, folders and zips inside it included) into a flat list of named files in memory, and a line
+ * for everything that is not one. Nothing is extracted to disk, so a zip entry named "../x" cannot write anywhere.
+ * Zips are read by web/grader/zip-entries.js (sizes checked before inflating, a running cap). On disk, a symbolic
+ * link is followed only to a place inside the inputs given and never twice (so a loop ends), hidden files get a
+ * line, and a file is sized before it is read.
  */
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { basename, join } from 'node:path';
-import { unzipSync } from 'fflate';
-import { MAX_BYTES } from '../web/grader/safe-json.js';
+import { lstatSync, readdirSync, readFileSync, realpathSync, statSync } from 'node:fs';
+import { basename, dirname, isAbsolute, join, relative, sep } from 'node:path';
+import { inflateRawSync } from 'node:zlib';
+import { collector } from '../web/grader/collect-bytes.js';
+import { isHidden, LIMITS } from '../web/grader/zip-entries.js';
 
-const MAX_ZIP_DEPTH = 3;
-const isUnsafe = (name) =>
-  name.startsWith('/') || /^[a-zA-Z]:/.test(name) || name.split(/[\\/]/).includes('..');
+/**
+ * Node's zlib as the zip reader's capped inflater: it stops as soon as the output passes the cap
+ * (maxOutputLength), natively, so a bomb costs milliseconds.
+ * @param {Uint8Array} data @param {number} cap
+ */
+export function zlibInflateCapped(data, cap) {
+  try {
+    const out = inflateRawSync(data, { maxOutputLength: Math.max(1, cap + 1) });
+    return out.length > cap
+      ? { over: true, spent: out.length }
+      : { content: new Uint8Array(out.buffer, out.byteOffset, out.length) };
+  } catch (error) {
+    if (error.code === 'ERR_BUFFER_TOO_LARGE') return { over: true, spent: cap };
+    throw error;
+  }
+}
 
 /**
  * @param {string[]} paths
- * @returns {{ files: { name: string, content: Uint8Array }[], rejected: { file: string, reason: string }[] }}
+ * @param {{ limits?: typeof LIMITS }} [options]
+ * @returns {{ files: { name: string, content: Uint8Array }[], rejected: { file: string, code: string,
+ *   params: object }[] }}
  */
-export function collectInputs(paths) {
-  const files = [];
-  const rejected = [];
+export function collectInputs(paths, { limits = LIMITS } = {}) {
+  const {
+    files,
+    rejected,
+    refuse,
+    tooLarge,
+    addFile: addBytes,
+  } = collector({ limits, inflateRaw: zlibInflateCapped });
 
-  function addZip(name, bytes, depth) {
-    if (depth > MAX_ZIP_DEPTH) return rejected.push({ file: name, reason: 'zip nested too deeply' });
-    let entries;
+  const roots = [];
+  const visited = new Set();
+  const inside = (real) =>
+    roots.some((root) => {
+      const rel = relative(root, real);
+      return rel === '' || !(rel === '..' || rel.startsWith(`..${sep}`) || isAbsolute(rel));
+    });
+
+  function addFile(path, stat) {
+    if (tooLarge(path, stat.size)) return;
+    let bytes;
     try {
-      entries = unzipSync(bytes);
+      bytes = readFileSync(path);
     } catch (error) {
-      return rejected.push({ file: name, reason: `not a readable zip (${error.message})` });
+      refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+      return;
     }
-    const names = Object.keys(entries).filter((n) => !n.endsWith('/'));
-    if (names.length === 0) rejected.push({ file: name, reason: 'the zip holds no files' });
-    for (const entry of names) {
-      const full = `${name}!${entry}`;
-      if (isUnsafe(entry))
-        rejected.push({ file: full, reason: 'unsafe path in the zip (absolute or with "..")' });
-      else addBytes(full, entries[entry], depth + 1);
-    }
+    addBytes(path, bytes);
   }
 
-  function addBytes(name, bytes, depth) {
-    const lower = name.toLowerCase();
-    if (lower.endsWith('.zip')) return addZip(name, bytes, depth);
-    if (basename(lower).startsWith('.') || lower.includes('__macosx/')) return; // OS metadata, not handed in
-    if (!lower.endsWith('.json')) return rejected.push({ file: name, reason: 'not a .json or .zip file' });
-    if (bytes.length > MAX_BYTES)
-      return rejected.push({ file: name, reason: `file too large (${bytes.length} bytes)` });
-    files.push({ name, content: bytes });
-  }
-
-  function addPath(path) {
-    let stat;
+  function addPath(path, given) {
+    let link;
     try {
-      stat = statSync(path);
+      link = lstatSync(path);
     } catch {
-      return rejected.push({ file: path, reason: 'no such file or folder' });
+      return refuse(path, 'input.missing');
     }
+    let real;
+    try {
+      real = realpathSync(path);
+    } catch (error) {
+      return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+    }
+    if (link.isSymbolicLink() && !given) {
+      if (!inside(real)) return refuse(path, 'input.symlink-outside', { target: real });
+      if (visited.has(real)) return refuse(path, 'input.symlink-seen', { target: real });
+    }
+    if (visited.has(real)) return undefined; // the same file named twice on the command line: read once
+    visited.add(real);
+    if (!given && isHidden(basename(path))) return refuse(path, 'input.hidden');
+    const stat = statSync(real);
     if (stat.isDirectory()) {
+      let names;
+      try {
+        names = readdirSync(path).sort();
+      } catch (error) {
+        return refuse(path, 'input.unreadable', { detail: error.code ?? error.message });
+      }
       const before = files.length + rejected.length;
-      for (const entry of readdirSync(path).sort()) addPath(join(path, entry));
-      if (files.length + rejected.length === before)
-        rejected.push({ file: path, reason: 'empty folder: no submission files' });
-    } else if (stat.size > 200 * MAX_BYTES) {
-      rejected.push({ file: path, reason: `file too large (${stat.size} bytes)` });
-    } else {
-      addBytes(path, readFileSync(path), 0);
+      // The real files first, then the links: a link to a file of the inputs is then the one not read twice.
+      const isLink = (entry) => {
+        try {
+          return lstatSync(join(path, entry)).isSymbolicLink();
+        } catch {
+          return false;
+        }
+      };
+      for (const entry of [...names.filter((n) => !isLink(n)), ...names.filter(isLink)])
+        addPath(join(path, entry), false);
+      if (files.length + rejected.length === before) refuse(path, 'input.empty-folder');
+      return undefined;
     }
+    if (!stat.isFile()) return refuse(path, 'input.special');
+    return addFile(path, stat);
   }
 
-  for (const p of paths) addPath(p);
+  for (const p of paths) {
+    try {
+      const real = realpathSync(p);
+      roots.push(statSync(real).isDirectory() ? real : dirname(real));
+    } catch {
+      // reported by addPath
+    }
+  }
+  for (const p of paths) addPath(p.endsWith(sep) && p.length > 1 ? p.slice(0, -1) : p, true);
   return { files, rejected };
 }

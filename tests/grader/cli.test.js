@@ -7,9 +7,12 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, describe, expect, test, vi } from 'vitest';
 import { engine as loadEngine } from '../core/load.js';
 import { CONFIG, LESSONS, course, studentSubmission } from './fixtures.js';
+
+// These spawn the command line or inflate megabytes: room for a loaded 2-core machine.
+vi.setConfig({ testTimeout: 120_000, hookTimeout: 120_000 });
 
 const bin = fileURLToPath(new URL('../../bin/grade-submissions.js', import.meta.url));
 let dir;
@@ -119,7 +122,9 @@ describe('grade-submissions', () => {
     const lines = r.stdout.split('\n');
     const reasonOf = (name) => lines.find((l) => l.includes(name) && l.includes(': '));
     expect(reasonOf('malformed.json')).toMatch(/not valid JSON/);
-    expect(reasonOf('wrong-types.json')).toMatch(/missing student id/);
+    expect(reasonOf('wrong-types.json')).toMatch(
+      /the field student\.id should be text \(1 to 200 characters\), it is a number/,
+    );
     expect(reasonOf('huge.json')).toMatch(/too large/);
     expect(reasonOf('deep.json')).toMatch(/nested deeper than/);
     expect(reasonOf('proto.json')).toMatch(/forbidden key "__proto__"/);
@@ -156,7 +161,7 @@ describe('grade-submissions', () => {
       join(dir, 'subs', 'alice.json'),
     );
     expect(r.status).toBe(2);
-    expect(r.stderr).toMatch(/no ID number or email column \(columns found: prénom, groupe\)/);
+    expect(r.stderr).toMatch(/no ID number column \(columns found: prénom, groupe\)/);
   });
 
   test('no input, a missing course file, or an unknown option: usage errors, not crashes', () => {

@@ -5,6 +5,10 @@ export const STRINGS = {
     fr: 'Ouvrez le fichier details.json écrit par le correcteur (npm run grade). Il reste sur votre machine : rien n’est envoyé.',
     en: 'Open the details.json file written by the grader (npm run grade). It stays on your machine: nothing is sent anywhere.',
   },
+  'report.gradeLink': {
+    fr: 'Pas encore de details.json ? Notez la classe dans le navigateur.',
+    en: 'No details.json yet? Grade the class in the browser.',
+  },
   'report.open': { fr: 'Ouvrir details.json', en: 'Open details.json' },
   'report.notJson': { fr: 'Ce fichier n’est pas du JSON lisible.', en: 'This file is not readable JSON.' },
   'report.error.not-grades': {
@@ -42,6 +46,7 @@ export const STRINGS = {
   'report.times': { fr: '{count} fois', en: '{count} times' },
   'report.unknownCode': { fr: 'Code {code} (sans explication)', en: 'Code {code} (no explanation)' },
   'report.records': { fr: 'Relevés à examiner', en: 'Records to look at' },
+  'report.rejected': { fr: 'Fichiers non notés', en: 'Files not graded' },
   'report.recordsIntro': {
     fr: 'Ce que disent les fichiers des étudiants eux-mêmes. Les essais faits après l’affichage de la solution ne sont pas comptés.',
     en: 'What the students’ own files say. Attempts made after the solution was shown are not counted.',
