@@ -8,7 +8,7 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { BATCH_API, CORE_API, KIND_TYPES, TYPE_FIELDS } from '../web/core/core-api-table.js';
+import { BATCH_API, BATCH_SAMPLERS, CORE_API, KIND_TYPES, TYPE_FIELDS } from '../web/core/core-api-table.js';
 import {
   EULER_SEQUENCES,
   PROPER_EULER_SEQUENCES,
@@ -69,6 +69,11 @@ export function generateDts() {
     const per = inputs.map(([input, stride]) => `${input} ${stride}`).join(', ');
     lines.push(`  /** ${per} numbers per item → ${out} */`);
     lines.push(`  ${name}(${args.filter(Boolean).join(', ')}): Float64Array;`);
+  }
+  for (const { name, leading, out, doc } of BATCH_SAMPLERS) {
+    const args = ['n: number', 'seed: number', tsArgs(leading), 'out?: Float64Array'].filter(Boolean);
+    lines.push(`  /** ${jsdoc(doc)}: n items of ${out} numbers */`);
+    lines.push(`  ${name}(${args.join(', ')}): Float64Array;`);
   }
   lines.push(
     "  /** Buffers in the module's memory for `capacity` items of one batch, filled in place (no copies). */",
@@ -174,6 +179,19 @@ export function generateDocTables() {
   for (const { name, leading, inputs, out: per } of BATCH_API) {
     const names = [...leading.map(([n]) => n), ...inputs.map(([n]) => n), 'out?'].join(', ');
     out.push(`| \`batch.${name}(${names})\` | ${inputs.map(([, s]) => s).join(', ')} | ${per} |`);
+  }
+  out.push(
+    '',
+    'Samplers: `batch.<name>(n, seed, ...leading, out?)` draws n rotations from `seed` (a whole number from 0 to',
+    "2^53) with the core's PRNG (the exercises' xoshiro256**), so a seed gives the same numbers natively and in every",
+    'browser.',
+    '',
+    '| function | result per item | notes |',
+    '| --- | --- | --- |',
+  );
+  for (const { name, leading, out: per, doc } of BATCH_SAMPLERS) {
+    const names = ['n', 'seed', ...leading.map(([n]) => n), 'out?'].join(', ');
+    out.push(`| \`batch.${name}(${names})\` | ${per} | ${doc} |`);
   }
   return out.join('\n');
 }

@@ -15,10 +15,14 @@ set(ROT_SOURCES
   src/matrix.cpp
   src/normalization.cpp
   src/number_reader.cpp
-  src/quaternion.cpp)
+  src/quaternion.cpp
+  src/rotation_space.cpp
+  # The exercises' PRNG, shared with the core's seeded samplers (rot/rotation_space.hpp).
+  src/exercise/random.cpp)
 # The exercise engine: its own library and its own wasm module (loaded only when an exercise opens).
 # Each kind is a folder of src/exercise/kinds/ with its kind.cpp and its test specification spec.cpp.
 file(GLOB EXERCISE_SOURCES CONFIGURE_DEPENDS src/exercise/*.cpp src/exercise/kinds/*/kind.cpp)
+list(REMOVE_ITEM EXERCISE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/exercise/random.cpp)  # in ROT_SOURCES
 file(GLOB EXERCISE_SPECS CONFIGURE_DEPENDS src/exercise/kinds/*/spec.cpp)
 
 # The one list of kinds, made from the folders: a folder kinds/<some-kind>/ is the kind whose kind.cpp

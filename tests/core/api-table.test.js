@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import createRotationCore from '../../web/core/gen/rotcore.mjs';
-import { BATCH_API, CORE_FUNCTIONS, TYPE_FIELDS } from '../../web/core/core-api-table.js';
+import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS, TYPE_FIELDS } from '../../web/core/core-api-table.js';
 import {
   EULER_SEQUENCES,
   PROPER_EULER_SEQUENCES,
@@ -38,6 +38,7 @@ describe('the table and the bindings', () => {
       'version',
       ...CORE_FUNCTIONS.map((f) => (f.custom ? `batch_${f.name}` : f.name)),
       ...BATCH_API.map((b) => `batch_${b.name}`),
+      ...BATCH_SAMPLERS.map((b) => `batch_${b.name}`),
     ];
     expect([...bound].sort()).toEqual([...listed].sort());
   });
@@ -45,7 +46,12 @@ describe('the table and the bindings', () => {
   it('gives the facade every function of the table, and the batch every batch entry', () => {
     const own = Object.keys(core).filter((k) => !['version', 'batch', 'exercises'].includes(k));
     expect(own.sort()).toEqual(CORE_FUNCTIONS.map((f) => f.name).sort());
-    expect(Object.keys(core.batch).sort()).toEqual([...BATCH_API.map((b) => b.name), 'workspace'].sort());
+    expect(Object.keys(core.batch).sort()).toEqual(
+      [...BATCH_API, ...BATCH_SAMPLERS]
+        .map((b) => b.name)
+        .concat('workspace')
+        .sort(),
+    );
   });
 
   it('writes rotation-core.d.ts and the reference of docs/core-api.md as the table gives them', () => {

@@ -2,6 +2,7 @@
 
 #include <emscripten/val.h>
 
+#include <cmath>
 #include <vector>
 
 #include "rot/batch.hpp"
@@ -35,6 +36,25 @@ void slerp(Address q0, Address q1, Address t, Address out, int n, bool checked) 
 }
 void quatRotate(Address q, Address v, Address out, int n, bool checked) {
   (checked ? rot::batch::quatRotate : rot::batch::unchecked::quatRotate)(in(q), in(v), outAt(out), n);
+}
+void stereographicFromQuats(Address q, Address out, int n, bool checked) {
+  (checked ? rot::batch::stereographicFromQuats : rot::batch::unchecked::stereographicFromQuats)(
+      in(q), outAt(out), n);
+}
+
+namespace {
+uint64_t seedOf(double seed) {
+  if (!(seed >= 0 && seed <= 9007199254740992.0 && std::floor(seed) == seed))
+    throw InvalidInput("seed must be a whole number from 0 to 2^53, got " + formatNumber(seed));
+  return static_cast<uint64_t>(seed);
+}
+}  // namespace
+
+void randomQuatsUniform(Address out, int n, double seed) {
+  rot::batch::randomQuatsUniform(seedOf(seed), outAt(out), n);
+}
+void randomQuatsEulerUniform(const std::string& seq, Address out, int n, double seed) {
+  rot::batch::randomQuatsEulerUniform(seedOf(seed), seq, outAt(out), n);
 }
 
 namespace {

@@ -23,6 +23,11 @@ void matrixFromEuler(const std::string& seq, const std::string& kind, Address an
                      bool checked);
 void slerp(Address q0, Address q1, Address t, Address out, int n, bool checked);
 void quatRotate(Address q, Address v, Address out, int n, bool checked);
+void stereographicFromQuats(Address q, Address out, int n, bool checked);
+/// Samplers: n quaternions into out (4n numbers). `seed` is a whole number from 0 to 2^53, as JS
+/// numbers hold exactly.
+void randomQuatsUniform(Address out, int n, double seed);
+void randomQuatsEulerUniform(const std::string& seq, Address out, int n, double seed);
 
 val angularSpeedAlong(const std::string& method, const val& q0, const val& q1, int samples);
 /// dqs: n·8 numbers (real w x y z, dual w x y z); weights: n numbers. Returns 8 numbers.

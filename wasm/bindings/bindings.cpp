@@ -169,6 +169,10 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(geodesicAngleMatrices);
   BIND(quatShortestArc);
   BIND(isUnitQuat);
+  BIND(stereographicFromQuat);
+  BIND(quatFromStereographic);
+  BIND(angleFromQuatByAcos);
+  BIND(angleFromQuatByAtan2);
   BIND(lerp);
   BIND(nlerp);
   BIND(slerp);
@@ -188,6 +192,9 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND_BATCH(matrixFromEuler);
   BIND_BATCH(slerp);
   BIND_BATCH(quatRotate);
+  BIND_BATCH(stereographicFromQuats);
+  BIND_BATCH(randomQuatsUniform);
+  BIND_BATCH(randomQuatsEulerUniform);
   BIND_BATCH(angularSpeedAlong);
   BIND_BATCH(dualQuatBlend);
 }

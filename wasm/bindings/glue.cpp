@@ -149,6 +149,11 @@ bool isUnitQuat(const Array4& q, double tolerance) {
   return std::abs(rot::quatNorm(Q(q)) - 1.0) <= tolerance;
 }
 
+Array3 stereographicFromQuat(const Array4& q) { return toArray(rot::stereographicFromQuat(Q(q))); }
+Array4 quatFromStereographic(const Array3& p) { return toArray(rot::quatFromStereographic(V(p))); }
+double angleFromQuatByAcos(const Array4& q) { return rot::angleFromQuatByAcos(Q(q)); }
+double angleFromQuatByAtan2(const Array4& q) { return rot::angleFromQuatByAtan2(Q(q)); }
+
 Array4 lerp(const Array4& q0, const Array4& q1, double t) { return toArray(rot::lerp(Q(q0), Q(q1), t)); }
 Array4 nlerp(const Array4& q0, const Array4& q1, double t) { return toArray(rot::nlerp(Q(q0), Q(q1), t)); }
 Array4 slerp(const Array4& q0, const Array4& q1, double t, bool longWay) {

@@ -136,6 +136,12 @@ Array4 quatShortestArc(const Array3& a, const Array3& b, const Array3& fallbackA
 double geodesicAngleMatrices(const Array9& a, const Array9& b);
 bool isUnitQuat(const Array4& q, double tolerance);
 
+// The space of rotations (rot/rotation_space.hpp)
+Array3 stereographicFromQuat(const Array4& q);
+Array4 quatFromStereographic(const Array3& p);
+double angleFromQuatByAcos(const Array4& q);
+double angleFromQuatByAtan2(const Array4& q);
+
 // Interpolation
 Array4 lerp(const Array4& q0, const Array4& q1, double t);
 Array4 nlerp(const Array4& q0, const Array4& q1, double t);

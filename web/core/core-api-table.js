@@ -458,6 +458,35 @@ export const CORE_API = [
     ],
   },
   {
+    title: 'The space of rotations (S³)',
+    functions: [
+      {
+        name: 'stereographicFromQuat',
+        args: [['q', 'q']],
+        returns: 'Vec3',
+        doc: 'the stereographic projection from the pole $-1$ onto $w = 0$: $p = (x, y, z)/(1 + w) = \\tan\\frac\\theta4\\,u$; identity → origin, half turns → unit sphere, $-q$ → $-p/\\lvert p\\rvert^2$; refuses $q = -1$',
+      },
+      {
+        name: 'quatFromStereographic',
+        args: [['p', 'v3']],
+        returns: 'Quat',
+        doc: 'its inverse $q = (1 - \\lvert p\\rvert^2, 2p)/(1 + \\lvert p\\rvert^2)$, any finite `p` (sign kept: $w < 0$ outside the unit sphere)',
+      },
+      {
+        name: 'angleFromQuatByAcos',
+        args: [['q', 'q']],
+        returns: 'number',
+        doc: "the slide's $\\theta = 2\\cos^{-1} w$ in $[0, 2\\pi]$: only about $10^{-8}$ absolute precision near the identity (every $\\theta \\lesssim 2\\cdot10^{-8}$ reads 0)",
+      },
+      {
+        name: 'angleFromQuatByAtan2',
+        args: [['q', 'q']],
+        returns: 'number',
+        doc: '$\\theta = 2\\,\\mathrm{atan2}(\\lVert v\\rVert, w)$ in $[0, 2\\pi]$: the same angle, precise everywhere',
+      },
+    ],
+  },
+  {
     title: 'Interpolation',
     functions: [
       {
@@ -639,6 +668,28 @@ export const BATCH_API = [
       ['v', 3],
     ],
     out: 3,
+  },
+  { name: 'stereographicFromQuats', leading: [], inputs: [['q', 4]], out: 3 },
+];
+
+/**
+ * The batch samplers (`core.batch.<name>(n, seed, ...leading, out?)`): n rotations drawn with the core's seeded PRNG
+ * (the exercises' xoshiro256**), 4 numbers per item; a seed (a whole number from 0 to 2^53) gives the same numbers
+ * natively and in every browser.
+ * @type {readonly { name: string, leading: ArgSpec[], out: number, doc: string }[]}
+ */
+export const BATCH_SAMPLERS = [
+  {
+    name: 'randomQuatsUniform',
+    leading: [],
+    out: 4,
+    doc: "uniform over rotations (Haar), Shoemake's method; sign as drawn ($w \\ge 0$ not forced)",
+  },
+  {
+    name: 'randomQuatsEulerUniform',
+    leading: [['seq', 'seq']],
+    out: 4,
+    doc: 'intrinsic Euler angles of `seq` each uniform in its range (outer $[-\\pi, \\pi)$, middle $[0, \\pi]$ or $[-\\frac\\pi2, \\frac\\pi2]$): the naive way, NOT uniform',
   },
 ];
 

@@ -92,6 +92,12 @@ export interface RotationBatch {
   slerp(q0: Float64Array, q1: Float64Array, t: Float64Array, out?: Float64Array): Float64Array;
   /** q 4, v 3 numbers per item → 3 */
   quatRotate(q: Float64Array, v: Float64Array, out?: Float64Array): Float64Array;
+  /** q 4 numbers per item → 3 */
+  stereographicFromQuats(q: Float64Array, out?: Float64Array): Float64Array;
+  /** uniform over rotations (Haar), Shoemake's method; sign as drawn ($w \ge 0$ not forced): n items of 4 numbers */
+  randomQuatsUniform(n: number, seed: number, out?: Float64Array): Float64Array;
+  /** intrinsic Euler angles of `seq` each uniform in its range (outer $[-\pi, \pi)$, middle $[0, \pi]$ or $[-\frac\pi2, \frac\pi2]$): the naive way, NOT uniform: n items of 4 numbers */
+  randomQuatsEulerUniform(n: number, seed: number, seq: EulerSequence, out?: Float64Array): Float64Array;
   /** Buffers in the module's memory for `capacity` items of one batch, filled in place (no copies). */
   workspace(name: 'quatMultiply', capacity: number): BatchWorkspace<'a' | 'b'>;
   workspace(name: 'matrixFromQuat', capacity: number): BatchWorkspace<'q'>;
@@ -99,6 +105,7 @@ export interface RotationBatch {
   workspace(name: 'matrixFromEuler', capacity: number, seq: EulerSequence, kind: EulerKind): BatchWorkspace<'angles'>;
   workspace(name: 'slerp', capacity: number): BatchWorkspace<'q0' | 'q1' | 't'>;
   workspace(name: 'quatRotate', capacity: number): BatchWorkspace<'q' | 'v'>;
+  workspace(name: 'stereographicFromQuats', capacity: number): BatchWorkspace<'q'>;
 }
 
 /**
@@ -237,6 +244,15 @@ export interface RotationCore {
   quatShortestArc(a: Vec3, b: Vec3, fallbackAxis: Vec3): Quat;
   /** $\lvert\lVert q\rVert - 1\rvert \le$ tolerance */
   isUnitQuat(q: Quat, tolerance?: number): boolean;
+  // The space of rotations (S³)
+  /** the stereographic projection from the pole $-1$ onto $w = 0$: $p = (x, y, z)/(1 + w) = \tan\frac\theta4\,u$; identity → origin, half turns → unit sphere, $-q$ → $-p/\lvert p\rvert^2$; refuses $q = -1$ */
+  stereographicFromQuat(q: Quat): Vec3;
+  /** its inverse $q = (1 - \lvert p\rvert^2, 2p)/(1 + \lvert p\rvert^2)$, any finite `p` (sign kept: $w < 0$ outside the unit sphere) */
+  quatFromStereographic(p: Vec3): Quat;
+  /** the slide's $\theta = 2\cos^{-1} w$ in $[0, 2\pi]$: only about $10^{-8}$ absolute precision near the identity (every $\theta \lesssim 2\cdot10^{-8}$ reads 0) */
+  angleFromQuatByAcos(q: Quat): number;
+  /** $\theta = 2\,\mathrm{atan2}(\lVert v\rVert, w)$ in $[0, 2\pi]$: the same angle, precise everywhere */
+  angleFromQuatByAtan2(q: Quat): number;
   // Interpolation
   /** $(1-t)q_0 + tq_1$, **not** normalized */
   lerp(q0: Quat, q1: Quat, t: number): Quat;

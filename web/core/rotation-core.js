@@ -16,7 +16,7 @@
 import createRotationCore from './gen/rotcore.mjs';
 import { moduleOptions } from './module-options.js';
 
-import { BATCH_API, CORE_FUNCTIONS } from './core-api-table.js';
+import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from './core-api-table.js';
 
 export { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from './euler-sequences.js';
 
@@ -236,6 +236,34 @@ function makeBatch(module) {
     };
   }
 
+  /** batch.<sampler>(n, seed, ...leading, out?): n quaternions drawn from the seed into a fresh array or `out`. */
+  function sampler(entry) {
+    const { name, leading, out: stride } = entry;
+    const fn = `batch.${name}`;
+    const f = module[`batch_${name}`];
+    if (typeof f !== 'function')
+      throw new Error(`the WebAssembly core has no function batch_${name}: rebuild it`);
+    return (n, seed, ...rest) => {
+      if (!Number.isInteger(n) || n < 0)
+        throw new Error(`${fn}: n must be a whole number of items, got ${describe(n)}`);
+      if (!Number.isSafeInteger(seed) || seed < 0)
+        throw new Error(`${fn}: seed must be a whole number from 0 to 2^53, got ${describe(seed)}`);
+      const lead = leading.map(([argName, argKind], i) => checkArg(fn, argName, argKind, rest[i]));
+      const into = rest[leading.length];
+      if (into !== undefined && (!(into instanceof Float64Array) || into.length !== n * stride))
+        throw new Error(`${fn}: out must be a Float64Array of ${n * stride} numbers`);
+      const address = buffer(3, Math.max(8, 8 * n * stride));
+      try {
+        f(...lead, address, n, seed);
+      } catch (err) {
+        rethrow(fn, err);
+      }
+      const result = into ?? new Float64Array(n * stride);
+      result.set(module.HEAPF64.subarray(address / 8, address / 8 + n * stride));
+      return result;
+    };
+  }
+
   const entries = Object.fromEntries(BATCH_API.map((entry) => [entry.name, entry]));
 
   /** batch.workspace(name, capacity, ...leading): buffers in the module's memory, filled in place. */
@@ -304,6 +332,7 @@ function makeBatch(module) {
   /** @type {Record<string, any>} */
   const batch = {};
   for (const entry of BATCH_API) batch[entry.name] = copying(entry);
+  for (const entry of BATCH_SAMPLERS) batch[entry.name] = sampler(entry);
   batch.workspace = workspace;
   return batch;
 }

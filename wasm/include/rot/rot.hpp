@@ -10,6 +10,7 @@
 #include "rot/matrix.hpp"
 #include "rot/normalization.hpp"
 #include "rot/quaternion.hpp"
+#include "rot/rotation_space.hpp"
 #include "rot/types.hpp"
 
 namespace rot {
