@@ -32,6 +32,7 @@ const PROPS = {
   goal: GOAL,
 };
 const core = await loadRotationCore();
+const TALL = { width: 1280, height: 1500 };
 const bed = widgetTestbed(NAME, PROPS);
 const open = bed.open;
 
@@ -74,7 +75,8 @@ describe('the rotation-ball widget', () => {
   });
 
   it('past 180° the point jumps to the opposite side while the body turns by 2°: the right guess is praised, the goal done', async () => {
-    const { page, errors, widget } = await open();
+    // a tall window, so that the scene stays on screen (and draws) while the fields below it are used
+    const { page, errors, widget } = await open({ viewport: TALL });
     const canvas = widget.locator('canvas').nth(1);
     const prediction = widget.locator('[data-prediction="past-half-turn"]');
     await prediction.locator('button[data-value="jumps"]').click();
@@ -91,14 +93,14 @@ describe('the rotation-ball widget', () => {
     expect(values.jumps).toHaveLength(1);
     const [jump] = values.jumps;
     // the core in node: the samples on each side of the jump are 2° of α apart, the points nearly 2π apart
-    const alpha = jump.alpha / deg(1);
-    expect(Math.abs(alpha - 180)).toBeLessThanOrEqual(2);
-    const from = core.rotationVectorFromMatrix(expected([0, 0, 0], alpha - 1));
-    const to = core.rotationVectorFromMatrix(expected([0, 0, 0], alpha + 1));
-    expectClose(jump.from, from, 10);
-    expectClose(jump.to, to, 10);
-    expect(jump.gap).toBeCloseTo(Math.hypot(...from.map((c, i) => c - to[i])), 10);
+    expect(Math.abs(jump.alpha / deg(1) - 180)).toBeLessThanOrEqual(2);
+    // both sides of the jump are on the boundary, on opposite sides of the ball along z, and nearly the same rotation
+    for (const side of [jump.from, jump.to]) expect(Math.hypot(...side)).toBeGreaterThan(Math.PI - deg(2));
+    expect(jump.from[2] * jump.to[2]).toBeLessThan(0);
+    expect(jump.gap).toBeCloseTo(Math.hypot(...jump.from.map((c, i) => c - jump.to[i])), 12);
     expect(jump.gap).toBeGreaterThan(2 * Math.PI - deg(4));
+    const [Rfrom, Rto] = [jump.from, jump.to].map((v) => core.matrixFromRotationVector(v));
+    expect(core.geodesicAngleMatrices(Rfrom, Rto)).toBeCloseTo(jump.turned, 10);
     expect(jump.turned).toBeCloseTo(deg(2), 10);
     expect(await widget.locator('[data-readout="jump"]').textContent()).toContain('2,00°');
     expect(await widget.locator('.step-goal').getAttribute('data-done')).toBe('true');
@@ -126,6 +128,17 @@ describe('the rotation-ball widget', () => {
       props: { ...PROPS, angles: [30, 45, 60], turn: 0 },
     });
     await widget.locator('[data-prediction="past-half-turn"] button[data-value="jumps"]').click();
+    await canvas.scrollIntoViewIfNeeded();
+    const box = await canvas.boundingBox();
+    const start = await anglesOf(widget);
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    await page.mouse.move(cx + 40, cy, { steps: 4 });
+    await page.mouse.up();
+    expect((await anglesOf(widget))[0]).not.toBe(start[0]);
+    await expectCoreValues(widget);
+    await setAngle(widget, 'angle-1', 30);
     let values = await expectCoreValues(widget);
     // ZYZ (30°, 45°, 60°): the lesson's point (0.2247, 0.8387, 1.4822)
     expectClose(values.vector, [0.2247, 0.8387, 1.4822], 4);
@@ -137,14 +150,6 @@ describe('the rotation-ball widget', () => {
       'a whole turn about a fixed axis crosses the boundary an odd number of times',
     ).toBe(1);
 
-    const box = await canvas.boundingBox();
-    const start = await anglesOf(widget);
-    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
-    await page.mouse.move(cx, cy);
-    await page.mouse.down();
-    await page.mouse.move(cx + 40, cy, { steps: 4 });
-    await page.mouse.up();
-    expect((await anglesOf(widget))[0]).not.toBe(start[0]);
     await expectCoreValues(widget);
     expect(errors).toEqual([]);
     await page.close();

@@ -1,10 +1,8 @@
-import { Group } from 'three';
+import { Group, Mesh, MeshBasicMaterial, SphereGeometry } from 'three';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
 import { makePoint, makeSegment, makeDashedLine } from '../../scene/point-marker.js';
-import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { makeTextSprite } from '../../scene/text-sprite.js';
-import { makePolyline } from '../../scene/polyline.js';
 import { disposeObject } from '../../scene/angle-arc.js';
 import { ACCENT, AXIS_COLORS, AXIS_CSS } from '../../scene/colors.js';
 import { setObjectRotation } from '../../scene/adapter.js';
@@ -27,8 +25,23 @@ const SAMPLES_PER_TURN = 180;
 const IDENTITY = 1e-9;
 /** the shells drawn: rotations by 60°, 120° and the boundary, 180° */
 const SHELLS = [PI / 3, (2 * PI) / 3];
-const ANSWERS = ['leaves', 'stops', 'jumps', 'back'];
+/** the answers and their words */
+const ANSWERS = {
+  leaves: 'rotationBall.leaves',
+  stops: 'rotationBall.stops',
+  jumps: 'rotationBall.jumps',
+  back: 'rotationBall.back',
+};
 const BALL_POINT = 0x1f5fd6;
+
+/**
+ * A sphere of equal angle, drawn as a faint solid (a wireframe this size would hide the point).
+ * @param {number} radius @param {number} opacity
+ */
+function makeShell(radius, opacity) {
+  const material = new MeshBasicMaterial({ color: 0x9aa0a6, transparent: true, opacity, depthWrite: false });
+  return new Mesh(new SphereGeometry(radius, 48, 24), material);
+}
 
 const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
@@ -66,12 +79,14 @@ export function mount(host, { core, props, lang, saved, save }) {
     </div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
-      <div class="angles-box"></div>
+      <div class="controls-column">
+        <div class="angles-box"></div>
+        <div class="prediction-box"></div>
+      </div>
       <div class="readout-column" aria-live="polite">
         <p class="readout-formula" data-readout="vector"></p>
         <p class="readout-line" data-readout="angle"></p>
         <p class="readout-line" data-readout="axis"></p>
-        <div class="prediction-box"></div>
         <div class="revealed" data-reveal="hidden">
           <p class="readout-line" data-readout="jump"></p>
         </div>
@@ -109,10 +124,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   );
 
   // the ball: its boundary (θ = π), two shells of equal angle, the three axes through the centre
-  ballView.scene.add(
-    makeUnitSphere({ radius: PI, opacity: 0.16 }),
-    ...SHELLS.map((radius) => makeUnitSphere({ radius, opacity: 0.07 })),
-  );
+  ballView.scene.add(makeShell(PI, 0.12), ...SHELLS.map((radius) => makeShell(radius, 0.1)));
   ['x', 'y', 'z'].forEach((letter, i) => {
     const e = [0, 1, 2].map((j) => (j === i ? PI : 0));
     const label = makeTextSprite(letter, AXIS_CSS[letter], 0.34);
@@ -126,8 +138,14 @@ export function mount(host, { core, props, lang, saved, save }) {
       label,
     );
   });
-  const marker = makePoint({ label: 'θu', color: BALL_POINT, labelColor: '#1f5fd6', radius: 0.13 });
-  const centre = makePoint({ label: 'I', radius: 0.05, color: 0x55575f });
+  const marker = makePoint({ color: BALL_POINT, radius: 0.13 });
+  const markerLabel = makeTextSprite('θu', '#1f5fd6', 0.42);
+  markerLabel.position.set(0, 0, 0.42);
+  marker.add(markerLabel);
+  const centre = makePoint({ radius: 0.07, color: 0x55575f });
+  const centreLabel = makeTextSprite('I', '#2b2b33', 0.36);
+  centreLabel.position.set(0.3, 0, 0.3);
+  centre.add(centreLabel);
   const trail = new Group(); // rebuilt on each change, shown once the student guessed
   ballView.scene.add(marker, centre, trail);
 
@@ -135,7 +153,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     lang,
     name: 'past-half-turn',
     question: 'rotationBall.question',
-    choices: ANSWERS.map((value) => ({ value, label: `rotationBall.${value}` })),
+    choices: Object.entries(ANSWERS).map(([value, label]) => ({ value, label })),
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -216,16 +234,10 @@ export function mount(host, { core, props, lang, saved, save }) {
     const sofar = trailOf(start, degToRad(turn));
     clear();
     if (prediction.revealed) {
-      // the trail, broken at each jump, and a dashed line across the ball between the two sides of the jump
-      let run = [sofar.points[0]];
-      for (let k = 1; k < sofar.points.length; k++) {
-        if (distance(sofar.points[k], sofar.points[k - 1]) > PI) {
-          if (run.length > 1) trail.add(makePolyline(run, { color: ACCENT }));
-          run = [];
-        }
-        run.push(sofar.points[k]);
-      }
-      if (run.length > 1) trail.add(makePolyline(run, { color: ACCENT }));
+      // the trail, a tube from sample to sample, broken at each jump (those two samples are the same rotation)
+      for (let k = 1; k < sofar.points.length; k++)
+        if (distance(sofar.points[k], sofar.points[k - 1]) <= PI)
+          trail.add(makeSegment(sofar.points[k - 1], sofar.points[k], { color: ACCENT, radius: 0.035 }));
       for (const jump of sofar.jumps)
         trail.add(makeDashedLine(jump.from, jump.to, { color: ACCENT, opacity: 0.6 }));
     }

@@ -1,0 +1,315 @@
+import { Group, Mesh, MeshBasicMaterial, SphereGeometry } from 'three';
+import { makeFrameAxes } from '../../scene/frame-axes.js';
+import { makeAsymmetricBody } from '../../scene/body.js';
+import { makePoint, makeDashedLine } from '../../scene/point-marker.js';
+import { makePointCloud } from '../../scene/point-cloud.js';
+import { disposeObject } from '../../scene/angle-arc.js';
+import { ACCENT } from '../../scene/colors.js';
+import { setObjectRotation } from '../../scene/adapter.js';
+import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
+import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
+import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
+import { degToRad, radToDeg } from '../../controls/format/units.js';
+import { formatNumber } from '../../controls/format/format.js';
+import { formatVector } from '../../controls/format/format-vector.js';
+import { t } from '../../i18n/i18n.js';
+import './hypersphere-projection.css';
+
+/** projected points further than this from the centre are not drawn (−1 goes to infinity) */
+const CLIP = 3;
+/** a point of the draw is in the body's slice when its w is this close to the body's */
+const SLICE = 0.02;
+/** the rotations near the body: those of the draw within this angle of the identity, composed with q */
+const NEAR_ANGLE = (25 * Math.PI) / 180;
+/** |p(−q)| this close to 1 is on the unit sphere */
+const ON_SPHERE = 1e-9;
+/** the shells drawn: the rotations by 90°, 180° (the unit sphere) and 270° */
+const SHELLS = [90, 180, 270];
+/** the answers and their words */
+const ANSWERS = {
+  inside: 'hypersphereProjection.inside',
+  onSphere: 'hypersphereProjection.onSphere',
+  outside: 'hypersphereProjection.outside',
+};
+const BLUE = [0.12, 0.37, 0.84];
+const PURPLE = [0.56, 0.27, 0.68];
+const BODY = 0x1f5fd6;
+const TWIN = 0x8e44ad;
+
+/**
+ * A slice of equal angle, drawn as a faint solid sphere (a wireframe this size would hide the points).
+ * @param {number} radius @param {number} color @param {number} opacity
+ */
+function makeShell(radius, color, opacity) {
+  const material = new MeshBasicMaterial({ color, transparent: true, opacity, depthWrite: false });
+  return new Mesh(new SphereGeometry(radius, 48, 24), material);
+}
+
+const lengthOf = (v) => Math.hypot(v[0], v[1], v[2]);
+/** the core refuses to project the pole −1 (it goes to infinity): the same gap as its own */
+const POLE_GAP = 1e-12;
+const atPole = (q) => 1 + q[0] <= POLE_GAP;
+/** the rotations of `quats4` (4 numbers each) that are not the pole −1 */
+const projectable = (quats4) => {
+  const kept = [];
+  for (let i = 0; i < quats4.length / 4; i++) {
+    const q = quats4.subarray(4 * i, 4 * i + 4);
+    if (!atPole(q)) kept.push(...q);
+  }
+  return new Float64Array(kept);
+};
+
+/**
+ * The hypersphere S³ of unit quaternions q = (w, v) = (cos θ/2, sin θ/2 u), seen through the stereographic projection
+ * from the pole −1 onto w = 0 (core.stereographicFromQuat: p = v/(1 + w), |p| = tan θ/4): the identity at the centre,
+ * the half turns on the unit sphere, −1 at infinity. Thousands of uniform rotations (core.batch.randomQuatsUniform,
+ * projected by core.batch.stereographicFromQuats) fill it, blue where w > 0, purple where w < 0; those whose w is
+ * the body's light the slice of its angle, a sphere. The body (Euler angles or a drag, core.quatFromEuler) is the
+ * point q and the same rotation −q; around both, the rotations near the body (q r for the small r of the draw, by
+ * the batch quatMultiply and projection, every change). The student first guesses where −q lies.
+ * Props and their defaults: props.js. Saved: { angles, done }.
+ */
+export function mount(host, { core, props, lang, saved, save }) {
+  const { sequence, kind, count, seed, goal } = props;
+  let angles = props.angles;
+  let language = lang;
+  let done = saved?.done === true;
+
+  const shell = widgetShell(host, {
+    name: 'hypersphere-projection',
+    title: 'hypersphereProjection.title',
+    hint: 'hypersphereProjection.hint',
+    layout: `
+    <div class="goal-box"></div>
+    <div class="hp-scenes">
+      <section class="hp-scene" data-scene="body">
+        <h4 class="hp-scene-title" data-label="bodyTitle"></h4>
+        <div class="scene-box"></div>
+      </section>
+      <section class="hp-scene" data-scene="sphere">
+        <h4 class="hp-scene-title" data-label="sphereTitle"></h4>
+        <div class="scene-box"></div>
+      </section>
+    </div>
+    <p class="scene-hint"></p>
+    <div class="controls-readout">
+      <div class="controls-column">
+        <div class="angles-box"></div>
+        <div class="prediction-box"></div>
+      </div>
+      <div class="readout-column" aria-live="polite">
+        <p class="readout-formula" data-readout="quat"></p>
+        <p class="readout-line" data-readout="angle"></p>
+        <p class="readout-line" data-readout="point"></p>
+        <p class="readout-line" data-readout="slice"></p>
+        <div class="revealed" data-reveal="hidden">
+          <p class="readout-line" data-readout="twin"></p>
+        </div>
+      </div>
+    </div>`,
+  });
+  const revealed = shell.$('.revealed');
+  const readout = (name) => shell.$(`[data-readout="${name}"]`);
+
+  const stepGoal = goal ? new StepGoal({ lang, text: goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
+
+  const bodyView = shell.addScene(
+    shell.$('[data-scene="body"] .scene-box'),
+    (l) => t('hypersphereProjection.bodyScene', l),
+    { cameraPosition: [3.2, 2.3, 1.8] },
+  );
+  const sphereView = shell.addScene(
+    shell.$('[data-scene="sphere"] .scene-box'),
+    (l) => t('hypersphereProjection.sphereScene', l),
+    { cameraPosition: [5.4, 4.0, 3.0] },
+  );
+
+  const body = makeAsymmetricBody();
+  bodyView.scene.add(makeFrameAxes({ labelHeight: 0.24 }), body);
+
+  // The draw, once: n uniform rotations and their projections, from the core's batch functions.
+  const quats = core.batch.randomQuatsUniform(count, seed);
+  const projected = core.batch.stereographicFromQuats(quats);
+  const shown = [];
+  for (let i = 0; i < count; i++) if (lengthOf(projected.subarray(3 * i, 3 * i + 3)) <= CLIP) shown.push(i);
+  const cloudPositions = shown.flatMap((i) => [...projected.subarray(3 * i, 3 * i + 3)]);
+  const cloudColors = shown.flatMap((i) => (quats[4 * i] >= 0 ? BLUE : PURPLE));
+  sphereView.scene.add(makePointCloud(cloudPositions, cloudColors, { size: 0.045, opacity: 0.7 }));
+
+  // The shells: the slices of the rotations by 90°, 180° and 270° about any axis, of radius |p| for one of them.
+  const shellRadii = SHELLS.map((degrees) =>
+    lengthOf(core.stereographicFromQuat(core.quatFromAxisAngle([0, 0, 1], degToRad(degrees)))),
+  );
+  SHELLS.forEach((degrees, i) =>
+    sphereView.scene.add(
+      makeShell(shellRadii[i], degrees === 180 ? ACCENT : 0x9aa0a6, degrees === 180 ? 0.16 : 0.07),
+    ),
+  );
+
+  // The rotations near the identity in the draw: composed with q, they are the rotations near the body.
+  const near = [];
+  for (let i = 0; i < count; i++)
+    if (core.angleFromQuatByAtan2(quats.subarray(4 * i, 4 * i + 4)) <= NEAR_ANGLE) near.push(i);
+  const small = new Float64Array(near.flatMap((i) => [...quats.subarray(4 * i, 4 * i + 4)]));
+
+  const markerQ = makePoint({ label: 'q', color: BODY, labelColor: '#1f5fd6', radius: 0.09 });
+  const markerMinus = makePoint({ label: '−q', color: TWIN, labelColor: '#8e44ad', radius: 0.09 });
+  const centre = makePoint({ label: 'I', radius: 0.035, color: 0x55575f });
+  const live = new Group(); // the slice, the neighbourhoods of q and −q: rebuilt on each change
+  sphereView.scene.add(markerQ, markerMinus, centre, live);
+
+  const prediction = new Prediction({
+    lang,
+    name: 'opposite-point',
+    question: 'hypersphereProjection.question',
+    choices: Object.entries(ANSWERS).map(([value, label]) => ({ value, label })),
+    onCommit: () => update(),
+    onReset: () => update(),
+  });
+  shell.$('.prediction-box').append(prediction.element);
+
+  const euler = mountEulerAngles(shell.$('.angles-box'), { sequence, kind, angles, lang }, (next) => {
+    angles = next;
+    update();
+  });
+  bodyView.enableObjectDrag([body], (dx, dy) => euler.dragBy(dx, dy));
+
+  /** the projections of `quats4` (4 numbers per rotation) that are within CLIP, as positions for a cloud */
+  function projectedWithin(quats4) {
+    const p = core.batch.stereographicFromQuats(quats4);
+    const positions = [];
+    for (let i = 0; i < p.length / 3; i++) {
+      const point = p.subarray(3 * i, 3 * i + 3);
+      if (lengthOf(point) <= CLIP) positions.push(...point);
+    }
+    return positions;
+  }
+
+  function clear() {
+    for (const child of [...live.children]) {
+      live.remove(child);
+      disposeObject(child);
+    }
+  }
+
+  function update() {
+    const q = core.quatFromEuler(sequence, kind, angles.map(degToRad));
+    const minusQ = q.map((c) => -c);
+    setObjectRotation(body, core.matrixFromQuat(q));
+    bodyView.requestRender();
+
+    const theta = core.angleFromQuatByAtan2(q);
+    // q or −q is the pole −1 when the body is where it started: that one goes to infinity (null here)
+    const p = atPole(q) ? null : core.stereographicFromQuat(q);
+    const pMinus = atPole(minusQ) ? null : core.stereographicFromQuat(minusQ);
+    const answer =
+      pMinus === null || lengthOf(pMinus) > 1 + ON_SPHERE
+        ? 'outside'
+        : lengthOf(pMinus) < 1 - ON_SPHERE
+          ? 'inside'
+          : 'onSphere';
+    if (prediction.revealed) prediction.judge(prediction.committed === answer);
+    revealed.dataset.reveal = prediction.revealed ? 'shown' : 'hidden';
+
+    markerQ.visible = p !== null && lengthOf(p) <= CLIP;
+    if (p) markerQ.position.set(...p);
+    markerMinus.visible = prediction.revealed && pMinus !== null && lengthOf(pMinus) <= CLIP;
+    if (pMinus) markerMinus.position.set(...pMinus);
+
+    // the slice of the body's angle: the drawn rotations whose w is the body's
+    const slice = shown.filter((i) => Math.abs(quats[4 * i] - q[0]) < SLICE);
+    // the rotations near the body, q r, and the same rotations −q r (the batch product, then the batch projection)
+    const n = small.length / 4;
+    const repeated = new Float64Array(4 * n);
+    for (let i = 0; i < n; i++) repeated.set(q, 4 * i);
+    const nearQ = core.batch.quatMultiply(repeated, small);
+    const nearMinus = nearQ.map((c) => -c);
+    const bodyColour = (positions) => positions.map((_, k) => BLUE[k % 3]);
+    const twinColour = (positions) => positions.map((_, k) => PURPLE[k % 3]);
+
+    clear();
+    live.add(
+      makePointCloud(
+        slice.flatMap((i) => [...projected.subarray(3 * i, 3 * i + 3)]),
+        slice.flatMap(() => [0.88, 0.54, 0]),
+        { size: 0.08, opacity: 1 },
+      ),
+    );
+    const nearPositions = projectedWithin(projectable(nearQ));
+    live.add(makePointCloud(nearPositions, bodyColour(nearPositions), { size: 0.06 }));
+    if (prediction.revealed) {
+      const twinPositions = projectedWithin(projectable(nearMinus));
+      live.add(makePointCloud(twinPositions, twinColour(twinPositions), { size: 0.06 }));
+      if (p && pMinus && lengthOf(pMinus) <= CLIP && lengthOf(p) <= CLIP)
+        live.add(makeDashedLine(p, pMinus, { color: 0x55575f, opacity: 0.7 }));
+    }
+    sphereView.requestRender();
+
+    const degreesText = (radians) => `${formatNumber(radToDeg(radians), language, 2)}°`;
+    const norm = core.quatNorm(q);
+    readout('quat').textContent = t('hypersphereProjection.quat', language, {
+      q: formatVector(q, language),
+      norm2: formatNumber(norm * norm, language, 6),
+    });
+    readout('angle').textContent = t('hypersphereProjection.angle', language, { theta: degreesText(theta) });
+    readout('point').textContent =
+      p === null
+        ? t('hypersphereProjection.qAtInfinity', language)
+        : t('hypersphereProjection.point', language, {
+            p: formatVector(p, language),
+            length: formatNumber(lengthOf(p), language, 4),
+          });
+    // the slice w = −1 is the pole alone, at infinity: nothing to say of its radius
+    readout('slice').textContent =
+      p === null
+        ? ''
+        : t('hypersphereProjection.slice', language, {
+            w: formatNumber(q[0], language, 3),
+            theta: degreesText(theta),
+            radius: formatNumber(lengthOf(p), language, 4),
+            count: String(slice.length),
+            total: String(count),
+          });
+    readout('twin').textContent =
+      pMinus === null || p === null
+        ? t(pMinus === null ? 'hypersphereProjection.atInfinity' : 'hypersphereProjection.atCentre', language)
+        : t('hypersphereProjection.twin', language, {
+            p: formatVector(pMinus, language),
+            length: formatNumber(lengthOf(pMinus), language, 4),
+            product: formatNumber(lengthOf(p) * lengthOf(pMinus), language, 4),
+          });
+
+    if (prediction.revealed) done = true;
+    stepGoal?.setDone(done);
+    revealed.dataset.values = JSON.stringify({
+      q,
+      minusQ,
+      theta,
+      p,
+      pMinus,
+      answer,
+      count,
+      drawn: shown.length,
+      slice: slice.length,
+      near: n,
+      shellRadii,
+    });
+    save({ angles: [...angles], done });
+  }
+
+  function setLanguage(next) {
+    language = next;
+    shell.setLanguage(next);
+    shell.$('[data-label="bodyTitle"]').textContent = t('hypersphereProjection.bodyTitle', next);
+    shell.$('[data-label="sphereTitle"]').textContent = t('hypersphereProjection.sphereTitle', next);
+    euler.setLanguage(next);
+    prediction.setLanguage(next);
+    stepGoal?.setLanguage(next);
+    update();
+  }
+
+  setLanguage(lang);
+  return { setLanguage, destroy: shell.destroy };
+}
