@@ -11,8 +11,10 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // 160,000 B, raised twice by what was measured when it was added: by 6,229 B for rodriguesParts, rodriguesTerms,
 // axisAngleByTrace and axisAngleByAtan2 (lesson 3), and by 11,000 B for the one number reader every widget field uses
 // (8,900 B of reader at -O3, 2,000 B of binding; -Os, -Oz, -O2 for that file were not smaller; libc's strtod, 14,000 B
-// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue).
-const CORE_BUDGET = 177_229;
+// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue); and by 8,336 B for lesson 4's space of
+// rotations (172,070 B → 180,406 B measured: the stereographic projection and its inverse, the two angle readings,
+// batch.stereographicFromQuats and the two seeded samplers with the exercises' PRNG, and their seven bindings).
+const CORE_BUDGET = 185_565;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

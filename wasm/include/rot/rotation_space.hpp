@@ -22,6 +22,7 @@ namespace rot {
 inline constexpr double kStereographicPoleGap = 1e-12;
 
 /// p = (x, y, z)/(1 + w) of the unit quaternion q. Refuses q = −1 (the pole, sent to infinity).
+/// Near the pole 1 + w keeps an absolute error of about ε, so p a relative one of about ε(1 + |p|²).
 Vec3 stereographicFromQuat(const Quat& q);
 /// The unit quaternion ((1 − |p|²), 2p)/(1 + |p|²) whose projection is p (any finite p).
 Quat quatFromStereographic(const Vec3& p);
