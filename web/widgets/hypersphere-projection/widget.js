@@ -32,8 +32,6 @@ const ANSWERS = {
   onSphere: 'hypersphereProjection.onSphere',
   outside: 'hypersphereProjection.outside',
 };
-const BLUE = [0.12, 0.37, 0.84];
-const PURPLE = [0.56, 0.27, 0.68];
 const BODY = 0x1f5fd6;
 const TWIN = 0x8e44ad;
 
@@ -134,9 +132,16 @@ export function mount(host, { core, props, lang, saved, save }) {
   const projected = core.batch.stereographicFromQuats(quats);
   const shown = [];
   for (let i = 0; i < count; i++) if (lengthOf(projected.subarray(3 * i, 3 * i + 3)) <= CLIP) shown.push(i);
-  const cloudPositions = shown.flatMap((i) => [...projected.subarray(3 * i, 3 * i + 3)]);
-  const cloudColors = shown.flatMap((i) => (quats[4 * i] >= 0 ? BLUE : PURPLE));
-  sphereView.scene.add(makePointCloud(cloudPositions, cloudColors, { size: 0.045, opacity: 0.7 }));
+  const positionsOf = (indices) =>
+    new Float64Array(indices.flatMap((i) => [...projected.subarray(3 * i, 3 * i + 3)]));
+  // w ≥ 0 (angles up to 180°, inside the unit sphere) in blue, w < 0 (their opposites, outside) in purple
+  const positive = shown.filter((i) => quats[4 * i] >= 0);
+  const negative = shown.filter((i) => quats[4 * i] < 0);
+  const cloudPlus = makePointCloud(positive.length, { color: BODY, size: 0.045, opacity: 0.6 });
+  const cloudMinus = makePointCloud(negative.length, { color: TWIN, size: 0.045, opacity: 0.6 });
+  cloudPlus.set(positionsOf(positive));
+  cloudMinus.set(positionsOf(negative));
+  sphereView.scene.add(cloudPlus.object, cloudMinus.object);
 
   // The shells: the slices of the rotations by 90°, 180° and 270° about any axis, of radius |p| for one of them.
   const shellRadii = SHELLS.map((degrees) =>
@@ -157,8 +162,20 @@ export function mount(host, { core, props, lang, saved, save }) {
   const markerQ = makePoint({ label: 'q', color: BODY, labelColor: '#1f5fd6', radius: 0.09 });
   const markerMinus = makePoint({ label: '−q', color: TWIN, labelColor: '#8e44ad', radius: 0.09 });
   const centre = makePoint({ label: 'I', radius: 0.035, color: 0x55575f });
-  const live = new Group(); // the slice, the neighbourhoods of q and −q: rebuilt on each change
-  sphereView.scene.add(markerQ, markerMinus, centre, live);
+  // the slice, the neighbourhoods of q and −q: their buffers rewritten on each change; the line q — −q rebuilt
+  const sliceCloud = makePointCloud(shown.length, { color: ACCENT, size: 0.08, opacity: 1 });
+  const nearCloud = makePointCloud(near.length, { color: BODY, size: 0.06, opacity: 0.9 });
+  const twinCloud = makePointCloud(near.length, { color: TWIN, size: 0.06, opacity: 0.9 });
+  const live = new Group();
+  sphereView.scene.add(
+    markerQ,
+    markerMinus,
+    centre,
+    sliceCloud.object,
+    nearCloud.object,
+    twinCloud.object,
+    live,
+  );
 
   const prediction = new Prediction({
     lang,
@@ -184,7 +201,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       const point = p.subarray(3 * i, 3 * i + 3);
       if (lengthOf(point) <= CLIP) positions.push(...point);
     }
-    return positions;
+    return new Float64Array(positions);
   }
 
   function clear() {
@@ -226,25 +243,13 @@ export function mount(host, { core, props, lang, saved, save }) {
     for (let i = 0; i < n; i++) repeated.set(q, 4 * i);
     const nearQ = core.batch.quatMultiply(repeated, small);
     const nearMinus = nearQ.map((c) => -c);
-    const bodyColour = (positions) => positions.map((_, k) => BLUE[k % 3]);
-    const twinColour = (positions) => positions.map((_, k) => PURPLE[k % 3]);
 
+    sliceCloud.set(positionsOf(slice));
+    nearCloud.set(projectedWithin(projectable(nearQ)));
+    twinCloud.set(prediction.revealed ? projectedWithin(projectable(nearMinus)) : new Float64Array(0));
     clear();
-    live.add(
-      makePointCloud(
-        slice.flatMap((i) => [...projected.subarray(3 * i, 3 * i + 3)]),
-        slice.flatMap(() => [0.88, 0.54, 0]),
-        { size: 0.08, opacity: 1 },
-      ),
-    );
-    const nearPositions = projectedWithin(projectable(nearQ));
-    live.add(makePointCloud(nearPositions, bodyColour(nearPositions), { size: 0.06 }));
-    if (prediction.revealed) {
-      const twinPositions = projectedWithin(projectable(nearMinus));
-      live.add(makePointCloud(twinPositions, twinColour(twinPositions), { size: 0.06 }));
-      if (p && pMinus && lengthOf(pMinus) <= CLIP && lengthOf(p) <= CLIP)
-        live.add(makeDashedLine(p, pMinus, { color: 0x55575f, opacity: 0.7 }));
-    }
+    if (prediction.revealed && p && pMinus && lengthOf(pMinus) <= CLIP && lengthOf(p) <= CLIP)
+      live.add(makeDashedLine(p, pMinus, { color: 0x55575f, opacity: 0.7 }));
     sphereView.requestRender();
 
     const degreesText = (radians) => `${formatNumber(radToDeg(radians), language, 2)}°`;
