@@ -63,7 +63,7 @@ describe('the hypersphere-projection widget', () => {
       expectClose([...p], project(quats.subarray(4 * i, 4 * i + 4)), 9);
       if (lengthOf(p) <= 3) {
         drawn++;
-        if (Math.abs(quats[4 * i] - values.q[0]) < 0.02) slice++;
+        if (Math.abs(quats[4 * i] - values.q[0]) < 0.03) slice++;
       }
     }
     expect(values.drawn).toBe(drawn);

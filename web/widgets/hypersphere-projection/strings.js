@@ -19,8 +19,8 @@ export const STRINGS = {
   'hypersphereProjection.bodyTitle': { fr: 'L’objet', en: 'The body' },
   'hypersphereProjection.sphereTitle': { fr: 'S³ projetée depuis −1', en: 'S³ projected from −1' },
   'hypersphereProjection.hint': {
-    fr: 'Glisser sur l’objet : le tourner. Glisser ailleurs : tourner la vue. Sphère orange : les demi-tours ; en bleu les rotations de moins de 180°, en violet leurs opposés ; en orange vif, la tranche de l’angle de l’objet.',
-    en: 'Drag the body: turn it. Drag elsewhere: turn the view. Orange sphere: the half turns; in blue the rotations by less than 180°, in purple their opposites; in bright orange, the slice of the body’s angle.',
+    fr: 'Glisser sur l’objet : le tourner. Glisser ailleurs : tourner la vue. Sphère orange : les demi-tours ; en bleu les points où w > 0, en violet ceux où w < 0 ; en vert, la tranche de l’angle de l’objet.',
+    en: 'Drag the body: turn it. Drag elsewhere: turn the view. Orange sphere: the half turns; in blue the points where w > 0, in purple those where w < 0; in green, the slice of the body’s angle.',
   },
   'hypersphereProjection.question': {
     fr: 'q est le point de l’objet. Où est −q dans la projection ?',
@@ -42,8 +42,8 @@ export const STRINGS = {
     en: 'q projected: p = {p}, |p| = {length}',
   },
   'hypersphereProjection.slice': {
-    fr: 'Tranche w = {w} : les rotations de {theta}, projetées sur la sphère de rayon {radius} ; {count} des {total} points tirés en sont à moins de 0,02 en w.',
-    en: 'Slice w = {w}: the rotations by {theta}, projected onto the sphere of radius {radius}; {count} of the {total} points drawn are within 0.02 of it in w.',
+    fr: 'Tranche w = {w} : les rotations de {theta}, projetées sur la sphère de rayon {radius} ; {count} des {total} points tirés en sont à moins de 0,03 en w.',
+    en: 'Slice w = {w}: the rotations by {theta}, projected onto the sphere of radius {radius}; {count} of the {total} points drawn are within 0.03 of it in w.',
   },
   'hypersphereProjection.twin': {
     fr: '−q projeté : {p}, |p| = {length} ; |p(q)| × |p(−q)| = {product}. Autour de q et de −q, les mêmes rotations voisines de l’objet.',

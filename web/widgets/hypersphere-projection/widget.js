@@ -19,7 +19,7 @@ import './hypersphere-projection.css';
 /** projected points further than this from the centre are not drawn (−1 goes to infinity) */
 const CLIP = 3;
 /** a point of the draw is in the body's slice when its w is this close to the body's */
-const SLICE = 0.02;
+const SLICE = 0.03;
 /** the rotations near the body: those of the draw within this angle of the identity, composed with q */
 const NEAR_ANGLE = (25 * Math.PI) / 180;
 /** |p(−q)| this close to 1 is on the unit sphere */
@@ -34,6 +34,8 @@ const ANSWERS = {
 };
 const BODY = 0x1f5fd6;
 const TWIN = 0x8e44ad;
+/** the slice of the body's angle: green, apart from the blue and purple of the draw and the orange of the half turns */
+const SLICE_COLOR = 0x00796b;
 
 /**
  * A slice of equal angle, drawn as a faint solid sphere (a wireframe this size would hide the points).
@@ -137,8 +139,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   // w ≥ 0 (angles up to 180°, inside the unit sphere) in blue, w < 0 (their opposites, outside) in purple
   const positive = shown.filter((i) => quats[4 * i] >= 0);
   const negative = shown.filter((i) => quats[4 * i] < 0);
-  const cloudPlus = makePointCloud(positive.length, { color: BODY, size: 0.045, opacity: 0.6 });
-  const cloudMinus = makePointCloud(negative.length, { color: TWIN, size: 0.045, opacity: 0.6 });
+  const cloudPlus = makePointCloud(positive.length, { color: BODY, size: 0.04, opacity: 0.35 });
+  const cloudMinus = makePointCloud(negative.length, { color: TWIN, size: 0.04, opacity: 0.35 });
   cloudPlus.set(positionsOf(positive));
   cloudMinus.set(positionsOf(negative));
   sphereView.scene.add(cloudPlus.object, cloudMinus.object);
@@ -159,11 +161,11 @@ export function mount(host, { core, props, lang, saved, save }) {
     if (core.angleFromQuatByAtan2(quats.subarray(4 * i, 4 * i + 4)) <= NEAR_ANGLE) near.push(i);
   const small = new Float64Array(near.flatMap((i) => [...quats.subarray(4 * i, 4 * i + 4)]));
 
-  const markerQ = makePoint({ label: 'q', color: BODY, labelColor: '#1f5fd6', radius: 0.09 });
-  const markerMinus = makePoint({ label: '−q', color: TWIN, labelColor: '#8e44ad', radius: 0.09 });
+  const markerQ = makePoint({ label: 'q', color: BODY, labelColor: '#1f5fd6', radius: 0.12 });
+  const markerMinus = makePoint({ label: '−q', color: TWIN, labelColor: '#8e44ad', radius: 0.12 });
   const centre = makePoint({ label: 'I', radius: 0.035, color: 0x55575f });
   // the slice, the neighbourhoods of q and −q: their buffers rewritten on each change; the line q — −q rebuilt
-  const sliceCloud = makePointCloud(shown.length, { color: ACCENT, size: 0.08, opacity: 1 });
+  const sliceCloud = makePointCloud(shown.length, { color: SLICE_COLOR, size: 0.12, opacity: 1 });
   const nearCloud = makePointCloud(near.length, { color: BODY, size: 0.06, opacity: 0.9 });
   const twinCloud = makePointCloud(near.length, { color: TWIN, size: 0.06, opacity: 0.9 });
   const live = new Group();

@@ -99,7 +99,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const globeView = shell.addScene(
     shell.$('[data-scene="globe"] .scene-box'),
     (l) => t('rotationGlobe.globeScene', l),
-    { cameraPosition: [2.6, 1.9, 1.2] },
+    { cameraPosition: [2.25, 1.65, 1.0] },
   );
 
   /** the axis of the plane z = 0 at `degrees` from x: Rz(φ) x, from the core */
