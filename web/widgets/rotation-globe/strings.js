@@ -45,8 +45,8 @@ export const STRINGS = {
     en: 'q = (w, x, y, z) = {q}',
   },
   'rotationGlobe.point': {
-    fr: 'Point du globe (x ; y ; w) = {point}, à {polar} du pôle Nord : θ = 2 × {polar} = {theta}',
-    en: 'Point of the globe (x, y, w) = {point}, {polar} from the North pole: θ = 2 × {polar} = {theta}',
+    fr: 'Point du globe (w ; x ; y) = {point}, à {polar} du pôle Nord : θ = 2 × {polar} = {theta}',
+    en: 'Point of the globe (w, x, y) = {point}, {polar} from the North pole: θ = 2 × {polar} = {theta}',
   },
   'rotationGlobe.south360': {
     fr: 'Un tour complet est au pôle Sud, q = {q} : c’est l’identité, comme le pôle Nord (angle entre les deux rotations : {gap}).',

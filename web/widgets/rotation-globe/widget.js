@@ -228,7 +228,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const degreesText = (radians) => `${formatNumber(radToDeg(radians), language, 2)}°`;
     readout('quat').textContent = t('rotationGlobe.quat', language, { q: formatVector(q, language) });
     readout('point').textContent = t('rotationGlobe.point', language, {
-      point: formatVector(point, language),
+      point: formatVector(q.slice(0, 3), language),
       polar: degreesText(polar),
       theta: degreesText(2 * polar),
     });
