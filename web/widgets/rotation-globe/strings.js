@@ -21,6 +21,10 @@ export const STRINGS = {
     fr: 'Glisser : tourner la vue. En orange, l’équateur : les demi-tours. En haut R⁺ (moins de 180°), en bas R⁻.',
     en: 'Drag: turn the view. In orange, the equator: the half turns. Above R⁺ (less than 180°), below R⁻.',
   },
+  'rotationGlobe.angleLabel': {
+    fr: 'angle de la rotation, de 0° à 360°',
+    en: 'angle of the rotation, from 0° to 360°',
+  },
   'rotationGlobe.angleSpoken': {
     fr: 'angle thêta de la rotation',
     en: 'angle theta of the rotation',

@@ -99,7 +99,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const globeView = shell.addScene(
     shell.$('[data-scene="globe"] .scene-box'),
     (l) => t('rotationGlobe.globeScene', l),
-    { cameraPosition: [2.25, 1.65, 1.0] },
+    { cameraPosition: [2.45, 1.8, 1.05] },
   );
 
   /** the axis of the plane z = 0 at `degrees` from x: Rz(φ) x, from the core */
@@ -264,6 +264,10 @@ export function mount(host, { core, props, lang, saved, save }) {
     shell.setLanguage(next);
     shell.$('[data-label="bodyTitle"]').textContent = t('rotationGlobe.bodyTitle', next);
     shell.$('[data-label="globeTitle"]').textContent = t('rotationGlobe.globeTitle', next);
+    angleInput.setLabel(
+      `${renderTex('\\theta')} — ${t('rotationGlobe.angleLabel', next)}`,
+      t('rotationGlobe.angleLabel', next),
+    );
     azimuthInput.setLabel(
       `${renderTex('\\varphi')} — ${t('rotationGlobe.azimuth', next)}`,
       t('rotationGlobe.azimuth', next),
