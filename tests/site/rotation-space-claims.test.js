@@ -4,7 +4,7 @@
 // site loads it. Each claim is also found, word for word, in both texts.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { core as loadCore } from '../core/load.js';
-import { readLessonFile } from './course-files.js';
+import { readLesson, readLessonFile } from './course-files.js';
 import {
   Rx,
   Ry,
@@ -418,5 +418,49 @@ describe('step random-rotations', () => {
     };
     for (const b of [0.3, 1, 2, 2.8]) expect(volume(0.4, b, -0.7)).toBeCloseTo(Math.sin(b), 4);
     both('proportionnelle à $\\sin\\theta$', 'proportional to $\\sin\\theta$');
+  });
+});
+
+describe('the widgets start where the prose says', () => {
+  const steps = Object.fromEntries(readLesson('rotation-space').steps.map((step) => [step.id, step.widgets]));
+  const props = (step, widget) => steps[step].find((w) => w.widget === widget).props;
+
+  it('the ball: the body at the identity, turned about z from 150° (the prose: from 150° to 200° about z)', () => {
+    const ball = props('rotation-ball', 'rotation-ball');
+    expect(ball.angles).toEqual([0, 0, 0]);
+    expect(ball.turnAxis).toEqual([0, 0, 1]);
+    expect(ball.turn).toBe(150);
+    both('de $150°$ à $200°$', 'from $150°$ to $200°$');
+  });
+
+  it('the distance: the prose’s two ZYX triples', () => {
+    const distance = props('distance', 'rotation-distance');
+    expect([distance.sequence, distance.kind]).toEqual(['ZYX', 'intrinsic']);
+    expect(distance.angles1).toEqual([170, 20, 30]);
+    expect(distance.angles2).toEqual([-170, 20, 30]);
+  });
+
+  it('the hypersphere: a body inside the unit sphere, its −q outside and in view', () => {
+    const { sequence, kind, angles } = props('hypersphere', 'hypersphere-projection');
+    const m = eulerMatrix(
+      sequence,
+      kind,
+      angles.map((a) => a * deg),
+    );
+    const theta = axisAngleOf(m).angle;
+    expect(Math.tan(theta / 4)).toBeLessThan(1);
+    expect(1 / Math.tan(theta / 4)).toBeGreaterThan(1);
+    expect(1 / Math.tan(theta / 4)).toBeLessThan(3);
+  });
+
+  it('every step opens on the goal its widget carries, where it carries one', () => {
+    for (const [step, widgets] of Object.entries(steps))
+      for (const { props: p } of widgets)
+        if (p?.goal) {
+          const words = (text) => text.replace(/[$\\{}]/g, '').replace(/\s+/g, ' ');
+          const section = (text) => text.split(new RegExp(`\\{#${step}\\}`))[1];
+          expect(words(section(fr)), step).toContain(words(p.goal.fr).slice(0, 30));
+          expect(words(section(en)), step).toContain(words(p.goal.en).slice(0, 30));
+        }
   });
 });
