@@ -69,6 +69,8 @@ describe('the hypersphere-projection widget', () => {
     expect(values.drawn).toBe(drawn);
     expect(values.slice).toBe(slice);
     expect(drawn).toBeGreaterThan(3000);
+    // the rotations near the body: 600 of the draw, shrunk towards the identity (their angles × 0.15)
+    expect(values.near).toBe(600);
     expect(await widget.locator('[data-readout="slice"]').textContent()).toContain(`${slice} des 4000`);
     expect(await widget.locator('.revealed').isVisible()).toBe(false);
     expect(errors).toEqual([]);

@@ -20,8 +20,12 @@ import './hypersphere-projection.css';
 const CLIP = 3;
 /** a point of the draw is in the body's slice when its w is this close to the body's */
 const SLICE = 0.03;
-/** the rotations near the body: those of the draw within this angle of the identity, composed with q */
-const NEAR_ANGLE = (25 * Math.PI) / 180;
+/**
+ * The rotations near the body: the first NEAR_COUNT of the draw shrunk towards the identity, r^NEAR_POWER (the core's
+ * quatPow of the canonical r: every angle scaled by 0.15, so all within 27° of the identity), then composed with q.
+ */
+const NEAR_COUNT = 600;
+const NEAR_POWER = 0.15;
 /** |p(−q)| this close to 1 is on the unit sphere */
 const ON_SPHERE = 1e-9;
 /** the shells drawn: the rotations by 90°, 180° (the unit sphere) and 270° */
@@ -155,19 +159,19 @@ export function mount(host, { core, props, lang, saved, save }) {
     ),
   );
 
-  // The rotations near the identity in the draw: composed with q, they are the rotations near the body.
-  const near = [];
-  for (let i = 0; i < count; i++)
-    if (core.angleFromQuatByAtan2(quats.subarray(4 * i, 4 * i + 4)) <= NEAR_ANGLE) near.push(i);
-  const small = new Float64Array(near.flatMap((i) => [...quats.subarray(4 * i, 4 * i + 4)]));
+  // Rotations near the identity, from the draw: composed with q, they are the rotations near the body.
+  const near = Math.min(NEAR_COUNT, count);
+  const small = new Float64Array(4 * near);
+  for (let i = 0; i < near; i++)
+    small.set(core.quatPow(core.quatCanonical([...quats.subarray(4 * i, 4 * i + 4)]), NEAR_POWER), 4 * i);
 
   const markerQ = makePoint({ label: 'q', color: BODY, labelColor: '#1f5fd6', radius: 0.12 });
   const markerMinus = makePoint({ label: '−q', color: TWIN, labelColor: '#8e44ad', radius: 0.12 });
   const centre = makePoint({ label: 'I', radius: 0.035, color: 0x55575f });
   // the slice, the neighbourhoods of q and −q: their buffers rewritten on each change; the line q — −q rebuilt
   const sliceCloud = makePointCloud(shown.length, { color: SLICE_COLOR, size: 0.12, opacity: 1 });
-  const nearCloud = makePointCloud(near.length, { color: BODY, size: 0.06, opacity: 0.9 });
-  const twinCloud = makePointCloud(near.length, { color: TWIN, size: 0.06, opacity: 0.9 });
+  const nearCloud = makePointCloud(near, { color: BODY, size: 0.06, opacity: 0.9 });
+  const twinCloud = makePointCloud(near, { color: TWIN, size: 0.06, opacity: 0.9 });
   const live = new Group();
   sphereView.scene.add(
     markerQ,
