@@ -16,7 +16,6 @@ export const STRINGS = {
     fr: 'Vue grossie 1/θ fois : le point noir est θu, exact, sur la sphère de rayon 1 ; après votre réponse, les deux lectures (orange : 2 acos w, bleu : 2 atan2). Glisser : tourner la vue.',
     en: 'Magnified 1/θ times: the black point is θu, exact, on the sphere of radius 1; after your answer, the two readings (orange: 2 acos w, blue: 2 atan2). Drag: turn the view.',
   },
-  'quatAngle.exponent': { fr: 'exposant : θ = 10^{exponent} rad', en: 'exponent: θ = 10^{exponent} rad' },
   'quatAngle.exponentSpoken': {
     fr: 'exposant de l’angle θ en puissance de dix',
     en: 'exponent of the angle θ as a power of ten',
