@@ -75,7 +75,7 @@ describe('the double-cover widget', () => {
     expect(v.largestBodyMotion).toBeCloseTo(PI, 6);
     expect(await widget.locator('[data-readout="belt"]').textContent()).toContain('q = −1');
     expect((await pixelsAfter(canvas, before)).digest, 'the belt twists').not.toBe(before.digest);
-    expect(await lastSaved(page)).toEqual({ angleDeg: 360 });
+    expect(await lastSaved(page)).toEqual({ angleDeg: 360, done: true });
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -110,6 +110,30 @@ describe('the double-cover widget', () => {
     expect(v.untangle).toBe(0);
     expect(v.beltState).toBe('turned');
     expectReference(v);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('carries the step’s goal when the lesson gives it: done once the student has guessed, and still done on return', async () => {
+    const goal = {
+      fr: 'Voir qu’il faut deux tours pour ramener q en 1.',
+      en: 'See that it takes two turns to bring q back to 1.',
+    };
+    let { page, errors, widget } = await open({ props: { angleDeg: 0, goal } });
+    const status = widget.locator('.step-goal');
+    expect(await status.textContent()).toContain(goal.fr);
+    expect(await status.getAttribute('data-done')).toBe('false');
+    await widget.locator('[data-prediction="after-full-turn"] button[data-value="equator"]').click();
+    expect(await status.getAttribute('data-done')).toBe('true');
+    expect(await lastSaved(page)).toEqual({ angleDeg: 0, done: true });
+    expect(errors).toEqual([]);
+    await page.close();
+    ({ page, errors, widget } = await open({
+      props: { angleDeg: 0, goal },
+      saved: { angleDeg: 90, done: true },
+    }));
+    expect(await widget.locator('.step-goal').getAttribute('data-done')).toBe('true');
+    expect((await values(widget)).angleDeg).toBe(90);
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -63,7 +63,7 @@ describe('the quat-angle-precision widget', () => {
     expect(at8.values.acos).toBe(0);
     expect(at8.errors.acos).toBe(1);
     expect(await widget.locator('[data-recipe="acos"] [data-cell="digits"]').textContent()).toBe('0');
-    expect(await lastSaved(page)).toEqual({ axis: [1, 2, 2], exponent: -8 });
+    expect(await lastSaved(page)).toEqual({ axis: [1, 2, 2], exponent: -8, done: true });
     // the plot has both series
     expect(await widget.locator('.precision-plot polyline').count()).toBe(2);
     expect(errors).toEqual([]);

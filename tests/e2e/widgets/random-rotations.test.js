@@ -117,7 +117,22 @@ describe('the random-rotations widget', () => {
     await widget.locator('input[value="s3"]').check();
     expect((await json(widget.locator('.random-results'))).view).toBe('s3');
     expect((await pixelsAfter(canvas, before)).digest, 'the clouds move to S³').not.toBe(before.digest);
-    expect(await lastSaved(page)).toEqual({ seed: 2, view: 's3' });
+    expect(await lastSaved(page)).toEqual({ seed: 2, view: 's3', done: true });
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('carries the step’s goal when the lesson gives it, done once the student has picked', async () => {
+    const goal = {
+      fr: 'Tirer des rotations uniformément, et le vérifier.',
+      en: 'Draw rotations uniformly, and check it.',
+    };
+    const { page, errors, widget } = await open({ props: { ...PROPS, goal } });
+    const status = widget.locator('.step-goal');
+    expect(await status.getAttribute('data-done')).toBe('false');
+    await widget.locator('[data-prediction="which-uniform"] button[data-value="A"]').click();
+    expect(await status.getAttribute('data-done')).toBe('true');
+    expect(await lastSaved(page)).toEqual({ seed: 1, view: 'ball', done: true });
     expect(errors).toEqual([]);
     await page.close();
   });

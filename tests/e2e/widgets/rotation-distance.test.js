@@ -69,7 +69,7 @@ describe('the rotation-distance widget', () => {
     await setAngle(widget.locator('[data-body="2"]'), 'angle-2', -35);
     await expectReference(widget);
     expect((await pixelsAfter(canvas, before)).digest, 'the second body turns').not.toBe(before.digest);
-    expect(await lastSaved(page)).toEqual({ angles1: [170, 20, 30], angles2: [-170, -35, 30] });
+    expect(await lastSaved(page)).toEqual({ angles1: [170, 20, 30], angles2: [-170, -35, 30], done: true });
     expect(errors).toEqual([]);
     await page.close();
   });

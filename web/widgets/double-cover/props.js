@@ -1,3 +1,5 @@
+import { bilingual } from '../prop-types.js';
+
 export const props = {
   type: 'object',
   description:
@@ -8,8 +10,10 @@ export const props = {
     angleDeg: { type: 'number', minimum: 0, maximum: 720, default: 0 },
     /** whether q on S³ waits for the student's guess */
     predict: { type: 'boolean', default: true },
+    /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */
+    goal: { ...bilingual, default: null },
   },
 };
 
-/** Saved: { angleDeg }. */
+/** Saved: { angleDeg, done } (done: the goal reached). */
 export const saved = ['angleDeg'];

@@ -4,6 +4,7 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { GreatCircle } from '../../controls/great-circle/great-circle.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
@@ -35,9 +36,10 @@ const degrees = (radians, lang) => `${formatNumber(radToDeg(radians), lang, 1)}�
  * the body is back but q = −1; 720° brings q home. Untwisting the belt (half of each plate's turn about an axis that
  * tilts from x to −x) leaves the body still only when q = 1. The student first says where q is after 360°; the
  * circle and q's readouts stay hidden until then.
- * Props and their defaults: props.js. Saved: { angleDeg }.
+ * Props and their defaults: props.js. Saved: { angleDeg, done }.
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, saved, save }) {
+  let done = saved?.done === true;
   let angleDeg = props.angleDeg;
   let untangle = 0;
   let language = lang;
@@ -50,6 +52,7 @@ export function mount(host, { core, props, lang, save }) {
     sceneLabel: 'doubleCover.scene',
     camera: [0.1, -3.4, 1.4],
     layout: `
+    <div class="goal-box"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="cover-controls">
@@ -117,6 +120,9 @@ export function mount(host, { core, props, lang, save }) {
     onReset: () => update(),
   });
   shell.$('.prediction-box').append(prediction.element);
+  // the step's goal, when the lesson gives it here: reached once the student has guessed and seen the result
+  const stepGoal = props.goal ? new StepGoal({ lang, text: props.goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
 
   untangleInput.addEventListener('input', () => {
     stop();
@@ -240,7 +246,9 @@ export function mount(host, { core, props, lang, save }) {
       beltState,
     });
     view.requestRender();
-    save({ angleDeg });
+    if (prediction.revealed) done = true;
+    stepGoal?.setDone(done);
+    save({ angleDeg, done });
   }
 
   function setLanguage(next) {
@@ -248,6 +256,7 @@ export function mount(host, { core, props, lang, save }) {
     shell.setLanguage(next);
     angleInput.setLanguage(next);
     prediction.setLanguage(next);
+    stepGoal?.setLanguage(next);
     shell.$('[data-label="untangle"]').textContent = t('doubleCover.untangleLabel', next);
     shell.$('[data-label="caption"]').textContent = t('doubleCover.circleCaption', next);
     untangleInput.setAttribute('aria-label', t('doubleCover.untangleSpoken', next));

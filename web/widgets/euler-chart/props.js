@@ -1,4 +1,4 @@
-import { degrees, eulerKind, eulerSequence } from '../prop-types.js';
+import { bilingual, degrees, eulerKind, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
@@ -12,8 +12,10 @@ export const props = {
     distanceDeg: { type: 'number', minimum: 0, maximum: 90, default: 30 },
     /** the outer angles φ₀, ψ₀ the circle of triples starts from, degrees */
     outer: { type: 'array', minItems: 2, maxItems: 2, items: degrees, default: [40, 20] },
+    /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */
+    goal: { ...bilingual, default: null },
   },
 };
 
-/** Saved: { distanceDeg }. */
+/** Saved: { distanceDeg, done } (done: the goal reached). */
 export const saved = ['distanceDeg'];

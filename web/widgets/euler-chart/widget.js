@@ -6,6 +6,7 @@ import { makePointCloud } from '../../scene/point-cloud.js';
 import { ACCENT } from '../../scene/colors.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
@@ -32,9 +33,10 @@ const degrees = (value, lang) => `${formatNumber(value, lang, 1)}°`;
  * geodesic angle), gives the orange loop. As d → 0 the loop shrinks to one point and the surface to a line: a whole
  * circle of coordinates, one rotation. The student first says what the loop becomes; its size (core.geodesicAngle)
  * stays hidden until then.
- * Props and their defaults: props.js. Saved: { distanceDeg }.
+ * Props and their defaults: props.js. Saved: { distanceDeg, done }.
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, saved, save }) {
+  let done = saved?.done === true;
   const { sequence, kind, outer } = props;
   const proper = PROPER_EULER_SEQUENCES.includes(sequence);
   let distanceDeg = props.distanceDeg;
@@ -47,6 +49,7 @@ export function mount(host, { core, props, lang, save }) {
     sceneLabel: 'eulerChart.scene',
     camera: [2.2, -2.2, 1.3],
     layout: `
+    <div class="goal-box"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="distance-slot"></div>
@@ -108,6 +111,9 @@ export function mount(host, { core, props, lang, save }) {
     onReset: () => update(),
   });
   shell.$('.prediction-box').append(prediction.element);
+  // the step's goal, when the lesson gives it here: reached once the student has guessed and seen the result
+  const stepGoal = props.goal ? new StepGoal({ lang, text: props.goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
 
   /** the middle angle d away from the lock, degrees */
   const middleAt = (d) => (proper ? d : 90 - d);
@@ -200,7 +206,9 @@ export function mount(host, { core, props, lang, save }) {
       grid: GRID,
     });
     view.requestRender();
-    save({ distanceDeg });
+    if (prediction.revealed) done = true;
+    stepGoal?.setDone(done);
+    save({ distanceDeg, done });
   }
 
   function setLanguage(next) {
@@ -208,6 +216,7 @@ export function mount(host, { core, props, lang, save }) {
     shell.setLanguage(next);
     distanceInput.setLanguage(next);
     prediction.setLanguage(next);
+    stepGoal?.setLanguage(next);
     update();
   }
 

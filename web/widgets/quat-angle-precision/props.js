@@ -1,4 +1,4 @@
-import { vector3 } from '../prop-types.js';
+import { bilingual, vector3 } from '../prop-types.js';
 
 export const props = {
   type: 'object',
@@ -10,8 +10,10 @@ export const props = {
     axis: { ...vector3, default: [1, 2, 2] },
     /** θ = 10^exponent radians */
     exponent: { type: 'number', minimum: -12, maximum: 0, default: -3 },
+    /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */
+    goal: { ...bilingual, default: null },
   },
 };
 
-/** Saved: { axis, exponent }. */
+/** Saved: { axis, exponent, done } (done: the goal reached). */
 export const saved = ['axis', 'exponent'];

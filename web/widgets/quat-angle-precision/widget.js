@@ -6,6 +6,7 @@ import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import { renderTex } from '../../content/tex.js';
@@ -66,9 +67,10 @@ function significant(value, lang, digits) {
  * now, and for every θ from 10⁻¹² to 1 on a log–log plot; the scene magnifies θu 1/θ times, so that the exact point
  * sits at u and each reading where it lands. The student first says which reading loses its digits; the readings
  * stay hidden until then, and the verdict is what the core's readings at θ = 10⁻⁶ say.
- * Props and their defaults: props.js. Saved: { axis, exponent }.
+ * Props and their defaults: props.js. Saved: { axis, exponent, done }.
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, saved, save }) {
+  let done = saved?.done === true;
   let axis = props.axis;
   let exponent = props.exponent;
   let language = lang;
@@ -80,6 +82,7 @@ export function mount(host, { core, props, lang, save }) {
     sceneLabel: 'quatAngle.scene',
     camera: [1.6, -2.6, 1.5],
     layout: `
+    <div class="goal-box"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -171,6 +174,9 @@ export function mount(host, { core, props, lang, save }) {
     onReset: () => update(),
   });
   shell.$('.prediction-box').append(prediction.element);
+  // the step's goal, when the lesson gives it here: reached once the student has guessed and seen the result
+  const stepGoal = props.goal ? new StepGoal({ lang, text: props.goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
 
   /** both readings of the rotation by θ about the axis, and their relative errors */
   function read(theta) {
@@ -262,7 +268,9 @@ export function mount(host, { core, props, lang, save }) {
       answer: answer(),
     });
     view.requestRender();
-    save({ axis: [...axis], exponent });
+    if (prediction.revealed) done = true;
+    stepGoal?.setDone(done);
+    save({ axis: [...axis], exponent, done });
   }
 
   function setLanguage(next) {
@@ -282,6 +290,7 @@ export function mount(host, { core, props, lang, save }) {
     exponentInput.setLanguage(next);
     axisInput.setLanguage(next);
     prediction.setLanguage(next);
+    stepGoal?.setLanguage(next);
     update();
   }
 

@@ -1,4 +1,4 @@
-import { eulerSequence } from '../prop-types.js';
+import { bilingual, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
@@ -14,8 +14,10 @@ export const props = {
     sequence: { ...eulerSequence, default: 'ZYZ' },
     /** where the clouds are drawn: the ball of rotation vectors or S³ */
     view: { enum: ['ball', 's3'], default: 'ball' },
+    /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */
+    goal: { ...bilingual, default: null },
   },
 };
 
-/** Saved: { seed, view }. */
+/** Saved: { seed, view, done } (done: the goal reached). */
 export const saved = ['seed', 'view'];

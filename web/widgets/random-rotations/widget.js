@@ -3,6 +3,7 @@ import { makePointCloud } from '../../scene/point-cloud.js';
 import { makeUnitSphere } from '../../scene/unit-sphere.js';
 import { makeTextSprite } from '../../scene/text-sprite.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { t } from '../../i18n/i18n.js';
@@ -32,9 +33,10 @@ const BOTTOM = 22;
  * quaternion with w ≥ 0 (core.quatCanonical, core.batch.stereographicFromQuats). The student first says which cloud
  * is uniform; then each cloud's histogram of θ against the true density (1 − cos θ)/π and its χ² decide
  * (histogram.js), and the answer is judged by those numbers.
- * Props and their defaults: props.js. Saved: { seed, view }.
+ * Props and their defaults: props.js. Saved: { seed, view, done }.
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, saved, save }) {
+  let done = saved?.done === true;
   const { count, sequence } = props;
   let { seed, view: shown } = props;
   let language = lang;
@@ -48,6 +50,7 @@ export function mount(host, { core, props, lang, save }) {
     sceneLabel: 'randomRotations.sceneBall',
     camera: [0, -4.3, 1.7],
     layout: `
+    <div class="goal-box"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="random-controls">
@@ -103,6 +106,9 @@ export function mount(host, { core, props, lang, save }) {
     onReset: () => update(),
   });
   shell.$('.prediction-box').append(prediction.element);
+  // the step's goal, when the lesson gives it here: reached once the student has guessed and seen the result
+  const stepGoal = props.goal ? new StepGoal({ lang, text: props.goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
 
   for (const radio of radios) {
     radio.addEventListener('change', () => {
@@ -240,13 +246,16 @@ export function mount(host, { core, props, lang, save }) {
       ),
     });
     view.requestRender();
-    save({ seed, view: shown });
+    if (prediction.revealed) done = true;
+    stepGoal?.setDone(done);
+    save({ seed, view: shown, done });
   }
 
   function setLanguage(next) {
     language = next;
     shell.setLanguage(next);
     prediction.setLanguage(next);
+    stepGoal?.setLanguage(next);
     const labels = { view: 'randomRotations.view', ball: 'randomRotations.ball', s3: 'randomRotations.s3' };
     for (const [name, key] of Object.entries(labels))
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);

@@ -1,4 +1,4 @@
-import { degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
+import { bilingual, degreeTriple, eulerKind, eulerSequence } from '../prop-types.js';
 
 export const props = {
   type: 'object',
@@ -11,8 +11,10 @@ export const props = {
     /** the two triples, degrees */
     angles1: { ...degreeTriple, default: [170, 20, 30] },
     angles2: { ...degreeTriple, default: [-170, 20, 30] },
+    /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */
+    goal: { ...bilingual, default: null },
   },
 };
 
-/** Saved: { angles1, angles2 }. */
+/** Saved: { angles1, angles2, done } (done: the goal reached). */
 export const saved = ['angles1', 'angles2'];

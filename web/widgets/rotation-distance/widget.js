@@ -4,6 +4,7 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { GreatCircle } from '../../controls/great-circle/great-circle.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
@@ -30,9 +31,10 @@ const degrees = (value, lang, digits = 1) => `${formatNumber(value, lang, digits
  * the great circle through q₁ and q₂. Beside it the naive Euclidean distance of the two triples, which can be huge for
  * two close rotations (angles either side of ±180°, or near the lock where a whole family of triples gives one
  * rotation). The student first says whether the rotations are close; the distance stays hidden until then.
- * Props and their defaults: props.js. Saved: { angles1, angles2 }.
+ * Props and their defaults: props.js. Saved: { angles1, angles2, done }.
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, saved, save }) {
+  let done = saved?.done === true;
   const { sequence, kind } = props;
   let angles1 = props.angles1;
   let angles2 = props.angles2;
@@ -45,6 +47,7 @@ export function mount(host, { core, props, lang, save }) {
     sceneLabel: 'rotationDistance.scene',
     camera: [0, -3.6, 1.6],
     layout: `
+    <div class="goal-box"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="distance-presets"><span data-label="presets"></span>${PRESETS.map(
@@ -107,6 +110,9 @@ export function mount(host, { core, props, lang, save }) {
     onReset: () => update(),
   });
   shell.$('.prediction-box').append(prediction.element);
+  // the step's goal, when the lesson gives it here: reached once the student has guessed and seen the result
+  const stepGoal = props.goal ? new StepGoal({ lang, text: props.goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
 
   for (const button of shell.$$('[data-preset]')) {
     button.addEventListener('click', () => {
@@ -210,7 +216,9 @@ export function mount(host, { core, props, lang, save }) {
       arc: nearer,
     });
     view.requestRender();
-    save({ angles1: [...angles1], angles2: [...angles2] });
+    if (prediction.revealed) done = true;
+    stepGoal?.setDone(done);
+    save({ angles1: [...angles1], angles2: [...angles2], done });
   }
 
   function setLanguage(next) {
