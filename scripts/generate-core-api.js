@@ -183,8 +183,8 @@ export function generateDocTables() {
   out.push(
     '',
     'Samplers: `batch.<name>(n, seed, ...leading, out?)` draws n rotations from `seed` (a whole number from 0 to',
-    "2^53) with the core's PRNG (the exercises' xoshiro256**), so a seed gives the same numbers natively and in every",
-    'browser.',
+    "2^53) with the core's PRNG (the exercises' xoshiro256**), so a seed gives the same numbers in every browser (and",
+    'natively up to the last bit of sin and cos).',
     '',
     '| function | result per item | notes |',
     '| --- | --- | --- |',

@@ -80,6 +80,10 @@ const CALLS = {
   quatFromGibbsVector: () => core.quatFromGibbsVector([0, 0, 0])[0] === 1,
   mrpFromQuat: () => core.mrpFromQuat([1, 0, 0, 0]).join() === '0,0,0',
   quatFromMrp: () => core.quatFromMrp([0, 0, 0])[0] === 1,
+  stereographicFromQuat: () => core.stereographicFromQuat([0, 0, 0, 1]).join() === '0,0,1',
+  quatFromStereographic: () => core.quatFromStereographic([0, 0, 0])[0] === 1,
+  angleFromQuatByAcos: () => core.angleFromQuatByAcos([0, 1, 0, 0]) === Math.PI,
+  angleFromQuatByAtan2: () => core.angleFromQuatByAtan2([0, 1, 0, 0]) === Math.PI,
   quatAdd: () => core.quatAdd(q, q)[0] === 1,
   quatMultiply: () => core.quatMultiply([1, 0, 0, 0], q).join() === q.join(),
   quatConjugate: () => core.quatConjugate(q)[1] === -0.5,
@@ -132,5 +136,8 @@ describe('one typed call of every facade function', () => {
     const out = new Float64Array(4);
     expect(core.batch.quatMultiply(new Float64Array(q), new Float64Array([1, 0, 0, 0]), out)).toBe(out);
     expect(core.batch.matrixFromEuler('ZYZ', 'intrinsic', new Float64Array(3))[0]).toBe(1);
+    expect(core.batch.stereographicFromQuats(new Float64Array([1, 0, 0, 0]))[0]).toBe(0);
+    expect(core.batch.randomQuatsUniform(2, 1, new Float64Array(8))).toHaveLength(8);
+    expect(core.batch.randomQuatsEulerUniform(2, 1, 'ZYZ')).toHaveLength(8);
   });
 });

@@ -65,9 +65,10 @@ TEST(Stereographic, RefusesThePoleAndWhatIsNotAUnitQuaternion) {
   EXPECT_THROW(rot::quatFromStereographic(rot::Vec3(std::numeric_limits<double>::infinity(), 0, 0)),
                rot::InvalidInput);
   EXPECT_THROW(rot::quatFromStereographic(rot::Vec3(1e200, 0, 0)), rot::InvalidInput);
-  // Near the pole but not at it: a far point, still the right direction.
+  // Near the pole but not at it: a far point, in the right direction.
   const rot::Vec3 far = rot::stereographicFromQuat(ref::toCore(ref::qaxis({0, 0, 1}, 2 * kPi - 1e-3)));
-  EXPECT_NEAR(far.z, -1.0 / std::tan(1e-3 / 4), 1e-3);
+  // tan((2π − 1e-3)/4) = cot(2.5e-4): about 4000 along +z, to ε(1 + |p|²) ≈ 4e-9 relative.
+  EXPECT_NEAR(far.z / (1.0 / std::tan(1e-3 / 4)), 1.0, 1e-8);
 }
 
 TEST(Stereographic, ItsInverseGivesBackTheQuaternionWithItsSign) {

@@ -675,7 +675,7 @@ export const BATCH_API = [
 /**
  * The batch samplers (`core.batch.<name>(n, seed, ...leading, out?)`): n rotations drawn with the core's seeded PRNG
  * (the exercises' xoshiro256**), 4 numbers per item; a seed (a whole number from 0 to 2^53) gives the same numbers
- * natively and in every browser.
+ * in every browser (natively too, up to the last bit of sin and cos).
  * @type {readonly { name: string, leading: ArgSpec[], out: number, doc: string }[]}
  */
 export const BATCH_SAMPLERS = [

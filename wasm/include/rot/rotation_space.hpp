@@ -51,8 +51,9 @@ namespace rot::batch {
 void stereographicFromQuats(const double* q, double* out, int n);
 
 /// n rotations uniform over SO(3) (the Haar measure), as 4n numbers: Shoemake's method with the
-/// exercises' PRNG (rot/exercise/random.hpp), so a seed gives the same points natively and in the
-/// browser. The sign of each q is as drawn (w ≥ 0 is not forced): uniform over S³ as well.
+/// exercises' PRNG (rot/exercise/random.hpp), so a seed gives the same points in every browser (and
+/// natively, up to the last bit of sin and cos). The sign of each q is as drawn (w ≥ 0 is not forced):
+/// uniform over S³ as well.
 void randomQuatsUniform(uint64_t seed, double* out, int n);
 
 /// n rotations from three Euler angles each drawn uniformly in its range (first and third in

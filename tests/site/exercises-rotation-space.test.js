@@ -1,0 +1,244 @@
+// Lesson 4's exercises (lessons/rotation-space/lesson.json) through the JS engine as the page and the grader use
+// it: each statement states the tolerance the kind grades with, each worked solution renders its answer, each
+// misconception the exercise can meet is fired by a mistake built here from the statement's values with the
+// reference maths of tests/core/reference.js (not the kinds' C++) and gets its words, every choice has its words;
+// and `npm run grade` (bin/grade-submissions.js, on the real course.json and lessons/) grades a class's submissions.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { engine as loadEngine } from '../core/load.js';
+import {
+  MISTAKES,
+  UNIFORM_SAMPLINGS,
+  distanceOfTriples,
+  rotationOfPoint,
+} from './rotation-space-mistakes.js';
+import { readLesson } from './course-files.js';
+import { answerMarkdown, fillTemplate } from '../../web/exercises/values.js';
+import { attachFeedback } from '../../web/exercises/feedback.js';
+import { courseDefinition } from '../../web/grader/course.js';
+import { makeSubmission } from '../../web/grader/submission.js';
+import table from '../../lessons/misconceptions.json';
+
+const lesson = readLesson('rotation-space');
+const SEEDS = 80;
+
+let engine;
+let kinds;
+beforeAll(async () => {
+  engine = await loadEngine();
+  kinds = new Map(engine.kinds().map((k) => [k.kind, k]));
+});
+
+it('has seven exercises on seven kinds, each in a step of the lesson', () => {
+  expect(lesson.exercises.length).toBe(7);
+  expect(new Set(lesson.exercises.map((e) => e.kind))).toEqual(new Set(Object.keys(MISTAKES)));
+  const steps = new Set(lesson.steps.map((s) => s.id));
+  for (const e of lesson.exercises) expect(steps.has(e.step), `${e.id} in ${e.step}`).toBe(true);
+});
+
+describe.each(lesson.exercises.map((e) => [e.id, e]))('%s', (_id, exercise) => {
+  const paramsOf = () => ({ ...kinds.get(exercise.kind).params, ...(exercise.params ?? {}) });
+  const seedOf = (i) => engine.deriveSeed('rotation-space-test', `student-${i}`, exercise.id, 0);
+  const variant = (i) => engine.generate(exercise.kind, exercise.params ?? {}, seedOf(i));
+
+  it('states the tolerance it is graded with, in both languages', () => {
+    const p = paramsOf();
+    if ('tolerance' in p) {
+      expect(exercise.statement.en).toContain(`within ${p.tolerance}`);
+      expect(exercise.statement.fr).toContain(`à ${String(p.tolerance).replace('.', ',')} près`);
+    }
+    if ('toleranceDeg' in p) {
+      expect(exercise.statement.en).toContain(`within ${p.toleranceDeg}°`);
+      expect(exercise.statement.fr).toContain(`à ${String(p.toleranceDeg).replace('.', ',')}° près`);
+    }
+  });
+
+  it('renders its statement and worked solution with every value typeset, never as raw data', () => {
+    for (let i = 0; i < 12; i++) {
+      const v = variant(i);
+      for (const lang of ['fr', 'en']) {
+        const answer = answerMarkdown(v.answer, v.expected, lang, exercise.options);
+        const text = fillTemplate(exercise.solution[lang].replaceAll('{{answer}}', answer), v.values, lang);
+        expect(text).not.toMatch(/"fields"|\{\{|undefined|NaN/);
+        expect(fillTemplate(exercise.statement[lang], v.values, lang)).not.toMatch(/\{\{|undefined|NaN/);
+      }
+    }
+  });
+
+  it('has words for every choice it can offer', () => {
+    if (kinds.get(exercise.kind).answer !== 'choice') return;
+    for (let i = 0; i < 30; i++)
+      for (const option of variant(i).answer.options) {
+        expect(exercise.options?.[option]?.fr, option).toBeTruthy();
+        expect(exercise.options?.[option]?.en, option).toBeTruthy();
+      }
+  });
+
+  it(`names each mistake built from the statement, over ${SEEDS} variants, with words for it`, () => {
+    const fired = new Set();
+    for (let i = 0; i < SEEDS; i++) {
+      const seed = seedOf(i);
+      const v = engine.generate(exercise.kind, exercise.params ?? {}, seed);
+      const right = engine.grade(exercise.kind, exercise.params ?? {}, seed, v.expected, {});
+      expect(right).toMatchObject({ status: 'graded', correct: true, misconception: null });
+      for (const [code, submission] of Object.entries(MISTAKES[exercise.kind](v.values))) {
+        const r = engine.grade(
+          exercise.kind,
+          exercise.params ?? {},
+          seed,
+          submission,
+          exercise.partialCredit ?? {},
+        );
+        expect(r.correct, `${code} ${JSON.stringify(v.values)}`).toBe(false);
+        expect(r.misconception, `${code} ${JSON.stringify(v.values)}`).toBe(code);
+        expect(r.score).toBe(exercise.partialCredit?.[code] ?? 0);
+        const words = attachFeedback(table, r, exercise).explanation;
+        expect(words?.fr && words?.en, code).toBeTruthy();
+        if (exercise.feedback?.[code]) expect(words).toEqual(exercise.feedback[code]);
+        fired.add(code);
+      }
+    }
+    expect([...fired].sort()).toEqual([...kinds.get(exercise.kind).misconceptions].sort());
+  });
+});
+
+describe('what the variants are, checked independently', () => {
+  const exercise = (kind) => lesson.exercises.find((e) => e.kind === kind);
+  const variants = (kind, n = 200) =>
+    Array.from({ length: n }, (_, i) =>
+      engine.generate(kind, exercise(kind).params ?? {}, engine.deriveSeed('variants', `s${i}`, kind, 0)),
+    );
+
+  it('rotation-vector and angle-at-point give a point with w < 0 in about half the variants', () => {
+    for (const kind of ['rotation-vector', 'angle-at-point']) {
+      const negative = variants(kind).filter((v) => v.values.q.value[0] < 0).length;
+      expect(negative, kind).toBeGreaterThan(60);
+      expect(negative, kind).toBeLessThan(140);
+    }
+  });
+
+  it('same-point is the same rotation in about half its variants, and shows both kinds of point', () => {
+    const vs = variants('same-point');
+    const same = vs.filter((v) => {
+      const a = rotationOfPoint(v.values.first),
+        b = rotationOfPoint(v.values.second);
+      return Math.max(...a.map((x, i) => Math.abs(x - b[i]))) < 1e-9;
+    });
+    for (const v of same) expect(v.expected.choice).toBe('same');
+    expect(same.length).toBeGreaterThan(70);
+    expect(same.length).toBeLessThan(130);
+    expect(vs.some((v) => v.values.first.type === 'vector' && v.values.second.type === 'quaternion')).toBe(
+      true,
+    );
+  });
+
+  it('rotation-distance: near rotations, far triples; its answer is the angle of R₁ᵀR₂ from the triples', () => {
+    for (const v of variants('rotation-distance')) {
+      const d = distanceOfTriples(v.values);
+      // the expected field is written to 6 significant digits
+      expect(Math.abs(Number(v.expected.fields[0]) - d)).toBeLessThan(1e-3);
+      const a = v.values.angles1.value,
+        b = v.values.angles2.value;
+      expect(Math.hypot(...a.map((x, i) => x - b[i]))).toBeGreaterThan(d + 29.5);
+      expect(d).toBeGreaterThan(9.5);
+    }
+  });
+
+  it('double-cover-turn turns by whole turns, odd and even, never zero', () => {
+    const turns = variants('double-cover-turn').map((v) => v.values.turn.value / 360);
+    for (const k of turns) expect(Number.isInteger(k) && k !== 0).toBe(true);
+    expect(turns.some((k) => k % 2 === 0)).toBe(true);
+    expect(turns.some((k) => k % 2 !== 0)).toBe(true);
+  });
+
+  it('uniform-sampling offers two samplings, both and neither; its answer agrees with the Haar test', () => {
+    for (const v of variants('uniform-sampling')) {
+      const [a, b] = [v.values.first.value, v.values.second.value];
+      expect(v.answer.options).toEqual([a, b, 'both', 'neither']);
+      const ua = UNIFORM_SAMPLINGS.includes(a),
+        ub = UNIFORM_SAMPLINGS.includes(b);
+      expect(v.expected.choice).toBe(ua && ub ? 'both' : ua ? a : ub ? b : 'neither');
+    }
+  });
+});
+
+describe('exact forms, as the statements invite', () => {
+  it('rotation-vector grades components typed as multiples of π', () => {
+    const exercise = lesson.exercises.find((e) => e.kind === 'rotation-vector');
+    for (let i = 0; i < 20; i++) {
+      const seed = engine.deriveSeed('exact-forms', `student-${i}`, exercise.id, 0);
+      const { values } = engine.generate(exercise.kind, exercise.params ?? {}, seed);
+      const q = values.q.value.map((x) => (values.q.value[0] < 0 ? -x : x));
+      const deg = Math.round((2 * Math.acos(q[0]) * 180) / Math.PI);
+      const vn = Math.hypot(q[1], q[2], q[3]);
+      // the axis has integer coordinates over an integer length (3, 7, 9 or 11)
+      const n = [3, 7, 9, 11].find((m) =>
+        q.slice(1).every((x) => Math.abs((m * x) / vn - Math.round((m * x) / vn)) < 1e-9),
+      );
+      const typed = q.slice(1).map((x) => `${deg * Math.round((n * x) / vn)}π/${180 * n}`);
+      const r = engine.grade(exercise.kind, exercise.params ?? {}, seed, { fields: typed }, {});
+      expect(r, typed.join(' | ')).toMatchObject({ status: 'graded', correct: true });
+    }
+  });
+});
+
+describe('npm run grade on the course as configured', () => {
+  let dir;
+  afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
+
+  it('grades submissions of lesson 4: right answers score the points, a misconception is named', () => {
+    const root = new URL('../../', import.meta.url);
+    const config = JSON.parse(readFileSync(new URL('course.json', root), 'utf8'));
+    expect(config.lessons).toContain('rotation-space');
+    const course = courseDefinition(
+      config,
+      Object.fromEntries(config.lessons.map((id) => [id, readLesson(id)])),
+    );
+    const ours = course.exercises.filter((e) => e.lessonId === 'rotation-space');
+    expect(ours.length).toBe(lesson.exercises.length);
+    const submissionOf = (student, answer) =>
+      makeSubmission({
+        courseId: config.id,
+        student,
+        appVersion: 'test',
+        coreVersion: engine.version,
+        now: new Date('2026-12-15T10:00:00Z'),
+        exercises: ours.map((ex) => {
+          const seed = engine.deriveSeed(config.id, student.id, ex.key, 0);
+          const v = engine.generate(ex.kind, ex.params, seed);
+          return {
+            lessonId: ex.lessonId,
+            exerciseId: ex.exerciseId,
+            attempts: [{ submission: answer(ex, v), at: '2026-12-15T09:00:00Z' }],
+          };
+        }),
+      });
+    dir = mkdtempSync(join(tmpdir(), 'grade-rotation-space-'));
+    const right = submissionOf({ id: 'e200', name: 'Ana' }, (_ex, v) => v.expected);
+    // Bob measures the distance between rotations on their Euler triples.
+    const bob = submissionOf({ id: 'e201', name: 'Bob' }, (ex, v) =>
+      ex.exerciseId === 'rotation-distance' ? MISTAKES[ex.kind](v.values)['euler-distance'] : v.expected,
+    );
+    writeFileSync(join(dir, 'ana.json'), JSON.stringify(right));
+    writeFileSync(join(dir, 'bob.json'), JSON.stringify(bob));
+    const bin = fileURLToPath(new URL('bin/grade-submissions.js', root));
+    const out = join(dir, 'out');
+    const r = spawnSync(process.execPath, [bin, '--quiet', '--out', out, dir], { encoding: 'utf8' });
+    expect(r.status, r.stderr).toBe(0);
+    const points = (id) => ours.find((e) => e.exerciseId === id).points;
+    const gradebook = readFileSync(join(out, 'gradebook.csv'), 'utf8').split('\r\n');
+    const header = gradebook[0].split(',');
+    const total = ours.reduce((s, e) => s + e.points, 0);
+    expect(header.length).toBeGreaterThan(2);
+    const row = (id) => gradebook.find((l) => l.startsWith(`${id},`));
+    // other lessons' exercises were not submitted: each student's total is this lesson's share
+    expect(row('e200')).toBe(`e200,Ana,${total}`);
+    expect(row('e201')).toBe(`e201,Bob,${total - points('rotation-distance')}`);
+    const details = readFileSync(join(out, 'details.csv'), 'utf8');
+    expect(details).toMatch(/e201,.*,rotation-space\/rotation-distance,.*euler-distance/);
+  });
+});
