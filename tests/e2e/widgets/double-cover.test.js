@@ -74,6 +74,7 @@ describe('the double-cover widget', () => {
     // …but untwisting turns it: at the half-way tilt its end is i·j = k, a half-turn about z
     expect(v.largestBodyMotion).toBeCloseTo(PI, 6);
     expect(await widget.locator('[data-readout="belt"]').textContent()).toContain('q = −1');
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'the belt twists').not.toBe(before.digest);
     expect(await lastSaved(page)).toEqual({ angleDeg: 360, done: true });
     expect(errors).toEqual([]);
@@ -98,8 +99,10 @@ describe('the double-cover widget', () => {
       await slider.fill(String(percent));
       v = await values(widget);
       expect(v.untangle).toBeCloseTo(percent / 100, 12);
+      expect(await slider.getAttribute('aria-valuetext')).toBe(String(percent));
       expectReference(v);
       expect(v.bodyTurned, 'the body stays still').toBeLessThan(1e-7);
+      await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
       expect((await pixelsAfter(canvas, before)).digest, 'the belt moves').not.toBe(before.digest);
     }
     // untwisted completely: every plate is back to ±1, the belt lies flat

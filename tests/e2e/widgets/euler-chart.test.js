@@ -79,6 +79,7 @@ describe('the euler-chart widget', () => {
     // the surface is the line of the turns about z
     for (let j = 0; j < 6; j++) expectClose(v.surface.slice(3 * j, 3 * j + 2), [0, 0], 12);
     expect(await widget.locator('[data-readout="collapsed"]').isVisible()).toBe(true);
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'the surface collapses').not.toBe(before.digest);
     expect(await lastSaved(page)).toEqual({ distanceDeg: 0, done: true });
     expect(errors).toEqual([]);

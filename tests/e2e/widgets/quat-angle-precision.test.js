@@ -50,6 +50,7 @@ describe('the quat-angle-precision widget', () => {
     await prediction.locator('button[data-value="acos"]').click();
     expect(await prediction.getAttribute('data-correct')).toBe('true');
     expect(await results.isVisible()).toBe(true);
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'the two readings appear').not.toBe(before.digest);
 
     // at 10⁻³ acos keeps about ten digits; at 10⁻⁶ about four; at 10⁻⁸ none: w rounds to 1 and acos reads 0

@@ -111,11 +111,13 @@ describe('the random-rotations widget', () => {
     const v = await expectDraws(widget);
     expect(v.seed).toBe(2);
     expect(v.clouds.A.method).toBe('uniform');
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'new clouds').not.toBe(before.digest);
 
     before = await canvasPixels(canvas);
     await widget.locator('input[value="s3"]').check();
     expect((await json(widget.locator('.random-results'))).view).toBe('s3');
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'the clouds move to S³').not.toBe(before.digest);
     expect(await lastSaved(page)).toEqual({ seed: 2, view: 's3', done: true });
     expect(errors).toEqual([]);

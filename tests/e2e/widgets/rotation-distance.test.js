@@ -27,6 +27,11 @@ function eulerQuat(seq, kind, degrees) {
   if (kind === 'extrinsic') factors.reverse();
   return factors.reduce((a, b) => qmul(a, b));
 }
+/** the rotation angle between two unit quaternions from the chord |a ∓ b| = 2 sin(α/2) */
+function rotationAngleOf(a, b) {
+  const chord = Math.min(...[1, -1].map((s) => Math.hypot(...a.map((c, i) => c - s * b[i]))));
+  return 4 * Math.asin(Math.min(1, chord / 2));
+}
 /** the angle of R₁ᵀR₂ from its trace: cos θ = (tr − 1)/2 */
 function relativeAngle(seq, kind, a1, a2) {
   const m = mul(transpose(eulerMatrix(seq, kind, a1.map(deg))), eulerMatrix(seq, kind, a2.map(deg)));
@@ -65,9 +70,24 @@ describe('the rotation-distance widget', () => {
     expect(v.geodesic / deg(1)).toBeCloseTo(20, 9);
     expect(await widget.locator('[data-readout="ratio"]').textContent()).toContain('17,0');
 
-    const before = await canvasPixels(canvas);
+    // along the geodesic: slerp's rotation at t is t·d from R₁ and (1 − t)·d from R₂
+    let before = await canvasPixels(canvas);
+    await widget.locator('[data-input="along"]').fill('25');
+    const at = await json(s3);
+    expect(at.along).toBe(0.25);
+    const q1 = eulerQuat('ZYX', 'intrinsic', [170, 20, 30]);
+    expect(rotationAngleOf(q1, at.qt)).toBeCloseTo(0.25 * deg(20), 9);
+    expect(at.fromFirst).toBeCloseTo(0.25 * deg(20), 9);
+    expect(at.toSecond).toBeCloseTo(0.75 * deg(20), 9);
+    expect(await widget.locator('[data-input="along"]').getAttribute('aria-valuetext')).toBe('25');
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
+    expect((await pixelsAfter(canvas, before)).digest, 'the body between appears').not.toBe(before.digest);
+
+    before = await canvasPixels(canvas);
     await setAngle(widget.locator('[data-body="2"]'), 'angle-2', -35);
     await expectReference(widget);
+    // the field may have scrolled the scene away, and a scene off screen does not draw: bring it back
+    await canvas.scrollIntoViewIfNeeded();
     expect((await pixelsAfter(canvas, before)).digest, 'the second body turns').not.toBe(before.digest);
     expect(await lastSaved(page)).toEqual({ angles1: [170, 20, 30], angles2: [-170, -35, 30], done: true });
     expect(errors).toEqual([]);

@@ -183,7 +183,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     const end = Array.from(plates.slice(4 * (PLATES - 1)));
     setObjectRotation(body, core.matrixFromQuat(end), [BODY_X, 0, 0]);
     untangleInput.value = String(Math.round(untangle * 100));
-    untangleInput.setAttribute('aria-valuetext', `${Math.round(untangle * 100)} %`);
+    // the slider's name says the unit (percent); its value is spoken as a plain number, as every slider's
+    untangleInput.setAttribute('aria-valuetext', String(Math.round(untangle * 100)));
 
     // the body's own rotation, and how far the untwisting moves it: the largest angle between the belt's end at
     // each untwisting stage and at none

@@ -49,6 +49,15 @@ export const STRINGS = {
     fr: 'Les deux triplets donnent la même rotation : leur distance ne dit rien.',
     en: 'The two triples give the same rotation: their distance means nothing.',
   },
+  'rotationDistance.alongLabel': { fr: 'Le long de la géodésique', en: 'Along the geodesic' },
+  'rotationDistance.alongSpoken': {
+    fr: 'position t le long de la géodésique de R₁ à R₂, en pour cent',
+    en: 'position t along the geodesic from R₁ to R₂, in percent',
+  },
+  'rotationDistance.along': {
+    fr: 'En t = {t} (objet bleu, point q(t)) : à {from} de R₁ et à {to} de R₂ ; la somme est la distance, le chemin le plus court est un seul tour autour d’un axe.',
+    en: 'At t = {t} (blue body, point q(t)): {from} from R₁ and {to} from R₂; they add up to the distance, and the shortest way is one turn about one axis.',
+  },
   'rotationDistance.circle': {
     fr: 'le grand cercle de S³ qui passe par q₁ et q₂, avec −q₁, −q₂ et l’arc géodésique le plus court de q₁ à ±q₂',
     en: 'the great circle of S³ through q₁ and q₂, with −q₁, −q₂ and the shortest geodesic arc from q₁ to ±q₂',

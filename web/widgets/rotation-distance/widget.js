@@ -1,5 +1,6 @@
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeAsymmetricBody } from '../../scene/body.js';
+import { makeGhostBody } from '../../scene/ghost.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { GreatCircle } from '../../controls/great-circle/great-circle.js';
@@ -66,6 +67,9 @@ export function mount(host, { core, props, lang, saved, save }) {
         <p class="readout-line" data-readout="dot"></p>
         <p class="readout-line" data-readout="geodesic"></p>
         <p class="readout-line" data-readout="ratio"></p>
+        <label class="distance-along"><span data-label="along"></span>
+          <input type="range" data-input="along" min="0" max="100" step="1" value="0"></label>
+        <p class="readout-line" data-readout="along"></p>
       </div>
     </div>`,
   });
@@ -79,7 +83,15 @@ export function mount(host, { core, props, lang, saved, save }) {
     axes.position.set(...at);
     return axes;
   });
-  view.scene.add(...frames, ...bodies);
+  // the rotation part way along the geodesic from R₁ to R₂ (core.slerp), travelling from one body to the other
+  const between = makeGhostBody({ color: 0x1f6fd1, opacity: 0.4 });
+  view.scene.add(...frames, ...bodies, between);
+  let along = 0;
+  const alongInput = shell.$('[data-input="along"]');
+  alongInput.addEventListener('input', () => {
+    along = Number(alongInput.value) / 100;
+    update();
+  });
 
   const circle = new GreatCircle({ name: 'geodesic' });
   shell.$('.circle-slot').append(circle.element);
@@ -189,6 +201,24 @@ export function mount(host, { core, props, lang, saved, save }) {
     const across = Math.sqrt(Math.max(0, 1 - dot * dot));
     const at2 = Math.atan2(across, dot);
     const nearer = dot >= 0 ? at2 : at2 - Math.PI; // the arc to q₂, or to −q₂ when it is shorter
+    // part way along: slerp(q₁, q₂, t) takes the short way, to q₂ or −q₂, at a constant rate
+    const qt = core.slerp(q1, q2, along);
+    const fromFirst = core.geodesicAngle(q1, qt);
+    const toSecond = core.geodesicAngle(qt, q2);
+    setObjectRotation(
+      between,
+      core.matrixFromQuat(qt),
+      LEFT.map((c, i) => c + along * (RIGHT[i] - c)),
+    );
+    between.visible = prediction.revealed && along > 0 && along < 1;
+    alongInput.value = String(Math.round(along * 100));
+    alongInput.setAttribute('aria-valuetext', String(Math.round(along * 100)));
+    readout('along').textContent = t('rotationDistance.along', language, {
+      t: formatNumber(along, language, 2),
+      from: degrees(radToDeg(fromFirst), language, 2),
+      to: degrees(radToDeg(toSecond), language, 2),
+    });
+
     circle.draw({
       axes: { e1: 'q₁', e2: '' },
       arcs: [{ from: 0, to: nearer, kind: 'geodesic' }],
@@ -197,6 +227,9 @@ export function mount(host, { core, props, lang, saved, save }) {
         { name: '−q₂', at: [-dot, -across], kind: 'hollow' },
         { name: 'q₁', at: [1, 0], kind: 'filled' },
         { name: 'q₂', at: [dot, across], kind: 'filled' },
+        ...(along > 0 && along < 1
+          ? [{ name: 'q(t)', at: [Math.cos(along * nearer), Math.sin(along * nearer)], kind: 'hollow' }]
+          : []),
       ],
     });
 
@@ -214,6 +247,10 @@ export function mount(host, { core, props, lang, saved, save }) {
       relative,
       naive,
       arc: nearer,
+      along,
+      qt,
+      fromFirst,
+      toSecond,
     });
     view.requestRender();
     if (prediction.revealed) done = true;
@@ -230,6 +267,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       first: 'rotationDistance.first',
       second: 'rotationDistance.second',
       caption: 'rotationDistance.caption',
+      along: 'rotationDistance.alongLabel',
     };
     for (const [name, key] of Object.entries(labels))
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);
@@ -241,6 +279,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     for (const button of shell.$$('[data-preset]'))
       button.textContent = t(presetWords[button.dataset.preset], next);
     circle.setLabel(t('rotationDistance.circle', next));
+    alongInput.setAttribute('aria-label', t('rotationDistance.alongSpoken', next));
     update();
   }
 
