@@ -58,11 +58,16 @@ export class GreatCircle {
       const spot = (shift) => [x(1.24 * Math.cos(angle + shift)), y(1.24 * Math.sin(angle + shift)) + 4];
       const shifts = [0, 0.22, -0.22, 0.44, -0.44, 0.66, -0.66];
       const free = (s) => placed.every(([px, py]) => Math.hypot(px - spot(s)[0], py - spot(s)[1]) >= 20);
-      const [lx, ly] = spot(shifts.find(free) ?? 0);
+      const shift = shifts.find(free) ?? 0;
+      const [lx, ly] = spot(shift);
+      // a name on the left or right of the circle grows away from it, so that it stays inside the picture
+      const side = Math.cos(angle + shift);
+      const anchor = side > 0.5 ? 'start' : side < -0.5 ? 'end' : 'middle';
+      const nudge = anchor === 'start' ? -8 : anchor === 'end' ? 8 : 0;
       placed.push([lx, ly]);
       return `<g class="point point-${kind}" data-point="${name}">
         <circle cx="${x(u).toFixed(2)}" cy="${y(v).toFixed(2)}" r="6"/>
-        <text x="${lx.toFixed(1)}" y="${ly.toFixed(1)}" text-anchor="middle">${name}</text></g>`;
+        <text x="${(lx + nudge).toFixed(1)}" y="${ly.toFixed(1)}" text-anchor="${anchor}">${name}</text></g>`;
     };
     this.element.innerHTML = `
       <line class="axis" x1="${C - RADIUS - 14}" x2="${C + RADIUS + 14}" y1="${C}" y2="${C}"/>

@@ -220,7 +220,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
 
     circle.draw({
-      axes: { e1: 'q₁', e2: '' },
+      axes: { e1: '', e2: '' }, // q₁ and its opposite are named as points
       arcs: [{ from: 0, to: nearer, kind: 'geodesic' }],
       points: [
         { name: '−q₁', at: [-1, 0], kind: 'muted' },
