@@ -26,14 +26,19 @@ export const secondAxis = (untangle) => [Math.cos(Math.PI * untangle), Math.sin(
  * @returns {Float64Array} 4 × PLATES numbers, [w, x, y, z] per plate
  */
 export function beltQuats(core, angle, untangle) {
-  const n = secondAxis(untangle);
   const out = new Float64Array(4 * PLATES);
-  for (let k = 0; k < PLATES; k++) {
-    const half = ((k / (PLATES - 1)) * angle) / 2;
-    out.set(
-      core.quatMultiply(core.quatFromAxisAngle(TURN_AXIS, half), core.quatFromAxisAngle(n, half)),
-      4 * k,
-    );
-  }
+  for (let k = 0; k < PLATES; k++) out.set(plateQuat(core, (k / (PLATES - 1)) * angle, untangle), 4 * k);
   return out;
+}
+
+/**
+ * One plate's quaternion q(x, a/2) q(n, a/2), for the plate a turn `a` along the belt (the body's own plate: a = θ).
+ * @param {object} core @param {number} a radians @param {number} untangle in [0, 1]
+ * @returns {number[]} [w, x, y, z]
+ */
+export function plateQuat(core, a, untangle) {
+  return core.quatMultiply(
+    core.quatFromAxisAngle(TURN_AXIS, a / 2),
+    core.quatFromAxisAngle(secondAxis(untangle), a / 2),
+  );
 }

@@ -11,7 +11,7 @@ import { formatError, formatNumber } from '../../controls/format/format.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { renderTex } from '../../content/tex.js';
 import { t } from '../../i18n/i18n.js';
-import { PLATES, TURN_AXIS, beltQuats } from './belt-path.js';
+import { PLATES, TURN_AXIS, beltQuats, plateQuat } from './belt-path.js';
 import { BODY_X, makeBelt } from './belt.js';
 import './double-cover.css';
 
@@ -192,8 +192,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     const turned = core.geodesicAngle(end, IDENTITY);
     let largest = 0;
     for (let k = 0; k < UNTANGLE_SAMPLES; k++) {
-      const stage = beltQuats(core, theta, k / (UNTANGLE_SAMPLES - 1));
-      largest = Math.max(largest, core.geodesicAngle(Array.from(stage.slice(4 * (PLATES - 1))), q));
+      const bodyAtStage = plateQuat(core, theta, k / (UNTANGLE_SAMPLES - 1));
+      largest = Math.max(largest, core.geodesicAngle(bodyAtStage, q));
     }
     const home = core.quatNorm(core.quatAdd(q, [-1, 0, 0, 0]));
     const minusQ = q.map((c) => -c);
