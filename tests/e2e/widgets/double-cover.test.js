@@ -154,6 +154,26 @@ describe('the double-cover widget', () => {
     expect(errors).toEqual([]);
     await page.close();
   });
+  it('plays in a few whole jumps for a reader who asks for less motion', async () => {
+    const { page, errors, widget } = await open({ props: { angleDeg: 600, predict: false } });
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    const seen = new Set();
+    await widget.locator('[data-action="play"]').click();
+    await expect
+      .poll(
+        async () => {
+          const { angleDeg } = await values(widget);
+          seen.add(angleDeg);
+          return angleDeg;
+        },
+        { timeout: 20_000, interval: 50 },
+      )
+      .toBe(720);
+    // eight jumps of 15° from 600° to 720°: no angle in between them is ever shown
+    for (const angle of seen) expect((angle - 600) % 15, `angle ${angle}`).toBe(0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
 });
 
 describe(`the ${NAME} widget on its page`, () => {
