@@ -74,6 +74,7 @@ describe('the double-cover widget', () => {
     // …but untwisting turns it: at the half-way tilt its end is i·j = k, a half-turn about z
     expect(v.largestBodyMotion).toBeCloseTo(PI, 6);
     expect(await widget.locator('[data-readout="belt"]').textContent()).toContain('q = −1');
+    await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'the belt twists').not.toBe(before.digest);
     expect(await lastSaved(page)).toEqual({ angleDeg: 360, done: true });
     expect(errors).toEqual([]);
@@ -98,8 +99,10 @@ describe('the double-cover widget', () => {
       await slider.fill(String(percent));
       v = await values(widget);
       expect(v.untangle).toBeCloseTo(percent / 100, 12);
+      expect(await slider.getAttribute('aria-valuetext')).toBe(String(percent));
       expectReference(v);
       expect(v.bodyTurned, 'the body stays still').toBeLessThan(1e-7);
+      await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
       expect((await pixelsAfter(canvas, before)).digest, 'the belt moves').not.toBe(before.digest);
     }
     // untwisted completely: every plate is back to ±1, the belt lies flat
@@ -148,6 +151,26 @@ describe('the double-cover widget', () => {
     const v = await values(widget);
     expectReference(v);
     expect(v.bodyTurned).toBeLessThan(1e-7);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+  it('plays in a few whole jumps for a reader who asks for less motion', async () => {
+    const { page, errors, widget } = await open({ props: { angleDeg: 600, predict: false } });
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    const seen = new Set();
+    await widget.locator('[data-action="play"]').click();
+    await expect
+      .poll(
+        async () => {
+          const { angleDeg } = await values(widget);
+          seen.add(angleDeg);
+          return angleDeg;
+        },
+        { timeout: 20_000, interval: 50 },
+      )
+      .toBe(720);
+    // eight jumps of 15° from 600° to 720°: no angle in between them is ever shown
+    for (const angle of seen) expect((angle - 600) % 15, `angle ${angle}`).toBe(0);
     expect(errors).toEqual([]);
     await page.close();
   });

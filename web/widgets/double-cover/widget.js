@@ -11,7 +11,7 @@ import { formatError, formatNumber } from '../../controls/format/format.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { renderTex } from '../../content/tex.js';
 import { t } from '../../i18n/i18n.js';
-import { PLATES, TURN_AXIS, beltQuats } from './belt-path.js';
+import { PLATES, TURN_AXIS, beltQuats, plateQuat } from './belt-path.js';
 import { BODY_X, makeBelt } from './belt.js';
 import './double-cover.css';
 
@@ -183,7 +183,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     const end = Array.from(plates.slice(4 * (PLATES - 1)));
     setObjectRotation(body, core.matrixFromQuat(end), [BODY_X, 0, 0]);
     untangleInput.value = String(Math.round(untangle * 100));
-    untangleInput.setAttribute('aria-valuetext', `${Math.round(untangle * 100)} %`);
+    // the slider's name says the unit (percent); its value is spoken as a plain number, as every slider's
+    untangleInput.setAttribute('aria-valuetext', String(Math.round(untangle * 100)));
 
     // the body's own rotation, and how far the untwisting moves it: the largest angle between the belt's end at
     // each untwisting stage and at none
@@ -191,8 +192,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     const turned = core.geodesicAngle(end, IDENTITY);
     let largest = 0;
     for (let k = 0; k < UNTANGLE_SAMPLES; k++) {
-      const stage = beltQuats(core, theta, k / (UNTANGLE_SAMPLES - 1));
-      largest = Math.max(largest, core.geodesicAngle(Array.from(stage.slice(4 * (PLATES - 1))), q));
+      const bodyAtStage = plateQuat(core, theta, k / (UNTANGLE_SAMPLES - 1));
+      largest = Math.max(largest, core.geodesicAngle(bodyAtStage, q));
     }
     const home = core.quatNorm(core.quatAdd(q, [-1, 0, 0, 0]));
     const minusQ = q.map((c) => -c);
