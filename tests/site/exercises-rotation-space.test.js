@@ -144,7 +144,7 @@ describe('what the variants are, checked independently', () => {
       const a = v.values.angles1.value,
         b = v.values.angles2.value;
       expect(Math.hypot(...a.map((x, i) => x - b[i]))).toBeGreaterThan(d + 29.5);
-      expect(d).toBeGreaterThan(9.5);
+      expect(d).toBeGreaterThan(19.5);
     }
   });
 

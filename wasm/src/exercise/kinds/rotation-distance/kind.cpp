@@ -1,10 +1,11 @@
-// The distance between two rotations: the angle of R₁ᵀR₂, 2 acos |q₁·q₂| = 2 atan2(|v|, |w|) of
-// q₁* q₂, in [0°, 180°], for two rotations given by their Euler triples and their quaternions. The
-// triples are near in rotation but far apart as numbers: one crosses the ±180° wrap of an outer
-// angle, or is the other triple of (almost) the same rotation, (a + 180°, 180° − b, c + 180°) for
-// Tait–Bryan, (a + 180°, −b, c + 180°) for proper Euler. q₂'s sign is drawn, so q₁·q₂ < 0 in half the
-// variants. Mistakes: the Euclidean distance of the triples, acos |q₁·q₂| without its 2 (θ/2), and
-// 2 acos(q₁·q₂) without the absolute value (360° − θ: q₂ and −q₂ taken for different rotations).
+// The distance between two rotations (at least 20°): the angle of R₁ᵀR₂, 2 acos |q₁·q₂| = 2 atan2(|v|, |w|)
+// of q₁* q₂, in [0°, 180°], for two rotations given by their Euler triples and their quaternions. The triples
+// are near in rotation but far apart as numbers: one crosses the ±180° wrap of an outer angle, or is the
+// other triple of (almost) the same rotation, (a + 180°, 180° − b, c + 180°) for Tait–Bryan, (a + 180°, −b, c
+// + 180°) for proper Euler. q₂'s sign is drawn, so q₁·q₂ < 0 in half the variants. The statement shows the
+// quaternions to 3 decimals, which moves 2 acos|q₁·q₂| by up to 0.004/sin(θ/2) rad, 1.3° at 20°: hence the
+// tolerance of 2°. Mistakes: the Euclidean distance of the triples, acos |q₁·q₂| without its 2 (θ/2), and 2
+// acos(q₁·q₂) without the absolute value (360° − θ: q₂ and −q₂ taken for different rotations).
 #include <cmath>
 
 #include "../kinds.hpp"
@@ -25,7 +26,7 @@ class RotationDistance : public Kind {
     return {"euler-distance", "half-angle", "q-minus-q-different"};
   }
   Value defaults() const override {
-    return {{"sequence", "ZYX"}, {"kind", "intrinsic"}, {"toleranceDeg", 0.5}};
+    return {{"sequence", "ZYX"}, {"kind", "intrinsic"}, {"toleranceDeg", 2}};
   }
   Variant generate(const Value& p, Rng& rng) const override {
     const EulerSequence s = pickSequence(p, rng);
@@ -65,7 +66,7 @@ class RotationDistance : public Kind {
           // The thresholds sit between the nice values (10°, 20°…) the distances often take exactly: a
           // comparison at a value the rounding of atan2 can put either side would give one variant natively
           // and another in WebAssembly.
-          return !lock && deg > 9.5 && deg < 170.5 && euclid > deg + 29.5 &&
+          return !lock && deg > 19.5 && deg < 170.5 && euclid > deg + 29.5 &&
                  std::abs(euclid - (360 - deg)) > 2.75;
         });
     const Quat q1 = quatFromEuler(s, k, a * kDeg);

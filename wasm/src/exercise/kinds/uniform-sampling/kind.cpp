@@ -11,7 +11,7 @@
 namespace rot::exercise {
 namespace {
 const std::vector<std::string> kUniform = {"gaussian-4d", "shoemake"};
-const std::vector<std::string> kNaive = {"euler-angles", "axis-angle"};
+const std::vector<std::string> kNaive = {"uniform-euler", "uniform-axis-angle"};
 bool isUniform(const std::string& m) { return m == kUniform[0] || m == kUniform[1]; }
 
 class UniformSampling : public Kind {

@@ -21,7 +21,7 @@ double shareBelow45(const std::string& method, int n) {
       w = g[0] / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2] + g[3] * g[3]);
     } else if (method == "shoemake") {
       w = rng.quaternion()[0];
-    } else if (method == "euler-angles") {
+    } else if (method == "uniform-euler") {
       // ZYZ: w = cos(β/2) cos((α + γ)/2).
       const double a = rng.uniform(-ref::kPi, ref::kPi), b = rng.uniform(0, ref::kPi),
                    c = rng.uniform(-ref::kPi, ref::kPi);
