@@ -285,7 +285,8 @@ describe('codes the core returns for constructed mistakes', () => {
       'invalid:not-finite',
     ])
       expect(seen, code).toContain(code);
-  });
+    // every kind × 60 variants (30 kinds since lesson 4: about 3 s here, more on a loaded machine)
+  }, 30_000);
 });
 
 describe('web/exercises/feedback.js', () => {
