@@ -55,9 +55,20 @@ if(EMSCRIPTEN)
     endif()
   endforeach()
 
-  add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp)
+  # Size against speed (issue 11): the module a lesson page loads is compiled for size (-Oz), except the batch
+  # kernels and their bindings, an object library of their own compiled for speed (-O3): a file given -Oz and then
+  # -O3 is not the same as -O3 alone with emcc 3.1.6 (measured: twice the code, 2-5x slower batches). The link stays
+  # at -O3: binaryen's -Oz pass over the whole module made the batches 3-18x slower. docs/benchmarks.md measures it.
+  add_library(rotcore_batch_objects OBJECT src/batch.cpp bindings/batch.cpp)
+  target_include_directories(rotcore_batch_objects PRIVATE include bindings ${GLM_LINK_DIR})
+  target_compile_options(rotcore_batch_objects PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
+  set(ROT_SIZE_SOURCES ${ROT_SOURCES})
+  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp)
+  add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
+    bindings/glue.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
-  target_compile_options(rotcore_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
+  # CMAKE_CXX_FLAGS_RELEASE's -O3 comes first on the line; this -Oz wins (the batch objects above never see it).
+  target_compile_options(rotcore_wasm PRIVATE -Oz -fwasm-exceptions -Wall -Wextra)
   set(OUT_DIR ${CMAKE_SOURCE_DIR}/../web/core/gen)
   set_target_properties(rotcore_wasm PROPERTIES
     OUTPUT_NAME rotcore

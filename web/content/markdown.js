@@ -5,7 +5,15 @@ import katex from 'katex';
 import { t } from '../i18n/i18n.js';
 import { frenchTypographyPlugin, typeset } from './french-typography.js';
 
-export { renderTex } from './tex.js';
+import { renderKatex } from './tex-katex.js';
+
+/**
+ * A TeX formula typeset by KaTeX, as the statements around it: the exercise panels' live formulas (they load KaTeX
+ * with markdown-it). The widgets' captions use web/content/tex.js, which needs no KaTeX.
+ * @param {string} tex
+ * @param {boolean} [display]
+ */
+export const renderTex = (tex, display = false) => renderKatex(tex, display);
 
 /**
  * markdown-it plugin: a trailing `{#id}` on any heading becomes its id (the lessons' step headings use it; markdown-it
