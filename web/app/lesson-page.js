@@ -24,6 +24,11 @@ import { mountLessonExercises } from '../exercises/lesson-exercises.js';
 
 /** The longest the text waits for the scenes of the step it opens on (ms). */
 const SETTLE_TIMEOUT_MS = 2500;
+/**
+ * How far below (or above) the screen a step's widgets mount: about one screen ahead of the reader, as the exercises
+ * open (web/exercises/lesson-exercises.js). A page first loads only the widgets near where it opens (issue 11).
+ */
+const MOUNT_MARGIN = '100% 0px';
 
 const store = getStore();
 const main = document.getElementById('main');
@@ -70,9 +75,13 @@ async function build() {
   // introduction, were the page's whole layout shift (CLS 0.68).
   getCore();
   const [lesson] = await Promise.all([loadLesson(lessonId), prose(lang)]);
-  for (const step of lesson.steps) {
-    for (const { widget } of step.widgets ?? []) if (hasWidget(widget)) WIDGETS[widget].load();
-  }
+  // Only the step the page opens on has its widgets' code fetched at once; the others' comes as the reader nears.
+  const landing = Math.max(
+    0,
+    lesson.steps.findIndex((step) => `#${step.id}` === decodeURIComponent(window.location.hash)),
+  );
+  for (const { widget } of lesson.steps[landing]?.widgets ?? [])
+    if (hasWidget(widget)) WIDGETS[widget].load();
   const { index, prev, next } = neighbours(lessonId);
   main.innerHTML = `
     <div class="lesson-layout">
@@ -112,24 +121,20 @@ async function build() {
   page = { lesson, steps, widgets, exercises, prev, next };
   // The page holds still (issue 12): the text is laid out but not shown until the scenes of the step the reader
   // lands on are mounted (on a phone they sit inside the step's text, web/app/step-task.js), so nothing on the
-  // first screen moves once it is seen. The others mount out of sight, where the browser's scroll anchoring keeps
-  // the reader's view still. A scene that takes too long does not hold the text back.
+  // first screen moves once it is seen. The others mount when they come within a screen, out of sight, where the
+  // browser's scroll anchoring keeps the reader's view still. A scene that takes too long does not hold the text back.
   main.classList.add('settling');
   await renderText();
   trackCurrentStep(steps);
   scrollToHash();
   const readerMoved = watchReaderMoves();
-  const mounting = steps.map((s) => widgets.mountStep(s.aside, s.step));
-  const landing = Math.max(
-    0,
-    steps.findIndex((s) => `#${s.step.id}` === decodeURIComponent(window.location.hash)),
-  );
+  const mounting = mountWidgetsNear(steps, widgets, landing);
   await Promise.race([mounting[landing], new Promise((resolve) => setTimeout(resolve, SETTLE_TIMEOUT_MS))]);
   main.classList.remove('settling');
   if (!readerMoved()) scrollToHash();
   widgets.setLanguage(lang); // in case the language changed while the lesson loaded
   exercises.setLanguage(lang);
-  await Promise.all([...mounting, exercises.ready]);
+  await Promise.all([mounting[landing], exercises.ready]);
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
   // (Not judged by scrollY: the browser's scroll anchoring moves it too while the widgets grow.)
   if (!readerMoved()) scrollToHash();
@@ -216,6 +221,42 @@ async function setLanguage(next) {
   page.widgets.setLanguage(next);
   page.exercises.setLanguage(next);
   if (lang === next) restorePlace(main, place);
+}
+
+/**
+ * Mounts each step's widgets when the step comes within MOUNT_MARGIN of the screen, the landing step's at once; a
+ * printout gets them all. Each step's aside says where it is: `data-widgets` is "waiting", "loading" or "ready".
+ * @returns {Promise<void>[]} per step, resolved once its widgets are mounted (never, for one not yet near)
+ */
+function mountWidgetsNear(steps, widgets, landing) {
+  const started = new Map(); // step index → its mounting
+  const resolvers = [];
+  const mounting = steps.map((_, i) => new Promise((resolve) => (resolvers[i] = resolve)));
+  const mount = (i) => {
+    if (started.has(i) || !steps[i].aside) return;
+    started.set(i, widgets.mountStep(steps[i].aside, steps[i].step).then(resolvers[i]));
+  };
+  steps.forEach(({ aside }, i) => {
+    if (aside) aside.dataset.widgets = 'waiting';
+    else resolvers[i]();
+  });
+  mount(landing);
+  if (typeof IntersectionObserver === 'undefined') steps.forEach((_, i) => mount(i));
+  else {
+    const observer = new IntersectionObserver(
+      (entries) => {
+        for (const entry of entries) {
+          if (!entry.isIntersecting) continue;
+          observer.unobserve(entry.target);
+          mount(steps.findIndex((s) => s.section === entry.target));
+        }
+      },
+      { rootMargin: MOUNT_MARGIN },
+    );
+    steps.forEach(({ section, aside }, i) => aside && i !== landing && observer.observe(section));
+  }
+  window.addEventListener('beforeprint', () => steps.forEach((_, i) => mount(i)), { once: true });
+  return mounting;
 }
 
 /** The step crossing a line 40 % down the window is the one being read: saved as the resume point. */

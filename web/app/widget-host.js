@@ -28,6 +28,7 @@ export class WidgetHost {
    * @returns {Promise<void>} when all of the step's widgets are mounted
    */
   async mountStep(container, step) {
+    container.dataset.widgets = 'loading';
     await Promise.all(
       (step.widgets ?? []).map(async ({ widget, props }, index) => {
         const host = document.createElement('div');
@@ -56,6 +57,7 @@ export class WidgetHost {
         }
       }),
     );
+    container.dataset.widgets = 'ready';
   }
 
   fail(host, key, params) {
