@@ -69,13 +69,18 @@ export async function openPage(context) {
 }
 
 /**
- * Opens a lesson page and waits until every widget is mounted.
+ * Opens a lesson page and waits until every widget is mounted (those of steps far below included).
  * @param {import('playwright-core').Page} page
  * @param {string} url
  */
 export async function gotoLesson(page, url) {
   await page.goto(url);
   await page.waitForSelector('main[data-ready="true"]', { timeout: 10_000 });
+  // A step's widgets mount when the reader nears it (issue 11); a printout mounts them all, as the tests want them.
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  await page.waitForFunction(() => !document.querySelector('.step-aside:not([data-widgets="ready"])'), null, {
+    timeout: 20_000,
+  });
 }
 
 /**

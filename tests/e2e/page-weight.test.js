@@ -10,6 +10,12 @@ import { measurePageLoad } from '../../bench/page-load-measure.mjs';
 // are named in vite.config.js (katex, markdown, three). The built site is served by the gzipping static server of
 // the page-load benchmark, so the bytes are those a reader's browser receives; timings are the benchmark's job.
 
+// The byte budget of a lesson page as first loaded, every ready lesson of lessons/manifest.json, gzipped bytes on
+// the wire. The issue's goal is 350 KB; measured 2026-12-15: 368–386 KB (docs/benchmarks.md, "Page load"). The test
+// holds what was reached, so that a heavy import creeping back (KaTeX's JS, every widget of the lesson, a whole font)
+// fails it; lower it as the page gets lighter, down to the goal.
+const LESSON_BUDGET_KB = 400;
+
 const dist = process.env.E2E_DIST ?? fileURLToPath(new URL('../../dist/', import.meta.url));
 const chunk = (name) => new RegExp(`/assets/${name}-[\\w-]+\\.js$`);
 const loaded = (load, pattern) => load.resources.filter((r) => pattern.test(r.url)).map((r) => r.url);
@@ -38,8 +44,8 @@ describe('page weight', () => {
     expect(load.bytes).toBeLessThan(120 * 1024);
   });
 
-  for (const { id } of readyLessons()) {
-    it(`lesson ${id} arrives as HTML with its formulas typeset, without markdown-it or the exercise engine`, async () => {
+  for (const { id, lesson } of readyLessons()) {
+    it(`lesson ${id} arrives as HTML with its formulas typeset, without markdown-it, KaTeX's JS or the exercise engine, under ${LESSON_BUDGET_KB} KB`, async () => {
       const load = await measurePageLoad(browser.context, `${server.url}lesson.html?id=${id}`, {
         scene: true,
         inspect: (page) =>
@@ -47,9 +53,15 @@ describe('page weight', () => {
             formulas: document.querySelectorAll('.prose .katex').length,
             errors: document.querySelectorAll('.prose .katex-error').length,
             engine: [...document.querySelectorAll('.step-exercises')].map((el) => el.dataset.engine),
+            captions: document.querySelectorAll('.widget math.tex').length,
+            pending: document.querySelectorAll('.tex-pending').length,
           })),
       });
-      expect(loaded(load, chunk('markdown'))).toEqual([]);
+      expect(load.bytes / 1024, 'KB transferred').toBeLessThan(LESSON_BUDGET_KB);
+      expect(loaded(load, chunk('(markdown|katex|tex-katex)'))).toEqual([]);
+      // the widgets' captions are MathML made in the page (web/content/tex-mathml.js), none left for KaTeX
+      if ((lesson.steps[0].widgets ?? []).length > 0) expect(load.inspected.captions).toBeGreaterThan(0);
+      expect(load.inspected.pending).toBe(0);
       expect(loaded(load, /exercise-engine/)).toEqual([]);
       expect(load.inspected.engine.every((state) => state === 'waiting')).toBe(true);
       expect(load.inspected.formulas).toBeGreaterThan(10);
@@ -59,4 +71,28 @@ describe('page weight', () => {
       expect(load.resources.find((r) => chunk('three').test(r.url)).bytes).toBeLessThan(200 * 1024);
     });
   }
+
+  const lastWithWidgets = (lesson) => lesson.steps.findLast((step) => (step.widgets ?? []).length > 0);
+  it.each(
+    readyLessons()
+      .filter(({ lesson }) => lesson.steps.filter((s) => (s.widgets ?? []).length > 0).length > 1)
+      .map(({ id, lesson }) => [id, lastWithWidgets(lesson).id]),
+  )('lesson %s mounts a far step’s widgets (#%s) only when the reader comes near', async (id, stepId) => {
+    const page = await browser.context.newPage();
+    try {
+      await page.goto(`${server.url}lesson.html?id=${id}`);
+      await page.waitForSelector('main[data-ready="true"]');
+      const aside = page.locator(`section#${stepId} .step-aside`);
+      expect(await aside.getAttribute('data-widgets')).toBe('waiting');
+      expect(await aside.locator('.widget').count()).toBe(0);
+      await page.evaluate((s) => document.getElementById(s).scrollIntoView({ block: 'start' }), stepId);
+      await page.waitForFunction((s) => {
+        const el = document.querySelector(`section#${s} .step-aside`);
+        return el.dataset.widgets === 'ready' && el.querySelector('.widget[data-ready="true"]');
+      }, stepId);
+      expect(await page.locator(`section#${stepId} .widget-error`).count()).toBe(0);
+    } finally {
+      await page.close();
+    }
+  });
 });

@@ -75,13 +75,15 @@ async function build() {
   // introduction, were the page's whole layout shift (CLS 0.68).
   getCore();
   const [lesson] = await Promise.all([loadLesson(lessonId), prose(lang)]);
-  // Only the step the page opens on has its widgets' code fetched at once; the others' comes as the reader nears.
+  // The step the page opens on, and those above it (a deep link lands below them), have their widgets' code fetched
+  // at once; the steps below get theirs as the reader nears them.
   const landing = Math.max(
     0,
     lesson.steps.findIndex((step) => `#${step.id}` === decodeURIComponent(window.location.hash)),
   );
-  for (const { widget } of lesson.steps[landing]?.widgets ?? [])
-    if (hasWidget(widget)) WIDGETS[widget].load();
+  for (const step of lesson.steps.slice(0, landing + 1)) {
+    for (const { widget } of step.widgets ?? []) if (hasWidget(widget)) WIDGETS[widget].load();
+  }
   const { index, prev, next } = neighbours(lessonId);
   main.innerHTML = `
     <div class="lesson-layout">
@@ -134,7 +136,7 @@ async function build() {
   if (!readerMoved()) scrollToHash();
   widgets.setLanguage(lang); // in case the language changed while the lesson loaded
   exercises.setLanguage(lang);
-  await Promise.all([mounting[landing], exercises.ready]);
+  await Promise.all([...mounting.slice(0, landing + 1), exercises.ready]);
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
   // (Not judged by scrollY: the browser's scroll anchoring moves it too while the widgets grow.)
   if (!readerMoved()) scrollToHash();
@@ -224,8 +226,10 @@ async function setLanguage(next) {
 }
 
 /**
- * Mounts each step's widgets when the step comes within MOUNT_MARGIN of the screen, the landing step's at once; a
- * printout gets them all. Each step's aside says where it is: `data-widgets` is "waiting", "loading" or "ready".
+ * Mounts the widgets of the landing step and of the steps above it at once (their heights are then known before the
+ * page scrolls to a deep-linked step), and those of each step below when it comes within MOUNT_MARGIN of the
+ * screen; a printout gets them all. Each step's aside says where it is: `data-widgets` is "waiting", "loading" or
+ * "ready".
  * @returns {Promise<void>[]} per step, resolved once its widgets are mounted (never, for one not yet near)
  */
 function mountWidgetsNear(steps, widgets, landing) {
@@ -240,7 +244,7 @@ function mountWidgetsNear(steps, widgets, landing) {
     if (aside) aside.dataset.widgets = 'waiting';
     else resolvers[i]();
   });
-  mount(landing);
+  for (let i = 0; i <= landing; i++) mount(i);
   if (typeof IntersectionObserver === 'undefined') steps.forEach((_, i) => mount(i));
   else {
     const observer = new IntersectionObserver(
@@ -253,7 +257,7 @@ function mountWidgetsNear(steps, widgets, landing) {
       },
       { rootMargin: MOUNT_MARGIN },
     );
-    steps.forEach(({ section, aside }, i) => aside && i !== landing && observer.observe(section));
+    steps.forEach(({ section, aside }, i) => aside && i > landing && observer.observe(section));
   }
   window.addEventListener('beforeprint', () => steps.forEach((_, i) => mount(i)), { once: true });
   return mounting;

@@ -24,13 +24,62 @@ const katexDist = dirname(require.resolve('katex/dist/katex.min.css'));
 export const SUBSETS_DIR = fileURLToPath(new URL('../styles/gen/', import.meta.url));
 
 /**
- * Always kept beside what the prose uses: digits, Latin and lowercase Greek letters, the characters of the widgets'
- * live captions (θ_x, v_1, ^0R_1, ψ θ φ), so that a widget's first draw does not fetch a full font.
+ * Always kept beside what the prose uses, in the three faces the widgets' live captions are set in (MathML in
+ * KaTeX_Main, KaTeX_Math and bold KaTeX_Main: web/content/tex.css): digits, Latin and lowercase Greek letters
+ * (θ_x, v_1, ^0R_1, ψ θ φ, **u**), so that a widget's first draw does not fetch a full font.
  */
 const ALWAYS = `0123456789()[]+-=,.ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz${Array.from(
   { length: 0x3c9 - 0x3b1 + 1 },
   (_, i) => String.fromCodePoint(0x3b1 + i),
 ).join('')}`;
+
+const CAPTION_FACES = ['KaTeX_Main|normal|400', 'KaTeX_Math|italic|400', 'KaTeX_Main|normal|700'];
+
+/**
+ * What KaTeX's CSS (katex.min.css) says of the font of a span, by its classes: each rule a list of classes the span
+ * must all have, and the family, style or weight it sets (the rest is inherited from the span around it).
+ */
+const FONT_RULES = [
+  [['textbf'], { weight: '700' }],
+  [['textit'], { style: 'italic' }],
+  [['textrm'], { family: 'KaTeX_Main' }],
+  [['textsf'], { family: 'KaTeX_SansSerif' }],
+  [['texttt'], { family: 'KaTeX_Typewriter' }],
+  [['mathnormal'], { family: 'KaTeX_Math', style: 'italic' }],
+  [['mathit'], { family: 'KaTeX_Main', style: 'italic' }],
+  [['mathrm'], { family: 'KaTeX_Main', style: 'normal' }],
+  [['mathbf'], { family: 'KaTeX_Main', weight: '700' }],
+  [['boldsymbol'], { family: 'KaTeX_Math', style: 'italic', weight: '700' }],
+  [['amsrm'], { family: 'KaTeX_AMS' }],
+  [['mathbb'], { family: 'KaTeX_AMS' }],
+  [['textbb'], { family: 'KaTeX_AMS' }],
+  [['mathcal'], { family: 'KaTeX_Caligraphic' }],
+  [['mathfrak'], { family: 'KaTeX_Fraktur' }],
+  [['textfrak'], { family: 'KaTeX_Fraktur' }],
+  [['mathboldfrak'], { family: 'KaTeX_Fraktur', weight: '700' }],
+  [['mathtt'], { family: 'KaTeX_Typewriter' }],
+  [['mathscr'], { family: 'KaTeX_Script' }],
+  [['textscr'], { family: 'KaTeX_Script' }],
+  [['mathsf'], { family: 'KaTeX_SansSerif' }],
+  [['mathboldsf'], { family: 'KaTeX_SansSerif', weight: '700' }],
+  [['mathitsf'], { family: 'KaTeX_SansSerif', style: 'italic' }],
+  [['mathsfit'], { family: 'KaTeX_SansSerif', style: 'italic' }],
+  [['mainrm'], { family: 'KaTeX_Main', style: 'normal' }],
+  [['delimsizing', 'size1'], { family: 'KaTeX_Size1' }],
+  [['delimsizing', 'size2'], { family: 'KaTeX_Size2' }],
+  [['delimsizing', 'size3'], { family: 'KaTeX_Size3' }],
+  [['delimsizing', 'size4'], { family: 'KaTeX_Size4' }],
+  [['op-symbol', 'small-op'], { family: 'KaTeX_Size1' }],
+  [['op-symbol', 'large-op'], { family: 'KaTeX_Size2' }],
+];
+// `.delim-size1 > span`: the spans inside such a span (the pieces of a tall delimiter)
+const CHILD_FONT_RULES = [
+  ['delim-size1', 'KaTeX_Size1'],
+  ['delim-size4', 'KaTeX_Size4'],
+];
+
+/** A face as `family|style|weight`, the family unquoted: KaTeX_Main|normal|400. */
+export const faceKey = ({ family, style, weight }) => `${family.replace(/"/g, '')}|${style}|${weight}`;
 
 const ENTITIES = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'", nbsp: '\u00a0' };
 
@@ -42,32 +91,57 @@ const ENTITIES = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'", nbsp: '\u00
  */
 export function formulaCharacters(html) {
   const chars = new Set();
-  const tag = /<(\/?)span\b[^>]*>|<[^>]*>/g;
-  let from = 0;
-  for (;;) {
-    const start = html.indexOf('<span class="katex-html"', from);
-    if (start < 0) break;
-    // Up to the </span> that closes this part: count the spans opened and closed inside it.
-    tag.lastIndex = start;
-    let depth = 0;
-    let last = start;
-    let text = '';
-    for (let m = tag.exec(html); m; m = tag.exec(html)) {
-      text += html.slice(last, m.index);
-      last = tag.lastIndex;
-      if (m[0].startsWith('<span')) depth++;
-      else if (m[1] === '/') depth--;
-      if (depth === 0) break;
-    }
-    from = last;
+  for (const set of formulaCharactersByFace(html).values()) for (const c of set) chars.add(c);
+  return chars;
+}
+
+/**
+ * The characters KaTeX typesets in some HTML, by the face that draws them (faceKey), as KaTeX's CSS picks it.
+ * @param {string} html
+ * @returns {Map<string, Set<string>>}
+ */
+export function formulaCharactersByFace(html) {
+  const byFace = new Map();
+  const add = (face, text) => {
+    if (!text) return;
     const decoded = text.replace(/&(#x[0-9a-f]+|#[0-9]+|[a-z]+);/gi, (whole, name) => {
       if (name[0] !== '#') return ENTITIES[name] ?? whole;
       const hex = name[1] === 'x' || name[1] === 'X';
       return String.fromCodePoint(parseInt(name.slice(hex ? 2 : 1), hex ? 16 : 10));
     });
-    for (const char of decoded) chars.add(char);
+    const key = faceKey(face);
+    if (!byFace.has(key)) byFace.set(key, new Set());
+    for (const char of decoded) byFace.get(key).add(char);
+  };
+  const tag = /<(\/?)span\b([^>]*)>|<[^>]*>/g;
+  let from = 0;
+  for (;;) {
+    const start = html.indexOf('<span class="katex-html"', from);
+    if (start < 0) break;
+    // Up to the </span> that closes this part: a stack of the open spans' faces (and what their children get).
+    tag.lastIndex = start;
+    const stack = [];
+    let last = start;
+    let face = { family: 'KaTeX_Main', style: 'normal', weight: '400' };
+    let childFamily = null;
+    for (let m = tag.exec(html); m; m = tag.exec(html)) {
+      add(face, html.slice(last, m.index));
+      last = tag.lastIndex;
+      if (m[0].startsWith('<span')) {
+        stack.push({ face, childFamily });
+        const classes = new Set((/class="([^"]*)"/.exec(m[2] ?? '')?.[1] ?? '').split(/\s+/));
+        face = { ...face, ...(childFamily ? { family: childFamily } : {}) };
+        for (const [needed, sets] of FONT_RULES)
+          if (needed.every((c) => classes.has(c))) face = { ...face, ...sets };
+        childFamily = CHILD_FONT_RULES.find(([c]) => classes.has(c))?.[1] ?? null;
+      } else if (m[1] === '/') {
+        ({ face, childFamily } = stack.pop());
+        if (stack.length === 0) break;
+      }
+    }
+    from = last;
   }
-  return chars;
+  return byFace;
 }
 
 /**
@@ -104,18 +178,28 @@ export function katexFontFaces() {
  * Writes the subsets and their CSS.
  * @param {string[]} htmls every page's rendered prose
  * @param {string} [outDir]
- * @returns {Promise<{ chars: number, fonts: number }>}
+ * @returns {Promise<{ chars: number, fonts: number }>} chars: summed over the faces kept
  */
 export async function writeKatexSubsets(htmls, outDir = SUBSETS_DIR) {
-  const chars = new Set(ALWAYS);
-  for (const html of htmls) for (const c of formulaCharacters(html)) chars.add(c);
-  const text = [...chars].join('');
-  const range = unicodeRange(chars);
+  const byFace = new Map(CAPTION_FACES.map((key) => [key, new Set(ALWAYS)]));
+  for (const html of htmls) {
+    for (const [key, chars] of formulaCharactersByFace(html)) {
+      if (!byFace.has(key)) byFace.set(key, new Set());
+      for (const c of chars) byFace.get(key).add(c);
+    }
+  }
   mkdirSync(join(outDir, 'fonts'), { recursive: true });
   const rules = [];
   const files = [];
+  let kept = 0;
   for (const face of katexFontFaces()) {
-    const subset = await subsetFont(readFileSync(join(katexDist, 'fonts', face.file)), text, {
+    // Each face is cut to what it draws: a face that draws nothing of the course gets no subset (its full font
+    // stays the fallback, fetched only if a formula ever needs it).
+    const chars = byFace.get(faceKey(face));
+    if (!chars || chars.size === 0) continue;
+    kept += chars.size;
+    const range = unicodeRange(chars);
+    const subset = await subsetFont(readFileSync(join(katexDist, 'fonts', face.file)), [...chars].join(''), {
       targetFormat: 'woff2',
     });
     writeIfChanged(join(outDir, 'fonts', face.file), subset);
@@ -132,7 +216,7 @@ export async function writeKatexSubsets(htmls, outDir = SUBSETS_DIR) {
     join(outDir, 'katex-subsets.css'),
     `/* Generated by web/content/katex-font-subsets.js: KaTeX's fonts cut to the course's formulas. */\n${rules.join('\n')}\n`,
   );
-  return { chars: chars.size, fonts: rules.length };
+  return { chars: kept, fonts: rules.length };
 }
 
 /**
