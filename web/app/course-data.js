@@ -64,8 +64,19 @@ export async function loadCard(id, lang) {
  * @returns {Promise<string|null>} the C++ source
  */
 export async function loadCode(id, step) {
-  if (step.code === false) return null;
-  const file = typeof step.code === 'string' ? step.code : `${step.id}.cpp`;
-  const load = codeFiles[`../../lessons/${id}/code/${file}`];
+  const load = hasCode(id, step) ? codeFiles[codePath(id, step)] : null;
   return load ? load() : null;
+}
+
+const codePath = (id, step) =>
+  `../../lessons/${id}/code/${typeof step.code === 'string' ? step.code : `${step.id}.cpp`}`;
+
+/**
+ * Whether a step has a code view, known without loading it (the page fetches the code when the view opens).
+ * @param {string} id lesson id
+ * @param {{ id: string, code?: boolean|string }} step
+ * @returns {boolean}
+ */
+export function hasCode(id, step) {
+  return step.code !== false && Object.hasOwn(codeFiles, codePath(id, step));
 }

@@ -3,7 +3,7 @@ import { getStore } from '../state/store.js';
 import { applyStrings, pick, t } from '../i18n/i18n.js';
 import { applyDocumentLanguage, currentLanguage } from './language.js';
 import { mountSiteHeader, renderSiteFooter } from './site-header.js';
-import { isReady, loadCode, loadLesson, loadProse, manifest } from './course-data.js';
+import { hasCode, isReady, loadCode, loadLesson, loadProse, manifest } from './course-data.js';
 import { lessonIdFromLocation, lessonUrl } from './urls.js';
 import { neighbours } from './lesson-nav.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
@@ -163,15 +163,22 @@ function buildStep(step, i) {
   const checkbox = section.querySelector('.understood input');
   checkbox.checked = store.lesson(lessonId).understood.includes(step.id);
   checkbox.addEventListener('change', () => store.setUnderstood(lessonId, step.id, checkbox.checked));
-  loadCode(lessonId, step).then((code) => {
-    if (code === null) return;
+  if (hasCode(lessonId, step)) {
+    // In place from the start (nothing moves when it comes), its C++ fetched only when the reader opens it.
     const details = document.createElement('details');
     details.className = 'code-view';
-    details.innerHTML = `<summary data-i18n="lesson.code"></summary>
-      <pre><code class="language-cpp">${highlightCpp(code)}</code></pre>`;
+    details.innerHTML = `<summary data-i18n="lesson.code"></summary><pre><code class="language-cpp"></code></pre>`;
+    let fetched = false;
+    details.addEventListener('toggle', () => {
+      if (!details.open || fetched) return;
+      fetched = true;
+      loadCode(lessonId, step).then((code) => {
+        details.querySelector('code').innerHTML = highlightCpp(code ?? '');
+      });
+    });
     applyStrings(details, lang);
     section.querySelector('.step-foot').prepend(details);
-  });
+  }
   return { step, section, aside: section.querySelector('.step-aside') };
 }
 
