@@ -78,7 +78,10 @@ if(EMSCRIPTEN)
     -O3 -fwasm-exceptions --bind
     -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
     -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0
-    -sEXPORTED_FUNCTIONS=_malloc,_free)
+    -sEXPORTED_FUNCTIONS=_malloc,_free
+    # emmalloc: 7.7 KB less than dlmalloc (2.9 KB gzipped); the batches allocate outside their loops, measured
+    # unchanged (docs/benchmarks.md)
+    -sMALLOC=emmalloc)
 
   # The exercise engine's module: the core's C++ (not its bindings) and the engine, JSON text in and
   # out (web/core/exercise-engine.js is its facade).

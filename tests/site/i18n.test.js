@@ -2,8 +2,11 @@ import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { STRINGS } from '../../web/i18n/strings.js';
+import { STRINGS, loadAllWidgetStrings } from '../../web/i18n/strings.js';
 import { LANGUAGES, languageFromBrowser, t } from '../../web/i18n/i18n.js';
+
+// A widget's strings load with the widget; this test reads the whole table.
+await loadAllWidgetStrings();
 
 const webDir = fileURLToPath(new URL('../../web/', import.meta.url));
 

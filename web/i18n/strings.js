@@ -68,19 +68,46 @@ const SITE_STRINGS = {
 
 // Every part brings its own words: a widget or a control in its folder's strings.js, an area of the site (exercises,
 // report…) in web/i18n/strings/<area>.js.
-const PART_TABLES = import.meta.glob(
-  ['./strings/*.js', '../widgets/*/strings.js', '../controls/*/strings.js'],
-  {
-    eager: true,
-    import: 'STRINGS',
-  },
-);
+const PART_TABLES = import.meta.glob(['./strings/*.js', '../controls/*/strings.js'], {
+  eager: true,
+  import: 'STRINGS',
+});
+// A widget's words come with its code (web/widgets/registry.js loads both): a lesson page carries the words of the
+// widgets it mounts, not those of the whole course (issue 11).
+const WIDGET_TABLES = import.meta.glob('../widgets/*/strings.js', { import: 'STRINGS' });
 
 /** @type {Record<string, {fr: string, en: string}>} */
 export const STRINGS = { ...SITE_STRINGS };
-for (const [file, table] of Object.entries(PART_TABLES)) {
+function merge(file, table) {
   for (const [key, value] of Object.entries(table)) {
     if (Object.hasOwn(STRINGS, key)) throw new Error(`UI string ${key} is defined twice (again in ${file})`);
     STRINGS[key] = value;
   }
+}
+for (const [file, table] of Object.entries(PART_TABLES)) merge(file, table);
+
+const widgetLoads = new Map();
+/**
+ * Adds a widget's strings to the table, once.
+ * @param {string} name the widget's folder
+ * @returns {Promise<void>}
+ */
+export function loadWidgetStrings(name) {
+  const file = `../widgets/${name}/strings.js`;
+  if (!WIDGET_TABLES[file]) return Promise.resolve();
+  if (!widgetLoads.has(name))
+    widgetLoads.set(
+      name,
+      WIDGET_TABLES[file]().then((table) => merge(file, table)),
+    );
+  return widgetLoads.get(name);
+}
+
+/** Adds every widget's strings (the strings test reads the whole table). @returns {Promise<void>} */
+export async function loadAllWidgetStrings() {
+  await Promise.all(
+    Object.keys(WIDGET_TABLES).map((file) =>
+      loadWidgetStrings(file.slice('../widgets/'.length, -'/strings.js'.length)),
+    ),
+  );
 }

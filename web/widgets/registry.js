@@ -13,6 +13,8 @@
  * context is `{ core, props, lang, saved, save, stepId }` (docs/widgets.md).
  */
 
+import { loadWidgetStrings } from '../i18n/strings.js';
+
 const schemas = import.meta.glob('./*/props.js', { eager: true });
 const modules = import.meta.glob('./*/widget.js');
 
@@ -20,8 +22,10 @@ const modules = import.meta.glob('./*/widget.js');
 export const WIDGETS = Object.fromEntries(
   Object.entries(schemas).map(([path, { props, saved = [] }]) => {
     const name = path.slice('./'.length, -'/props.js'.length);
-    const load = modules[`./${name}/widget.js`];
-    if (!load) throw new Error(`widget ${name} has ${path} but no ${name}/widget.js`);
+    const code = modules[`./${name}/widget.js`];
+    if (!code) throw new Error(`widget ${name} has ${path} but no ${name}/widget.js`);
+    // its words with its code (web/i18n/strings.js)
+    const load = () => Promise.all([code(), loadWidgetStrings(name)]).then(([module]) => module);
     return [name, { load, props, saved }];
   }),
 );
