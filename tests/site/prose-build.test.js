@@ -1,5 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { lessonProsePlugin, renderLessonCard, renderLessonProse } from '../../web/content/prose-build.js';
+import {
+  lessonProsePlugin,
+  renderLessonCard,
+  renderLessonProse,
+  withoutTexAnnotations,
+} from '../../web/content/prose-build.js';
 import * as md from '../../web/content/markdown.js';
 import { lessonsDir, readLesson, readLessonFile, readyIds } from './course-files.js';
 import { courseConfigPath } from '../../vite.config.js';
@@ -66,13 +71,34 @@ describe('the vite plugin', () => {
     const id = readyIds()[0];
     const lesson = readLesson(id);
     const { result, watched } = await load(`${lessonsDir}${id}/en.md?prose`);
-    expect(moduleValue(result.code)).toEqual(
-      renderLessonProse(md, readLessonFile(id, 'en.md'), lesson.summary.en, 'en'),
+    const full = renderLessonProse(md, readLessonFile(id, 'en.md'), lesson.summary.en, 'en');
+    const served = moduleValue(result.code);
+    // the same prose, less the TeX source KaTeX copies into its MathML (nothing in the page reads it)
+    expect(served.sections.map((s) => s.id)).toEqual(full.sections.map((s) => s.id));
+    full.sections.forEach((s, i) => expect(served.sections[i].html).toBe(withoutTexAnnotations(s.html)));
+    expect(served.introHtml).toBe(withoutTexAnnotations(full.introHtml));
+    expect(full.sections.some((s) => s.html.includes('<annotation encoding="application/x-tex">'))).toBe(
+      true,
     );
+    expect(result.code).not.toContain('application/x-tex');
+    expect(result.code).toContain('<math');
     expect(watched).toEqual([`${lessonsDir}${id}/en.md`, `${lessonsDir}${id}/lesson.json`]);
     const card = moduleValue((await load(`${lessonsDir}${id}/fr.md?card`)).result.code);
     expect(Object.keys(card.stepTitles)).toEqual(lesson.steps.map((s) => s.id));
   }, 20_000);
+
+  it('drops a formula’s TeX annotation and nothing else', () => {
+    const html = md.renderMarkdown('Texte $x^2 < y$ et $\\theta$.', 'fr');
+    const cut = withoutTexAnnotations(html);
+    expect(cut).not.toContain('annotation');
+    expect(cut.replace(/<semantics>|<\/semantics>/g, '')).toBe(
+      html
+        .replace(/<annotation encoding="application\/x-tex">[^<]*<\/annotation>/g, '')
+        .replace(/<semantics>|<\/semantics>/g, ''),
+    );
+    expect(cut).toContain('<mi>θ</mi>');
+    expect(cut).toContain('class="katex-html"');
+  });
 
   it('leaves every other file to vite', async () => {
     for (const id of [`${lessonsDir}x/en.md`, `${lessonsDir}x/en.md?raw`, `${lessonsDir}x/lesson.json`]) {

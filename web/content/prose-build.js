@@ -42,6 +42,27 @@ export function renderLessonProse(md, markdown, summary, lang) {
 }
 
 /**
+ * KaTeX's MathML copy of a formula (what screen readers read) ends with the formula's TeX source as an
+ * `<annotation>`, which nothing in the page reads: dropped from what a page receives (3.6 KB of lesson 1's 36 KB
+ * gzipped). The MathML itself stays.
+ * @param {string} html
+ * @returns {string}
+ */
+export const withoutTexAnnotations = (html) =>
+  html.replace(/<annotation encoding="application\/x-tex">[^<]*<\/annotation>/g, '');
+
+/** @param {ReturnType<typeof renderLessonProse>} prose @returns {ReturnType<typeof renderLessonProse>} */
+const forThePage = (prose) => ({
+  summaryHtml: withoutTexAnnotations(prose.summaryHtml),
+  introHtml: withoutTexAnnotations(prose.introHtml),
+  sections: prose.sections.map((s) => ({
+    ...s,
+    titleHtml: withoutTexAnnotations(s.titleHtml),
+    html: withoutTexAnnotations(s.html),
+  })),
+});
+
+/**
  * @param {Renderer} md
  * @param {string} markdown
  * @param {string} summary
@@ -58,7 +79,13 @@ export function renderLessonCard(md, markdown, summary, lang) {
 
 const LESSONS_DIR = fileURLToPath(new URL('../../lessons/', import.meta.url));
 const VIEW = /[\\/]lessons[\\/][^\\/]+[\\/](fr|en)\.md\?(prose|card)$/;
-const VIEWS = { prose: renderLessonProse, card: renderLessonCard };
+const VIEWS = {
+  prose: (...args) => forThePage(renderLessonProse(...args)),
+  card: (...args) => {
+    const card = renderLessonCard(...args);
+    return { ...card, summaryHtml: withoutTexAnnotations(card.summaryHtml) };
+  },
+};
 
 /** @returns {string} the summary a lesson.json gives in `lang`, '' if none */
 function summaryOf(lessonJsonPath, lang) {

@@ -1,5 +1,4 @@
 import './exercises.css';
-import misconceptions from '../../lessons/misconceptions.json';
 import { courseId, exerciseSettings, showSolutions } from '../app/course-config.js';
 import { t } from '../i18n/i18n.js';
 import { getExerciseEngine } from './engine.js';
@@ -52,9 +51,15 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
     setState('loading');
     let engine;
     let mountExercise;
+    let misconceptions;
     try {
-      // The panels (and markdown-it, which words them) come with the engine, not with the page (issue 11).
-      [engine, { mountExercise }] = await Promise.all([getExerciseEngine(), import('./panel.js')]);
+      // The panels (and markdown-it, which words them) and the feedback's words come with the engine, not with the
+      // page (issue 11).
+      [engine, { mountExercise }, { default: misconceptions }] = await Promise.all([
+        getExerciseEngine(),
+        import('./panel.js'),
+        import('../../lessons/misconceptions.json'),
+      ]);
     } catch (error) {
       setState('failed');
       for (const host of hosts.values())
