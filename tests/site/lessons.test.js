@@ -11,7 +11,10 @@ import {
   readyIds,
 } from './course-files.js';
 import { splitSections } from '../../web/content/sections.js';
-import { WIDGETS } from '../../web/widgets/registry.js';
+import { WIDGETS, loadAllWidgetSchemas } from '../../web/widgets/registry.js';
+
+// the schemas load with their widget; these tests read them all
+await loadAllWidgetSchemas();
 import { readdirSync } from 'node:fs';
 import { lessonsDir } from './course-files.js';
 

@@ -1,7 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { WIDGETS } from '../../web/widgets/registry.js';
+import { WIDGETS, loadAllWidgetSchemas } from '../../web/widgets/registry.js';
+
+// the schemas load with their widget; these tests read them all
+await loadAllWidgetSchemas();
 import { EULER_SEQUENCES } from '../../web/core/rotation-core.js';
 
 // docs/widgets.md's table of widgets and props is made from the widgets' props schemas (web/widgets/<name>/props.js):

@@ -2,7 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { WIDGETS, hasWidget } from '../../web/widgets/registry.js';
+import { WIDGETS, hasWidget, loadAllWidgetSchemas } from '../../web/widgets/registry.js';
+
+// the schemas load with their widget; these tests read them all
+await loadAllWidgetSchemas();
 import { conforms, propsFor } from '../../web/app/widget-props.js';
 import { validate } from './schema.js';
 import { readLesson, readyIds } from './course-files.js';

@@ -86,6 +86,7 @@ async function build() {
     showError(error.message);
     return;
   }
+  await WIDGETS[name].loadSchema();
   const errors = propErrors(WIDGETS[name].props, props);
   if (errors.length) {
     showError(errors.join('\n'));

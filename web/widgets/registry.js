@@ -15,20 +15,41 @@
 
 import { loadWidgetStrings } from '../i18n/strings.js';
 
-const schemas = import.meta.glob('./*/props.js', { eager: true });
+// Neither a widget's code nor its props' schema nor its words are in a page until it mounts one (issue 11).
+const schemas = import.meta.glob('./*/props.js');
 const modules = import.meta.glob('./*/widget.js');
 
-/** @type {Record<string, { load: () => Promise<any>, props: object, saved: readonly (string | string[])[] }>} */
+/**
+ * Each widget by name. `load()` brings its code, its schema and its words (web/i18n/strings.js) and resolves to its
+ * module; `props` (the schema) and `saved` are set once `load()` or `loadSchema()` has resolved.
+ * @type {Record<string, { load: () => Promise<any>, loadSchema: () => Promise<void>, props: object | null,
+ *   saved: readonly (string | string[])[] }>}
+ */
 export const WIDGETS = Object.fromEntries(
-  Object.entries(schemas).map(([path, { props, saved = [] }]) => {
+  Object.keys(schemas).map((path) => {
     const name = path.slice('./'.length, -'/props.js'.length);
     const code = modules[`./${name}/widget.js`];
     if (!code) throw new Error(`widget ${name} has ${path} but no ${name}/widget.js`);
-    // its words with its code (web/i18n/strings.js)
-    const load = () => Promise.all([code(), loadWidgetStrings(name)]).then(([module]) => module);
-    return [name, { load, props, saved }];
+    let schema = null;
+    const entry = {
+      props: null,
+      saved: [],
+      loadSchema: () =>
+        (schema ??= schemas[path]().then(({ props, saved = [] }) => {
+          entry.props = props;
+          entry.saved = saved;
+        })),
+      load: () =>
+        Promise.all([code(), entry.loadSchema(), loadWidgetStrings(name)]).then(([module]) => module),
+    };
+    return [name, entry];
   }),
 );
+
+/** Loads every widget's schema (the tests that read them all). @returns {Promise<void>} */
+export async function loadAllWidgetSchemas() {
+  await Promise.all(Object.values(WIDGETS).map((widget) => widget.loadSchema()));
+}
 
 /** @param {string} name @returns {boolean} */
 export const hasWidget = (name) => Object.hasOwn(WIDGETS, name);
