@@ -34,6 +34,19 @@ export function loadLesson(id) {
   return lessonFiles[`../../lessons/${id}/lesson.json`]();
 }
 
+const outlineFiles = import.meta.glob('../../lessons/*/lesson.json', {
+  query: '?outline',
+  import: 'default',
+});
+/**
+ * @param {string} id
+ * @returns {Promise<object>} the lesson's lesson.json without its exercises' contents, each exercise only its id and
+ *   step (web/content/prose-build.js, lessonOutline): what the lesson and home pages need before an exercise opens
+ */
+export function loadLessonOutline(id) {
+  return outlineFiles[`../../lessons/${id}/lesson.json`]();
+}
+
 /**
  * A lesson's prose in one language, as HTML.
  * @param {string} id

@@ -3,7 +3,7 @@ import { getStore } from '../state/store.js';
 import { pick, t } from '../i18n/i18n.js';
 import { applyDocumentLanguage, currentLanguage } from './language.js';
 import { mountSiteHeader, renderSiteFooter } from './site-header.js';
-import { courseLessons, isReady, loadCard, loadLesson, manifest } from './course-data.js';
+import { courseLessons, isReady, loadCard, loadLessonOutline, manifest } from './course-data.js';
 import { lessonUrl } from './urls.js';
 import { renderStatePanel } from './state-panel.js';
 import { escapeHtml as esc } from '../lib/html.js';
@@ -30,7 +30,7 @@ const header = mountSiteHeader(document.getElementById('site-header'), {
 /** @returns {Promise<Map<string, object>>} lesson.json of every ready lesson */
 async function readyLessons() {
   const ready = courseLessons().filter((l) => isReady(l.id));
-  return new Map(await Promise.all(ready.map(async (l) => [l.id, await loadLesson(l.id)])));
+  return new Map(await Promise.all(ready.map(async (l) => [l.id, await loadLessonOutline(l.id)])));
 }
 const lessonsPromise = readyLessons();
 

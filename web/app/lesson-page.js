@@ -3,7 +3,7 @@ import { getStore } from '../state/store.js';
 import { applyStrings, pick, t } from '../i18n/i18n.js';
 import { applyDocumentLanguage, currentLanguage } from './language.js';
 import { mountSiteHeader, renderSiteFooter } from './site-header.js';
-import { hasCode, isReady, loadCode, loadLesson, loadProse, manifest } from './course-data.js';
+import { hasCode, isReady, loadCode, loadLessonOutline, loadProse, manifest } from './course-data.js';
 import { lessonIdFromLocation, lessonUrl } from './urls.js';
 import { neighbours } from './lesson-nav.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
@@ -74,7 +74,7 @@ async function build() {
   // The prose is awaited before the page's frame goes in: empty steps drawn first, then pushed down by the
   // introduction, were the page's whole layout shift (CLS 0.68).
   getCore();
-  const [lesson] = await Promise.all([loadLesson(lessonId), prose(lang)]);
+  const [lesson] = await Promise.all([loadLessonOutline(lessonId), prose(lang)]);
   // The step the page opens on, and those above it (a deep link lands below them), have their widgets' code fetched
   // at once; the steps below get theirs as the reader nears them.
   const landing = Math.max(

@@ -23,17 +23,21 @@ const require = createRequire(import.meta.url);
 const katexDist = dirname(require.resolve('katex/dist/katex.min.css'));
 export const SUBSETS_DIR = fileURLToPath(new URL('../styles/gen/', import.meta.url));
 
+const LATIN = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz';
+const GREEK_LOWER = Array.from({ length: 0x3c9 - 0x3b1 + 1 }, (_, i) => String.fromCodePoint(0x3b1 + i)).join(
+  '',
+);
 /**
- * Always kept beside what the prose uses, in the three faces the widgets' live captions are set in (MathML in
- * KaTeX_Main, KaTeX_Math and bold KaTeX_Main: web/content/tex.css): digits, Latin and lowercase Greek letters
- * (θ_x, v_1, ^0R_1, ψ θ φ, **u**), so that a widget's first draw does not fetch a full font.
+ * Always kept beside what the prose uses, in the three faces the widgets' live captions are set in (MathML made by
+ * web/content/tex-mathml.js, styled by tex.css), each with what the captions draw in it, so that a widget's first draw
+ * does not fetch a full font: italic letters (θ_x, v_1, ψ) in KaTeX_Math; digits, operators, upright names (sin,
+ * \text) and capital Greek (Φ, Θ, Ψ) in KaTeX_Main; bold vectors (**u**, **v**) in bold KaTeX_Main.
  */
-const ALWAYS = `0123456789()[]+-=,.ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz${Array.from(
-  { length: 0x3c9 - 0x3b1 + 1 },
-  (_, i) => String.fromCodePoint(0x3b1 + i),
-).join('')}`;
-
-const CAPTION_FACES = ['KaTeX_Main|normal|400', 'KaTeX_Math|italic|400', 'KaTeX_Main|normal|700'];
+const CAPTION_CHARACTERS = {
+  'KaTeX_Math|italic|400': LATIN + GREEK_LOWER,
+  'KaTeX_Main|normal|400': `0123456789()[]+−=,./:;′″∘°×⋅${LATIN}ΓΔΘΛΞΠΣΥΦΨΩ`,
+  'KaTeX_Main|normal|700': 'abcdefghijklmnopqrstuvwxyz',
+};
 
 /**
  * What KaTeX's CSS (katex.min.css) says of the font of a span, by its classes: each rule a list of classes the span
@@ -181,7 +185,7 @@ export function katexFontFaces() {
  * @returns {Promise<{ chars: number, fonts: number }>} chars: summed over the faces kept
  */
 export async function writeKatexSubsets(htmls, outDir = SUBSETS_DIR) {
-  const byFace = new Map(CAPTION_FACES.map((key) => [key, new Set(ALWAYS)]));
+  const byFace = new Map(Object.entries(CAPTION_CHARACTERS).map(([key, chars]) => [key, new Set(chars)]));
   for (const html of htmls) {
     for (const [key, chars] of formulaCharactersByFace(html)) {
       if (!byFace.has(key)) byFace.set(key, new Set());

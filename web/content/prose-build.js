@@ -79,6 +79,21 @@ export function renderLessonCard(md, markdown, summary, lang) {
 
 const LESSONS_DIR = fileURLToPath(new URL('../../lessons/', import.meta.url));
 const VIEW = /[\\/]lessons[\\/][^\\/]+[\\/](fr|en)\.md\?(prose|card)$/;
+const OUTLINE = /[\\/]lessons[\\/][^\\/]+[\\/]lesson\.json\?outline$/;
+
+/**
+ * A lesson.json as the lesson and home pages first need it: everything but the exercises' contents (statements,
+ * answers, hints and feedback in two languages: 5 of lesson 1's 6 KB gzipped), each exercise reduced to its id and
+ * step. The exercise panels load the whole file when they open (web/exercises/lesson-exercises.js).
+ * @param {object} lesson
+ * @returns {object}
+ */
+export function lessonOutline(lesson) {
+  return {
+    ...lesson,
+    ...(lesson.exercises ? { exercises: lesson.exercises.map(({ id, step }) => ({ id, step })) } : {}),
+  };
+}
 const VIEWS = {
   prose: (...args) => forThePage(renderLessonProse(...args)),
   card: (...args) => {
@@ -133,6 +148,12 @@ export function lessonProsePlugin({ alias = {} } = {}) {
       await writeKatexSubsets(htmls);
     },
     async load(id) {
+      if (OUTLINE.test(id)) {
+        const file = id.slice(0, id.lastIndexOf('?'));
+        this.addWatchFile(file);
+        const outline = lessonOutline(JSON.parse(readFileSync(file, 'utf8')));
+        return { code: `export default ${JSON.stringify(outline)};`, map: null };
+      }
       const match = id.match(VIEW);
       if (!match) return null;
       const [, lang, view] = match;

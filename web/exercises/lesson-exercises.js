@@ -2,6 +2,7 @@ import './exercises.css';
 import { courseId, exerciseSettings, showSolutions } from '../app/course-config.js';
 import { t } from '../i18n/i18n.js';
 import { getExerciseEngine } from './engine.js';
+import { loadLesson } from '../app/course-data.js';
 import { currentStudent, mountIdentityPanel } from './identity.js';
 import { settleAnonymousRecord } from './carry-over.js';
 import { notePlace, restorePlace, visibleTop } from '../app/reading-place.js';
@@ -31,7 +32,7 @@ const OPEN_MARGIN = '100% 0px';
  */
 export function mountLessonExercises({ lesson, steps, store, lang }) {
   // In the order the page shows them (step by step), which is also how they are numbered.
-  const exercises = steps.flatMap(({ step }) => (lesson.exercises ?? []).filter((e) => e.step === step.id));
+  let exercises = steps.flatMap(({ step }) => (lesson.exercises ?? []).filter((e) => e.step === step.id));
   const hosts = new Map(); // step id → its exercises' container
   for (const { step, section } of steps) {
     if (!exercises.some((e) => e.step === step.id)) continue;
@@ -52,13 +53,15 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
     let engine;
     let mountExercise;
     let misconceptions;
+    let contents;
     try {
-      // The panels (and markdown-it, which words them) and the feedback's words come with the engine, not with the
-      // page (issue 11).
-      [engine, { mountExercise }, { default: misconceptions }] = await Promise.all([
+      // The panels (and markdown-it, which words them), the feedback's words and the exercises themselves (the page
+      // has the lesson's outline: web/app/course-data.js) come with the engine, not with the page (issue 11).
+      [engine, { mountExercise }, { default: misconceptions }, contents] = await Promise.all([
         getExerciseEngine(),
         import('./panel.js'),
         import('../../lessons/misconceptions.json'),
+        loadLesson(lesson.id),
       ]);
     } catch (error) {
       setState('failed');
@@ -66,6 +69,8 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
         host.textContent = t('exercises.broken', lang, { reason: error.message });
       return;
     }
+    const whole = new Map((contents.exercises ?? []).map((e) => [e.id, e]));
+    exercises = exercises.map((e) => whole.get(e.id) ?? e);
     const first = [...hosts.values()][0];
     const identityHost = document.createElement('div');
     first.prepend(identityHost);
