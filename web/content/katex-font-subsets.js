@@ -31,11 +31,11 @@ const GREEK_LOWER = Array.from({ length: 0x3c9 - 0x3b1 + 1 }, (_, i) => String.f
  * Always kept beside what the prose uses, in the three faces the widgets' live captions are set in (MathML made by
  * web/content/tex-mathml.js, styled by tex.css), each with what the captions draw in it, so that a widget's first draw
  * does not fetch a full font: italic letters (θ_x, v_1, ψ) in KaTeX_Math; digits, operators, upright names (sin,
- * \text) and capital Greek (Φ, Θ, Ψ) in KaTeX_Main; bold vectors (**u**, **v**) in bold KaTeX_Main.
+ * \text, lowercase) and capital Greek (Φ, Θ, Ψ) in KaTeX_Main; bold vectors (**u**, **v**) in bold KaTeX_Main.
  */
 const CAPTION_CHARACTERS = {
   'KaTeX_Math|italic|400': LATIN + GREEK_LOWER,
-  'KaTeX_Main|normal|400': `0123456789()[]+−=,./:;′″∘°×⋅${LATIN}ΓΔΘΛΞΠΣΥΦΨΩ`,
+  'KaTeX_Main|normal|400': '0123456789()[]+−=,./:;′″∘°×⋅abcdefghijklmnopqrstuvwxyzΓΔΘΛΞΠΣΥΦΨΩ',
   'KaTeX_Main|normal|700': 'abcdefghijklmnopqrstuvwxyz',
 };
 
