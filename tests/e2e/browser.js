@@ -69,7 +69,7 @@ export async function openPage(context) {
 }
 
 /**
- * Opens a lesson page and waits until every widget is mounted.
+ * Opens a lesson page and waits until every widget is mounted (those of steps far below included).
  * @param {import('playwright-core').Page} page
  * @param {string} url
  */
@@ -77,6 +77,11 @@ export async function gotoLesson(page, url) {
   await page.goto(url);
   // generous: a loaded machine may take long to draw; a page that never gets ready still fails
   await page.waitForSelector('main[data-ready="true"]', { timeout: 30_000 });
+  // A step's widgets mount when the reader nears it (issue 11); a printout mounts them all, as the tests want them.
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  await page.waitForFunction(() => !document.querySelector('.step-aside:not([data-widgets="ready"])'), null, {
+    timeout: 30_000,
+  });
 }
 
 /**

@@ -34,6 +34,19 @@ export function loadLesson(id) {
   return lessonFiles[`../../lessons/${id}/lesson.json`]();
 }
 
+const outlineFiles = import.meta.glob('../../lessons/*/lesson.json', {
+  query: '?outline',
+  import: 'default',
+});
+/**
+ * @param {string} id
+ * @returns {Promise<object>} the lesson's lesson.json without its exercises' contents, each exercise only its id and
+ *   step (web/content/prose-build.js, lessonOutline): what the lesson and home pages need before an exercise opens
+ */
+export function loadLessonOutline(id) {
+  return outlineFiles[`../../lessons/${id}/lesson.json`]();
+}
+
 /**
  * A lesson's prose in one language, as HTML.
  * @param {string} id
@@ -64,8 +77,19 @@ export async function loadCard(id, lang) {
  * @returns {Promise<string|null>} the C++ source
  */
 export async function loadCode(id, step) {
-  if (step.code === false) return null;
-  const file = typeof step.code === 'string' ? step.code : `${step.id}.cpp`;
-  const load = codeFiles[`../../lessons/${id}/code/${file}`];
+  const load = hasCode(id, step) ? codeFiles[codePath(id, step)] : null;
   return load ? load() : null;
+}
+
+const codePath = (id, step) =>
+  `../../lessons/${id}/code/${typeof step.code === 'string' ? step.code : `${step.id}.cpp`}`;
+
+/**
+ * Whether a step has a code view, known without loading it (the page fetches the code when the view opens).
+ * @param {string} id lesson id
+ * @param {{ id: string, code?: boolean|string }} step
+ * @returns {boolean}
+ */
+export function hasCode(id, step) {
+  return step.code !== false && Object.hasOwn(codeFiles, codePath(id, step));
 }

@@ -3,7 +3,7 @@ import { getStore } from '../state/store.js';
 import { applyStrings, pick, t } from '../i18n/i18n.js';
 import { applyDocumentLanguage, currentLanguage } from './language.js';
 import { mountSiteHeader, renderSiteFooter } from './site-header.js';
-import { isReady, loadCode, loadLesson, loadProse, manifest } from './course-data.js';
+import { hasCode, isReady, loadCode, loadLessonOutline, loadProse, manifest } from './course-data.js';
 import { lessonIdFromLocation, lessonUrl } from './urls.js';
 import { neighbours } from './lesson-nav.js';
 import { highlightCpp } from '../content/cpp-highlight.js';
@@ -24,6 +24,11 @@ import { mountLessonExercises } from '../exercises/lesson-exercises.js';
 
 /** The longest the text waits for the scenes of the step it opens on (ms). */
 const SETTLE_TIMEOUT_MS = 2500;
+/**
+ * How far below (or above) the screen a step's widgets mount: about one screen ahead of the reader, as the exercises
+ * open (web/exercises/lesson-exercises.js). A page first loads only the widgets near where it opens (issue 11).
+ */
+const MOUNT_MARGIN = '100% 0px';
 
 const store = getStore();
 const main = document.getElementById('main');
@@ -69,8 +74,14 @@ async function build() {
   // The prose is awaited before the page's frame goes in: empty steps drawn first, then pushed down by the
   // introduction, were the page's whole layout shift (CLS 0.68).
   getCore();
-  const [lesson] = await Promise.all([loadLesson(lessonId), prose(lang)]);
-  for (const step of lesson.steps) {
+  const [lesson] = await Promise.all([loadLessonOutline(lessonId), prose(lang)]);
+  // The step the page opens on, and those above it (a deep link lands below them), have their widgets' code fetched
+  // at once; the steps below get theirs as the reader nears them.
+  const landing = Math.max(
+    0,
+    lesson.steps.findIndex((step) => `#${step.id}` === decodeURIComponent(window.location.hash)),
+  );
+  for (const step of lesson.steps.slice(0, landing + 1)) {
     for (const { widget } of step.widgets ?? []) if (hasWidget(widget)) WIDGETS[widget].load();
   }
   const { index, prev, next } = neighbours(lessonId);
@@ -112,24 +123,20 @@ async function build() {
   page = { lesson, steps, widgets, exercises, prev, next };
   // The page holds still (issue 12): the text is laid out but not shown until the scenes of the step the reader
   // lands on are mounted (on a phone they sit inside the step's text, web/app/step-task.js), so nothing on the
-  // first screen moves once it is seen. The others mount out of sight, where the browser's scroll anchoring keeps
-  // the reader's view still. A scene that takes too long does not hold the text back.
+  // first screen moves once it is seen. The others mount when they come within a screen, out of sight, where the
+  // browser's scroll anchoring keeps the reader's view still. A scene that takes too long does not hold the text back.
   main.classList.add('settling');
   await renderText();
   trackCurrentStep(steps);
   scrollToHash();
   const readerMoved = watchReaderMoves();
-  const mounting = steps.map((s) => widgets.mountStep(s.aside, s.step));
-  const landing = Math.max(
-    0,
-    steps.findIndex((s) => `#${s.step.id}` === decodeURIComponent(window.location.hash)),
-  );
+  const mounting = mountWidgetsNear(steps, widgets, landing);
   await Promise.race([mounting[landing], new Promise((resolve) => setTimeout(resolve, SETTLE_TIMEOUT_MS))]);
   main.classList.remove('settling');
   if (!readerMoved()) scrollToHash();
   widgets.setLanguage(lang); // in case the language changed while the lesson loaded
   exercises.setLanguage(lang);
-  await Promise.all([...mounting, exercises.ready]);
+  await Promise.all([...mounting.slice(0, landing + 1), exercises.ready]);
   // Mounted widgets change the heights above a deep-linked step: go back to it, unless the reader has moved.
   // (Not judged by scrollY: the browser's scroll anchoring moves it too while the widgets grow.)
   if (!readerMoved()) scrollToHash();
@@ -156,15 +163,22 @@ function buildStep(step, i) {
   const checkbox = section.querySelector('.understood input');
   checkbox.checked = store.lesson(lessonId).understood.includes(step.id);
   checkbox.addEventListener('change', () => store.setUnderstood(lessonId, step.id, checkbox.checked));
-  loadCode(lessonId, step).then((code) => {
-    if (code === null) return;
+  if (hasCode(lessonId, step)) {
+    // In place from the start (nothing moves when it comes), its C++ fetched only when the reader opens it.
     const details = document.createElement('details');
     details.className = 'code-view';
-    details.innerHTML = `<summary data-i18n="lesson.code"></summary>
-      <pre><code class="language-cpp">${highlightCpp(code)}</code></pre>`;
+    details.innerHTML = `<summary data-i18n="lesson.code"></summary><pre><code class="language-cpp"></code></pre>`;
+    let fetched = false;
+    details.addEventListener('toggle', () => {
+      if (!details.open || fetched) return;
+      fetched = true;
+      loadCode(lessonId, step).then((code) => {
+        details.querySelector('code').innerHTML = highlightCpp(code ?? '');
+      });
+    });
     applyStrings(details, lang);
     section.querySelector('.step-foot').prepend(details);
-  });
+  }
   return { step, section, aside: section.querySelector('.step-aside') };
 }
 
@@ -216,6 +230,44 @@ async function setLanguage(next) {
   page.widgets.setLanguage(next);
   page.exercises.setLanguage(next);
   if (lang === next) restorePlace(main, place);
+}
+
+/**
+ * Mounts the widgets of the landing step and of the steps above it at once (their heights are then known before the
+ * page scrolls to a deep-linked step), and those of each step below when it comes within MOUNT_MARGIN of the
+ * screen; a printout gets them all. Each step's aside says where it is: `data-widgets` is "waiting", "loading" or
+ * "ready".
+ * @returns {Promise<void>[]} per step, resolved once its widgets are mounted (never, for one not yet near)
+ */
+function mountWidgetsNear(steps, widgets, landing) {
+  const started = new Map(); // step index → its mounting
+  const resolvers = [];
+  const mounting = steps.map((_, i) => new Promise((resolve) => (resolvers[i] = resolve)));
+  const mount = (i) => {
+    if (started.has(i) || !steps[i].aside) return;
+    started.set(i, widgets.mountStep(steps[i].aside, steps[i].step).then(resolvers[i]));
+  };
+  steps.forEach(({ aside }, i) => {
+    if (aside) aside.dataset.widgets = 'waiting';
+    else resolvers[i]();
+  });
+  for (let i = 0; i <= landing; i++) mount(i);
+  if (typeof IntersectionObserver === 'undefined') steps.forEach((_, i) => mount(i));
+  else {
+    const observer = new IntersectionObserver(
+      (entries) => {
+        for (const entry of entries) {
+          if (!entry.isIntersecting) continue;
+          observer.unobserve(entry.target);
+          mount(steps.findIndex((s) => s.section === entry.target));
+        }
+      },
+      { rootMargin: MOUNT_MARGIN },
+    );
+    steps.forEach(({ section, aside }, i) => aside && i > landing && observer.observe(section));
+  }
+  window.addEventListener('beforeprint', () => steps.forEach((_, i) => mount(i)), { once: true });
+  return mounting;
 }
 
 /** The step crossing a line 40 % down the window is the one being read: saved as the resume point. */

@@ -42,6 +42,27 @@ export function renderLessonProse(md, markdown, summary, lang) {
 }
 
 /**
+ * KaTeX's MathML copy of a formula (what screen readers read) ends with the formula's TeX source as an
+ * `<annotation>`, which nothing in the page reads: dropped from what a page receives (3.6 KB of lesson 1's 36 KB
+ * gzipped). The MathML itself stays.
+ * @param {string} html
+ * @returns {string}
+ */
+export const withoutTexAnnotations = (html) =>
+  html.replace(/<annotation encoding="application\/x-tex">[^<]*<\/annotation>/g, '');
+
+/** @param {ReturnType<typeof renderLessonProse>} prose @returns {ReturnType<typeof renderLessonProse>} */
+const forThePage = (prose) => ({
+  summaryHtml: withoutTexAnnotations(prose.summaryHtml),
+  introHtml: withoutTexAnnotations(prose.introHtml),
+  sections: prose.sections.map((s) => ({
+    ...s,
+    titleHtml: withoutTexAnnotations(s.titleHtml),
+    html: withoutTexAnnotations(s.html),
+  })),
+});
+
+/**
  * @param {Renderer} md
  * @param {string} markdown
  * @param {string} summary
@@ -58,7 +79,28 @@ export function renderLessonCard(md, markdown, summary, lang) {
 
 const LESSONS_DIR = fileURLToPath(new URL('../../lessons/', import.meta.url));
 const VIEW = /[\\/]lessons[\\/][^\\/]+[\\/](fr|en)\.md\?(prose|card)$/;
-const VIEWS = { prose: renderLessonProse, card: renderLessonCard };
+const OUTLINE = /[\\/]lessons[\\/][^\\/]+[\\/]lesson\.json\?outline$/;
+
+/**
+ * A lesson.json as the lesson and home pages first need it: everything but the exercises' contents (statements,
+ * answers, hints and feedback in two languages: 5 of lesson 1's 6 KB gzipped), each exercise reduced to its id and
+ * step. The exercise panels load the whole file when they open (web/exercises/lesson-exercises.js).
+ * @param {object} lesson
+ * @returns {object}
+ */
+export function lessonOutline(lesson) {
+  return {
+    ...lesson,
+    ...(lesson.exercises ? { exercises: lesson.exercises.map(({ id, step }) => ({ id, step })) } : {}),
+  };
+}
+const VIEWS = {
+  prose: (...args) => forThePage(renderLessonProse(...args)),
+  card: (...args) => {
+    const card = renderLessonCard(...args);
+    return { ...card, summaryHtml: withoutTexAnnotations(card.summaryHtml) };
+  },
+};
 
 /** @returns {string} the summary a lesson.json gives in `lang`, '' if none */
 function summaryOf(lessonJsonPath, lang) {
@@ -106,6 +148,12 @@ export function lessonProsePlugin({ alias = {} } = {}) {
       await writeKatexSubsets(htmls);
     },
     async load(id) {
+      if (OUTLINE.test(id)) {
+        const file = id.slice(0, id.lastIndexOf('?'));
+        this.addWatchFile(file);
+        const outline = lessonOutline(JSON.parse(readFileSync(file, 'utf8')));
+        return { code: `export default ${JSON.stringify(outline)};`, map: null };
+      }
       const match = id.match(VIEW);
       if (!match) return null;
       const [, lang, view] = match;
