@@ -122,4 +122,9 @@ else()
   add_executable(rotcore_bench bench/bench_native.cpp)
   target_link_libraries(rotcore_bench PRIVATE rotcore)
   target_compile_options(rotcore_bench PRIVATE -O3)
+
+  # The libFuzzer targets, in the sanitized clang build only (scripts/sanitize.sh, docs/fuzzing.md).
+  if(ROT_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
 endif()

@@ -1,4 +1,6 @@
 import { emptyLessonState, emptyState, migrateState } from './schema.js';
+import { salvageState } from './salvage.js';
+import { watchStorage } from './storage-notice.js';
 import { mergeExerciseRecords } from './merge.js';
 
 /** The one localStorage key of the course. */
@@ -32,19 +34,32 @@ export class Store {
     this.schedule = schedule ?? ((fn, ms) => setTimeout(fn, ms));
     this.cancel = cancel ?? ((handle) => clearTimeout(handle));
     this.listeners = new Set();
-    /** problems met while reading what was saved (the state then starts empty; the bad copy is kept aside) */
+    /** problems met while reading what was saved (those parts are dropped; the original text is kept aside) */
     this.loadProblems = [];
+    /**
+     * What the page's first read found, for the page to say (storage-notice.js): status 'empty' | 'ok' | 'repaired'
+     * | 'unreadable' | 'newer' (salvage.js) or 'unavailable' (storage disabled), what was dropped, what was kept.
+     * @type {{ status: string, dropped: string[], kept: { lessons: number, answers: number } }}
+     */
+    this.loadReport = { status: 'empty', dropped: [], kept: { lessons: 0, answers: 0 } };
+    /** true when storage holds a newer version's state: this page never overwrites it and works from memory */
+    this.readOnly = false;
+    /** true once the student chose to import or erase over a newer version's state (kept aside first) */
+    this.newerReplaced = false;
     /** @type {((state: object) => void)[]} changes made here and not yet written */
     this.pending = [];
     this.timer = null;
     /** false after a write failed (storage full or disabled): the changes stay queued and are retried */
     this.lastWriteOk = true;
+    /** the name of the last write's error ('QuotaExceededError', 'SecurityError'…), null after a good write */
+    this.writeError = null;
     this.state = this.read() ?? emptyState();
   }
 
   /**
-   * What is stored now, migrated; null when nothing usable is there (nothing saved yet, storage disabled, or an
-   * unreadable copy, which is then kept aside under `<key>/unreadable` rather than destroyed).
+   * What is stored now, migrated, damaged parts dropped (salvage.js); null when nothing usable is there (nothing saved
+   * yet, storage disabled, an unreadable copy or a newer version's). A damaged or unreadable copy is kept aside under
+   * `<key>/unreadable` rather than destroyed; a newer version's is left in place and never overwritten.
    * @param {boolean} [initial] whether this is the page's first read (only then are problems reported)
    * @returns {object|null}
    */
@@ -53,6 +68,7 @@ export class Store {
     try {
       text = this.storage.getItem(STORAGE_KEY);
     } catch {
+      if (initial) this.loadReport = { ...this.loadReport, status: 'unavailable' };
       return null; // storage disabled (private mode): work in memory
     }
     return text === null ? null : this.parse(text, initial);
@@ -60,19 +76,19 @@ export class Store {
 
   /** @param {string} text @param {boolean} report @returns {object|null} */
   parse(text, report) {
-    let raw;
-    try {
-      raw = JSON.parse(text);
-    } catch {
-      raw = null;
-    }
-    const { state, problems } = migrateState(raw);
-    if (!problems.length) return state;
+    const { status, state, dropped, kept } = salvageState(text);
+    // A newer version's state (another tab may have just written it) is never overwritten by this older page.
+    if (status === 'newer' && !this.newerReplaced) this.readOnly = true;
     if (report) {
-      this.loadProblems = problems;
-      this.trySet(`${STORAGE_KEY}/unreadable`, text);
+      this.loadReport = { status, dropped, kept };
+      this.loadProblems = dropped;
+      const aside =
+        (status === 'repaired' || status === 'unreadable') && this.trySet(`${STORAGE_KEY}/unreadable`, text);
+      // The repaired state replaces the damaged one only once the original is safe aside (else it stays in place
+      // until the next write, when the page's memory is all there is).
+      if (status === 'repaired' && aside) this.trySet(STORAGE_KEY, JSON.stringify(state));
     }
-    return null;
+    return status === 'ok' || status === 'repaired' ? state : null;
   }
 
   /** @returns {boolean} whether the write went through */
@@ -80,8 +96,11 @@ export class Store {
     try {
       this.storage.setItem(key, text);
       return true;
-    } catch {
-      return false; // full or disabled storage: the page keeps working from memory
+    } catch (error) {
+      // Full or disabled storage: setItem wrote nothing, so what was stored before is intact; the page keeps
+      // working from memory and says so.
+      this.writeError = error?.name ?? 'Error';
+      return false;
     }
   }
 
@@ -107,8 +126,11 @@ export class Store {
     const base = this.read(false) ?? this.state;
     for (const operation of this.pending) operation(base);
     this.state = base;
-    this.lastWriteOk = this.trySet(STORAGE_KEY, JSON.stringify(base));
-    if (this.lastWriteOk) this.pending = [];
+    this.lastWriteOk = !this.readOnly && this.trySet(STORAGE_KEY, JSON.stringify(base));
+    if (this.lastWriteOk) {
+      this.pending = [];
+      this.writeError = null;
+    }
     this.notify();
   }
 
@@ -353,6 +375,18 @@ export class Store {
 
   /** A whole-state replacement (import, erase): it drops the queue before it and is written at once. */
   replaceAll(next) {
+    if (this.readOnly) {
+      // The student chose to replace a newer version's state: it is kept aside, as a damaged one is.
+      let newer = null;
+      try {
+        newer = this.storage.getItem(STORAGE_KEY);
+      } catch {
+        // storage disabled since: nothing to keep aside
+      }
+      if (newer !== null) this.trySet(`${STORAGE_KEY}/unreadable`, newer);
+      this.readOnly = false;
+      this.newerReplaced = true;
+    }
     this.pending = [];
     this.change((state) => {
       for (const key of Object.keys(state)) delete state[key];
@@ -362,12 +396,29 @@ export class Store {
   }
 }
 
+/** window.localStorage, or a storage that refuses everything where even reading the property throws (some
+ * browsers with storage blocked): the store then works from memory and the page says so. */
+function pageStorage() {
+  try {
+    return window.localStorage ?? refusingStorage();
+  } catch {
+    return refusingStorage();
+  }
+}
+function refusingStorage() {
+  const refuse = () => {
+    throw new DOMException('storage is disabled', 'SecurityError');
+  };
+  return { getItem: refuse, setItem: refuse, removeItem: refuse };
+}
+
 let pageStore = null;
 /** @returns {Store} the page's store on window.localStorage, written when the page is hidden or closed */
 export function getStore() {
   if (!pageStore) {
-    pageStore = new Store(window.localStorage);
+    pageStore = new Store(pageStorage());
     pageStore.attach(window);
+    watchStorage(pageStore, document);
   }
   return pageStore;
 }
