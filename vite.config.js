@@ -2,6 +2,7 @@ import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
 import { resolve } from 'node:path';
 import { lessonProsePlugin } from './web/content/prose-build.js';
+import { contentSecurityPolicyPlugin } from './web/security/content-security-policy.js';
 
 // The site's pages live in web/ (vite's root); lessons/ sits beside it and is imported as data
 // (JSON, Markdown and C++ as raw text), so the build is one static folder that needs no network.
@@ -18,7 +19,11 @@ export default defineConfig({
   base: './',
   publicDir: false,
   // The lessons' prose is rendered to HTML here, at build time (web/content/prose-build.js).
-  plugins: [lessonProsePlugin({ alias: { '@course-config': courseConfigPath } })],
+  // The Content-Security-Policy <meta> of every built page (web/security/content-security-policy.js).
+  plugins: [
+    lessonProsePlugin({ alias: { '@course-config': courseConfigPath } }),
+    contentSecurityPolicyPlugin(),
+  ],
   resolve: {
     alias: [
       { find: '@course-config', replacement: courseConfigPath },

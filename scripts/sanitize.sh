@@ -26,7 +26,7 @@ build/sanitize/rotcore_tests --gtest_brief=1
 for target in "${targets[@]}"; do
   corpus="wasm/fuzz/corpus/${target#fuzz_}"
   # -runs=0: run every input of the corpus once, fuzz nothing.
-  build/sanitize/"$target" -runs=0 -timeout=10 "$corpus" 2>build/sanitize/"$target".log || {
+  build/sanitize/fuzz/"$target" -runs=0 -timeout=10 "$corpus" 2>build/sanitize/"$target".log || {
     tail -40 build/sanitize/"$target".log
     echo "sanitize: $target failed on its corpus ($corpus)" >&2
     exit 1

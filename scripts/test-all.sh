@@ -15,6 +15,9 @@ echo "== native C++ tests"
 bash scripts/build-native.sh
 ctest --test-dir build/native --output-on-failure
 
+echo "== native C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer, fuzz corpora replayed"
+bash scripts/sanitize.sh
+
 echo "== WebAssembly build"
 bash scripts/build-wasm.sh
 

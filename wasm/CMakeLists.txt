@@ -67,7 +67,9 @@ if(EMSCRIPTEN)
     -O3 -fwasm-exceptions --bind
     -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
     -sEXPORT_NAME=createRotationCore -sFILESYSTEM=0
-    -sEXPORTED_FUNCTIONS=_malloc,_free)
+    -sEXPORTED_FUNCTIONS=_malloc,_free
+    # No eval/new Function in the glue, so the site's Content-Security-Policy needs no 'unsafe-eval' (docs/security.md).
+    -sDYNAMIC_EXECUTION=0)
 
   # The exercise engine's module: the core's C++ (not its bindings) and the engine, JSON text in and
   # out (web/core/exercise-engine.js is its facade).
@@ -81,7 +83,7 @@ if(EMSCRIPTEN)
   target_link_options(exercise_wasm PRIVATE
     -O3 -fwasm-exceptions --bind
     -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
-    -sEXPORT_NAME=createExerciseEngine -sFILESYSTEM=0)
+    -sEXPORT_NAME=createExerciseEngine -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0)
 
   # The native benchmark compiled to wasm and run by node: the batches without the JS boundary, so
   # `npm run bench` can tell the compiled code's cost from the copies' (docs/benchmarks.md).

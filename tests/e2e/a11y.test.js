@@ -4,7 +4,7 @@
 // which rotation they are; after a graded answer the focus is on the feedback.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { createRequire } from 'node:module';
-import { readdirSync, existsSync } from 'node:fs';
+import { readdirSync, readFileSync, existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { gotoLesson, launchBrowser, openPage } from './browser.js';
 import { lessonAddress, readyLessons } from './course.js';
@@ -28,7 +28,7 @@ afterAll(() => browser?.close());
  * @param {import('playwright-core').Page} page
  */
 async function seriousViolations(page) {
-  if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(readFileSync(AXE, 'utf8')); // not addScriptTag: the site's CSP refuses an inline script
   const violations = await page.evaluate(async () => {
     const result = await window.axe.run(document, { resultTypes: ['violations'] });
     return result.violations.map((v) => ({

@@ -1,4 +1,5 @@
 import { chromium } from 'playwright-core';
+import { onTestFinished } from 'vitest';
 import { mkdtemp, mkdir, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -53,8 +54,27 @@ export async function launchBrowser({ locale = 'fr-FR' } = {}) {
 export async function openPage(context) {
   const page = await context.newPage();
   const errors = [];
+  // Any Content-Security-Policy violation fails the test that opened the page (docs/security.md): the page reports
+  // each one as a console error, which lands in `errors` too.
+  const violations = [];
+  await page.addInitScript(() =>
+    document.addEventListener('securitypolicyviolation', (e) =>
+      console.error(
+        `CSP violation: ${e.violatedDirective} refused ${e.blockedURI || 'inline code'} (${e.sourceFile}:${e.lineNumber})`,
+      ),
+    ),
+  );
+  try {
+    onTestFinished(() => {
+      if (violations.length && !page.allowCspViolations)
+        throw new Error(`Content-Security-Policy violated:\n${violations.join('\n')}`);
+    });
+  } catch {
+    // opened in a beforeAll: no test to fail here, the violations are in `errors`
+  }
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(`console: ${message.text()}`);
+    if (/^CSP violation|Content Security Policy/.test(message.text())) violations.push(message.text());
   });
   page.on('pageerror', (error) => errors.push(`exception: ${error.message}`));
   // A request cut short because the test navigated on (net::ERR_ABORTED) is not the page's fault; a missing file
@@ -136,4 +156,17 @@ export async function screenshot(page, name) {
 /** @param {import('playwright-core').Page} page @returns {Promise<number>} px the page is wider than the window */
 export function horizontalOverflow(page) {
   return page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+}
+
+/**
+ * Adds a style sheet to the page as a constructed sheet (CSSOM), which the site's Content-Security-Policy allows,
+ * where playwright's addStyleTag adds an inline <style> that the policy refuses.
+ * @param {import('playwright-core').Page} page @param {string} css
+ */
+export function addStyleSheet(page, css) {
+  return page.evaluate((text) => {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(text);
+    document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+  }, css);
 }

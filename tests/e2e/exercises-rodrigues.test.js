@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import {
+  addStyleSheet,
   DESKTOP,
   PHONE,
   SCREENSHOTS,
@@ -99,7 +100,7 @@ const rightAnswer = (id, v) => {
 
 async function shoot(locator, name) {
   await mkdir(SCREENSHOTS, { recursive: true });
-  await page.addStyleTag({ content: '.site-header { position: static !important; }' });
+  await addStyleSheet(page, '.site-header { position: static !important; }');
   await locator.scrollIntoViewIfNeeded();
   await locator.screenshot({ path: join(SCREENSHOTS, `exercises-rodrigues-${name}.png`) });
 }

@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import {
+  addStyleSheet,
   DESKTOP,
   PHONE,
   SCREENSHOTS,
@@ -71,7 +72,7 @@ async function openExercises() {
 async function shoot(locator, name) {
   await mkdir(SCREENSHOTS, { recursive: true });
   // A panel taller than the window is shot in pieces; the sticky site header would cover part of it.
-  await page.addStyleTag({ content: '.site-header { position: static !important; }' });
+  await addStyleSheet(page, '.site-header { position: static !important; }');
   await locator.scrollIntoViewIfNeeded();
   await locator.screenshot({ path: join(SCREENSHOTS, `exercises-${name}.png`) });
 }

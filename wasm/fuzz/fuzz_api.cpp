@@ -61,7 +61,8 @@ glue::DualQuatJS dualQuat(Inputs& in) {
   return {in.quat(), in.quat()};
 }
 
-void requireSameBits(const char* function, const std::vector<double>& batch, const std::vector<double>& single) {
+void requireSameBits(const char* function, const std::vector<double>& batch,
+                     const std::vector<double>& single) {
   for (size_t k = 0; k < batch.size(); ++k)
     if (std::memcmp(&batch[k], &single[k], sizeof(double)) != 0)
       fail(function, "batch and single-item results differ at " + std::to_string(k));
@@ -142,8 +143,8 @@ void batchCase(Inputs& in) {
       return;
     }
   }
-  static const char* names[] = {"batch quatMultiply", "batch matrixFromQuat", "batch quatFromMatrix",
-                                "batch matrixFromEuler", "batch slerp", "batch quatRotate"};
+  static const char* names[] = {"batch quatMultiply",    "batch matrixFromQuat", "batch quatFromMatrix",
+                                "batch matrixFromEuler", "batch slerp",          "batch quatRotate"};
   const size_t width[] = {4, 9, 4, 9, 4, 3};
   std::vector<double> out(static_cast<size_t>(n) * width[which] + 1);
   try {
@@ -231,7 +232,8 @@ void oneCall(Inputs& in) {
     }
     case 9: {
       const Array9 m = in.matrix();
-      check("nearestRotation", in, [&] { requireRotationResult("nearestRotation", glue::nearestRotation(m)); });
+      check("nearestRotation", in,
+            [&] { requireRotationResult("nearestRotation", glue::nearestRotation(m)); });
       break;
     }
     case 10: {
@@ -265,7 +267,8 @@ void oneCall(Inputs& in) {
     case 14: {
       const std::string seq = in.name(kSequences), kind = in.name(kKinds);
       const Array3 a = in.vec();
-      check("quatFromEuler", in, [&] { requireUnitResult("quatFromEuler", glue::quatFromEuler(seq, kind, a)); });
+      check("quatFromEuler", in,
+            [&] { requireUnitResult("quatFromEuler", glue::quatFromEuler(seq, kind, a)); });
       break;
     }
     case 15: {
@@ -344,7 +347,8 @@ void oneCall(Inputs& in) {
       const double a = in.number();
       check("rodriguesParts", in, [&] {
         const glue::RodriguesPartsJS r = glue::rodriguesParts(u, a, v);
-        for (const Array3& x : {r.along, r.across, r.turned, r.image}) requireFiniteResult("rodriguesParts", x);
+        for (const Array3& x : {r.along, r.across, r.turned, r.image})
+          requireFiniteResult("rodriguesParts", x);
       });
       break;
     }
@@ -353,7 +357,8 @@ void oneCall(Inputs& in) {
       const double a = in.number();
       check("rodriguesTerms", in, [&] {
         const glue::RodriguesTermsJS r = glue::rodriguesTerms(u, a);
-        for (const Array9& x : {r.cross, r.crossSquared, r.sinTerm, r.cosTerm}) requireFiniteResult("rodriguesTerms", x);
+        for (const Array9& x : {r.cross, r.crossSquared, r.sinTerm, r.cosTerm})
+          requireFiniteResult("rodriguesTerms", x);
         requireRotationResult("rodriguesTerms", r.matrix);
       });
       break;
@@ -471,7 +476,8 @@ void oneCall(Inputs& in) {
     case 44: {
       const Array3 u = in.vec();
       const double a = in.number();
-      check("quatFromAxisAngle", in, [&] { requireUnitResult("quatFromAxisAngle", glue::quatFromAxisAngle(u, a)); });
+      check("quatFromAxisAngle", in,
+            [&] { requireUnitResult("quatFromAxisAngle", glue::quatFromAxisAngle(u, a)); });
       break;
     }
     case 45: {
@@ -502,7 +508,8 @@ void oneCall(Inputs& in) {
     case 49: {
       const Array4 q = in.quat();
       const Array3 c = in.vec(), v = in.vec();
-      check("rotateAboutPoint", in, [&] { requireFiniteResult("rotateAboutPoint", glue::rotateAboutPoint(q, c, v)); });
+      check("rotateAboutPoint", in,
+            [&] { requireFiniteResult("rotateAboutPoint", glue::rotateAboutPoint(q, c, v)); });
       break;
     }
     case 50: {
@@ -521,7 +528,8 @@ void oneCall(Inputs& in) {
     }
     case 52: {
       const Array3 a = in.vec(), b = in.vec(), f = in.vec();
-      check("quatShortestArc", in, [&] { requireUnitResult("quatShortestArc", glue::quatShortestArc(a, b, f)); });
+      check("quatShortestArc", in,
+            [&] { requireUnitResult("quatShortestArc", glue::quatShortestArc(a, b, f)); });
       break;
     }
     case 53: {
@@ -557,8 +565,10 @@ void oneCall(Inputs& in) {
       const double t = in.number();
       check("interpolate", in, [&] {
         const Array4 r = glue::interpolate(method, a, b, t);
-        if (method == "lerp") requireFiniteResult("interpolate", r);
-        else requireUnitResult("interpolate", r);
+        if (method == "lerp")
+          requireFiniteResult("interpolate", r);
+        else
+          requireUnitResult("interpolate", r);
       });
       break;
     }
@@ -568,11 +578,11 @@ void oneCall(Inputs& in) {
       const int steps = count(in, -2, 300);
       check("compositionDrift", in, [&] {
         const glue::DriftJS d = glue::compositionDrift(u, a, steps);
-        requireFiniteResult("compositionDrift",
-                            std::array<double, 8>{d.floatMatrixDefect, d.doubleMatrixDefect, d.floatQuatNormError,
-                                                  d.doubleQuatNormError, d.floatMatrixAngleError,
-                                                  d.doubleMatrixAngleError, d.floatQuatAngleError,
-                                                  d.doubleQuatAngleError});
+        requireFiniteResult(
+            "compositionDrift",
+            std::array<double, 8>{d.floatMatrixDefect, d.doubleMatrixDefect, d.floatQuatNormError,
+                                  d.doubleQuatNormError, d.floatMatrixAngleError, d.doubleMatrixAngleError,
+                                  d.floatQuatAngleError, d.doubleQuatAngleError});
       });
       break;
     }
@@ -609,8 +619,8 @@ void oneCall(Inputs& in) {
       const Array4 a = in.quat(), b = in.quat();
       const int samples = count(in, 0, 40);
       check("angularSpeedAlong", in, [&] {
-        const std::vector<double> s = rot::angularSpeedAlong(rot::parseInterpolationMethod(method), rot::toQuat(a),
-                                                             rot::toQuat(b), samples);
+        const std::vector<double> s = rot::angularSpeedAlong(rot::parseInterpolationMethod(method),
+                                                             rot::toQuat(a), rot::toQuat(b), samples);
         for (double x : s) requireFiniteResult("angularSpeedAlong", x);
       });
       break;

@@ -25,8 +25,15 @@ using rot::Array3;
 using rot::Array4;
 using rot::Array9;
 
+// The numbers and names drawn for the current input, printed with a violation so it reads without a debugger.
+inline std::string& trace() {
+  static std::string drawn;
+  return drawn;
+}
+
 [[noreturn]] inline void fail(const std::string& function, const std::string& what) {
-  std::fprintf(stderr, "\nPROPERTY VIOLATED in %s: %s\n", function.c_str(), what.c_str());
+  std::fprintf(stderr, "\nPROPERTY VIOLATED in %s: %s\ninputs drawn: %s\n", function.c_str(), what.c_str(),
+               trace().c_str());
   std::abort();
 }
 
@@ -50,8 +57,8 @@ inline constexpr double kHostile[] = {std::numeric_limits<double>::quiet_NaN(),
                                       -std::numeric_limits<double>::denorm_min(),
                                       DBL_MIN,
                                       1e-300,
-                                      1e154,  // its square is near DBL_MAX
-                                      1e-162, // its square underflows
+                                      1e154,   // its square is near DBL_MAX
+                                      1e-162,  // its square underflows
                                       3.141592653589793,
                                       1.0};
 
@@ -59,7 +66,7 @@ inline constexpr double kHostile[] = {std::numeric_limits<double>::quiet_NaN(),
 // refuse: a NaN in is never a number out).
 class Inputs {
  public:
-  explicit Inputs(const uint8_t* data, size_t size) : fdp_(data, size) {}
+  explicit Inputs(const uint8_t* data, size_t size) : fdp_(data, size) { trace().clear(); }
 
   bool nonFinite = false;  // some double drawn was NaN or infinite
   bool badName = false;    // some name drawn is not one the core knows
@@ -76,8 +83,12 @@ class Inputs {
     else
       x = fdp_.ConsumeFloatingPointInRange<double>(-8.0, 8.0);
     nonFinite = nonFinite || !std::isfinite(x);
+    note(x);
     return x;
   }
+
+  static void note(double x) { trace() += exact(x) + " "; }
+  static void note(const std::string& s) { trace() += "\"" + s + "\" "; }
 
   Array3 vec() { return {number(), number(), number()}; }
 
@@ -90,7 +101,10 @@ class Inputs {
     const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(n > 1e-3)) return {1, 0, 0, 0};
     for (double& c : q) c /= n;
-    if (mode == 5) q[fdp_.ConsumeIntegral<uint8_t>() % 4] += fdp_.ConsumeFloatingPointInRange<double>(-3e-6, 3e-6);
+    if (mode == 5)
+      q[fdp_.ConsumeIntegral<uint8_t>() % 4] += fdp_.ConsumeFloatingPointInRange<double>(-3e-6, 3e-6);
+    trace() += "q:";
+    for (double c : q) note(c);
     return q;
   }
 
@@ -110,8 +124,12 @@ class Inputs {
   // One of `names`, or (sometimes) a short string of the fuzzer's, which the core may not know.
   std::string name(const std::vector<std::string>& names) {
     const uint8_t mode = fdp_.ConsumeIntegral<uint8_t>();
-    if (mode < 240) return names[mode % names.size()];
+    if (mode < 240) {
+      note(names[mode % names.size()]);
+      return names[mode % names.size()];
+    }
     std::string s = fdp_.ConsumeRandomLengthString(8);
+    note(s);
     bool known = false;
     for (const std::string& n : names) known = known || n == s;
     badName = badName || !known;
@@ -121,9 +139,9 @@ class Inputs {
   // The rotation matrix (row-major) of a unit quaternion [w, x, y, z], from the half-angle formula.
   static Array9 rotationOfUnitQuat(const Array4& q) {
     const double w = q[0], x = q[1], y = q[2], z = q[3];
-    return {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
-            2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
-            2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z};
+    return {w * w + x * x - y * y - z * z, 2 * (x * y - w * z),           2 * (x * z + w * y),
+            2 * (x * y + w * z),           w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+            2 * (x * z - w * y),           2 * (y * z + w * x),           w * w - x * x - y * y + z * z};
   }
 
  private:
@@ -161,7 +179,8 @@ inline void requireRotationResult(const std::string& function, const Array9& m) 
     }
   const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
                      m[2] * (m[3] * m[7] - m[4] * m[6]);
-  if (std::abs(det - 1.0) > kRotationTolerance) fail(function, "returned a matrix whose determinant is not 1");
+  if (std::abs(det - 1.0) > kRotationTolerance)
+    fail(function, "returned a matrix whose determinant is not 1");
 }
 
 inline void requireUnitResult(const std::string& function, const Array4& q) {

@@ -23,9 +23,14 @@ void requireCount(int n) {
 // The exact checks, in order, run only once the fused pass has seen a bad item: they find the
 // first one and throw its message.
 void requireFiniteItems(const double* p, int n, int stride, const char* what) {
-  for (int i = 0; i < n * stride; ++i)
+  for (int i = 0; i < n * stride; ++i) {
     if (!std::isfinite(p[i]))
       itemError(what, i / stride, "must hold finite numbers, got " + formatNumber(p[i]));
+    if (std::abs(p[i]) > kMaxMagnitude)
+      itemError(
+          what, i / stride,
+          "holds a number too large (" + formatNumber(p[i]) + "): at most " + formatNumber(kMaxMagnitude));
+  }
 }
 
 Quat quatAt(const double* p, int i) { return quat(p[4 * i], p[4 * i + 1], p[4 * i + 2], p[4 * i + 3]); }
@@ -41,9 +46,9 @@ void requireUnitItems(const double* p, int n, const char* what) {
 }
 
 // The fused pass's tests: cheap, branch-free, and never looser than the exact ones above.
-// x − x is 0 for every finite x and NaN for ±∞ and NaN, so a sum of them is 0 iff all are finite.
-inline bool finite3(double x, double y, double z) { return (x - x) + (y - y) + (z - z) == 0; }
-inline bool finite1(double x) { return x - x == 0; }
+// Within ±kMaxMagnitude (the single-item API's range, checks.hpp); NaN fails every comparison.
+inline bool finite1(double x) { return std::abs(x) <= kMaxMagnitude; }
+inline bool finite3(double x, double y, double z) { return finite1(x) & finite1(y) & finite1(z); }
 // |q| within kUnitTolerance of 1, tested on |q|² (no square root) against a band a few ulps
 // narrower than the exact one, so an item this passes also passes requireUnitItems; an item at the
 // very edge goes to the exact check, which decides. NaN and ±∞ fail the comparison.

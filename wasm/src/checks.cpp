@@ -15,35 +15,33 @@ std::string formatNumber(double x) {
   return buf;
 }
 
-void requireFinite(double x, const char* what) {
-  if (!std::isfinite(x))
-    throw InvalidInput(std::string(what) + " must be a finite number, got " + formatNumber(x));
+namespace {
+// Every finite-number check ends here: ±∞ and NaN, then a magnitude beyond kMaxMagnitude.
+void requireInRange(double x, const std::string& what) {
+  if (!std::isfinite(x)) throw InvalidInput(what + " must be a finite number, got " + formatNumber(x));
+  if (std::abs(x) > kMaxMagnitude)
+    throw InvalidInput(what + " is too large (" + formatNumber(x) + "): numbers must be at most " +
+                       formatNumber(kMaxMagnitude) + " in magnitude");
 }
+}  // namespace
+
+void requireFinite(double x, const char* what) { requireInRange(x, what); }
 
 void requireFinite(const Vec3& v, const char* what) {
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(v[i]))
-      throw InvalidInput(std::string(what) + "[" + std::to_string(i) + "] must be a finite number, got " +
-                         formatNumber(v[i]));
-  }
+  for (int i = 0; i < 3; ++i) requireInRange(v[i], std::string(what) + "[" + std::to_string(i) + "]");
 }
 
 void requireFinite(const Quat& q, const char* what) {
   const double parts[4] = {q.w, q.x, q.y, q.z};
   const char* names[4] = {"w", "x", "y", "z"};
-  for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(parts[i]))
-      throw InvalidInput(std::string(what) + "." + names[i] + " must be a finite number, got " +
-                         formatNumber(parts[i]));
-  }
+  for (int i = 0; i < 4; ++i) requireInRange(parts[i], std::string(what) + "." + names[i]);
 }
 
 void requireFinite(const Mat3& m, const char* what) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(m[c][r]))
-        throw InvalidInput(std::string(what) + " entry (row " + std::to_string(r + 1) + ", column " +
-                           std::to_string(c + 1) + ") must be a finite number, got " + formatNumber(m[c][r]));
+      requireInRange(m[c][r], std::string(what) + " entry (row " + std::to_string(r + 1) + ", column " +
+                                  std::to_string(c + 1) + ")");
 }
 
 Vec3 requireDirection(const Vec3& v, const char* what) {

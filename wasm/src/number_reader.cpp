@@ -219,7 +219,7 @@ class Lexer {
   // The value of the literal s_[from, to): its digits as an integer m, scaled by 10^(exponent −
   // decimals). While m < 2^53 and the scale is within 10^±22 both are exact doubles, so one product
   // or quotient is correctly rounded (what strtod gives, without libc's parser in the module);
-  // longer literals are within an ulp or two, far below any tolerance of the course.
+  // longer literals are within a few ulps (the fuzzer holds it to four), far below any tolerance of the course.
   double decimalValue(size_t from, size_t to) const {
     double mantissa = 0;
     int scale = 0;  // power of ten
@@ -249,6 +249,9 @@ class Lexer {
                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     if (scale >= 0 && scale <= 22) return mantissa * kExactPowers[scale];
     if (scale < 0 && scale >= -22) return mantissa / kExactPowers[-scale];
+    // 10^scale below about 1e-308 is subnormal or zero: scale in two steps, so "2.2250738585072014e-308" and
+    // the subnormals read as what they print (found by the fuzzer, wasm/fuzz/).
+    if (scale < -300) return mantissa * std::pow(10.0, scale + 300) * 1e-300;
     return mantissa * std::pow(10.0, scale);
   }
 

@@ -56,6 +56,10 @@ Quat quatNormalize(const Quat& q) {
 
 Quat quatExp(const Quat& q) {
   requireFinite(q, "q");
+  // e^w overflows past w ≈ 709.78: refused rather than returned as ∞ (found by wasm/fuzz/).
+  if (q.w > 709)
+    throw InvalidInput("the exponential overflows: its scalar part must be at most 709, got " +
+                       formatNumber(q.w));
   const Vec3 v = vecPart(q);
   const double a = glm::length(v);
   const double ew = std::exp(q.w);

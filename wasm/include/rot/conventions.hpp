@@ -37,4 +37,9 @@ inline constexpr double kGimbalLockTolerance = 1e-9;
 /// Default tolerance of the "is it a rotation / a unit quaternion?" checks.
 inline constexpr double kUnitTolerance = 1e-6;
 
+/// The largest magnitude of a number the checked API takes (an angle, a coordinate, a parameter): within it a
+/// product of three (a determinant) or a sum of squares (a norm) stays finite, so a finite input never gives
+/// ±∞ or NaN out; beyond it the input is refused by name (wasm/fuzz/ found 1e308 · 1e308 = ∞ everywhere).
+inline constexpr double kMaxMagnitude = 1e100;
+
 }  // namespace rot
