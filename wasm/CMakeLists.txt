@@ -55,7 +55,8 @@ if(EMSCRIPTEN)
     endif()
   endforeach()
 
-  add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp)
+  add_executable(rotcore_wasm ${ROT_SOURCES} bindings/bindings.cpp bindings/glue.cpp bindings/batch.cpp
+    bindings/batch_raw.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
   target_compile_options(rotcore_wasm PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(OUT_DIR ${CMAKE_SOURCE_DIR}/../web/core/gen)

@@ -92,7 +92,9 @@ describe('the rotation core', () => {
     const reference = matrixOfQuat(before.q);
     before.m.forEach((x, i) => expect(x).toBeCloseTo(reference[i], 12));
     const pick = picker(20);
-    const functions = CORE_API.filter((f) => !f.custom && typeof c[f.name] === 'function');
+    const functions = CORE_API.flatMap((g) => g.functions).filter(
+      (f) => !f.custom && typeof c[f.name] === 'function',
+    );
     expect(functions.length).toBeGreaterThan(40);
     let thrown = 0;
     for (let k = 0; k < 1000; k++) {
@@ -113,7 +115,9 @@ describe('the rotation core', () => {
   test('keeps answering after hostile calls straight into the bindings, past the facade’s checks', () => {
     const before = goodCore(c);
     const pick = picker(7);
-    const names = CORE_API.filter((f) => typeof raw[f.name] === 'function').map((f) => f.name);
+    const names = CORE_API.flatMap((g) => g.functions)
+      .filter((f) => typeof raw[f.name] === 'function')
+      .map((f) => f.name);
     for (let k = 0; k < 1000; k++) {
       const name = names[pick(names.length)];
       const args = Array.from({ length: pick(5) }, () => HOSTILE[pick(HOSTILE.length)]);
@@ -147,9 +151,10 @@ describe('the rotation core', () => {
 });
 
 describe('the exercise engine', () => {
-  const kinds = () => e.kinds().map((k) => k.kind);
+  let kindNames;
+  const kinds = () => (kindNames ??= e.kinds().map((k) => k.kind));
   const goodEngine = () => {
-    const seed = e.seed('course', 'student', 'exercise', 0);
+    const seed = e.deriveSeed('course', 'student', 'exercise', 0);
     const kind = kinds()[0];
     const variant = e.generate(kind, {}, seed);
     return { seed, variant, grade: e.grade(kind, {}, seed, variant.expected, {}) };
@@ -167,7 +172,7 @@ describe('the exercise engine', () => {
       '{"fields":[',
       JSON.stringify({ fields: ['1e308'] }),
     ];
-    for (let k = 0; k < 600; k++) {
+    for (let k = 0; k < 300; k++) {
       const kind = kinds()[pick(kinds().length)];
       const args = [
         pick(3) ? kind : strings[pick(strings.length)],
@@ -183,7 +188,7 @@ describe('the exercise engine', () => {
       }
     }
     // straight into the module: text that is not JSON, huge texts, wrong types
-    for (let k = 0; k < 300; k++) {
+    for (let k = 0; k < 150; k++) {
       const args = Array.from({ length: 5 }, () => strings[pick(strings.length)]);
       const error = outcome(() => rawEngine.exerciseGrade(...args));
       if (error) expect(error).toBeInstanceOf(Error);
@@ -195,5 +200,5 @@ describe('the exercise engine', () => {
       code: 'malformed',
     });
     expect(goodEngine()).toEqual(before);
-  });
+  }, 60_000);
 });

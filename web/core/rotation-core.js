@@ -92,6 +92,15 @@ function checkArg(fn, name, kind, value) {
 }
 
 /** Re-throws whatever the module threw as an Error prefixed with the function's name. */
+/** The message of the last failed direct batch call: a NUL-terminated UTF-8 string in the module's memory. */
+function lastBatchError(module) {
+  const heap = module.HEAPU8;
+  const start = module._rot_batch_last_error();
+  let end = start;
+  while (heap[end] !== 0) end++;
+  return new TextDecoder().decode(heap.subarray(start, end));
+}
+
 function rethrow(fn, err) {
   const message = err instanceof Error ? err.message : String(err);
   throw new Error(`${fn}: ${message}`);
@@ -143,7 +152,8 @@ function makeBatch(module) {
     const b = buffers[k];
     if (b && b.bytes >= bytes) return b.address;
     if (b) module._free(b.address);
-    const address = module._malloc(bytes);
+    buffers[k] = undefined;
+    const address = bytes <= 2 ** 31 ? module._malloc(bytes) : 0;
     if (!address) throw new Error('the core is out of memory for this batch');
     buffers[k] = { address, bytes };
     return address;
@@ -165,6 +175,20 @@ function makeBatch(module) {
       throw new Error(`the WebAssembly core has no function batch_${entry.name}: rebuild it`);
     const fn = `batch.${entry.name}`;
     const shape = entry.leading.length * 4 + entry.inputs.length;
+    // The number-only batches also exist as plain wasm exports (wasm/bindings/batch_raw.cpp): a direct call that
+    // allocates nothing, where embind's eval-free invoker would allocate on every frame.
+    const direct = module[`_rot_batch_${entry.name}`];
+    if (typeof direct === 'function' && shape <= 3)
+      return (l0, l1, a0, a1, a2, out, n, checked) => {
+        const flag = checked ? 1 : 0;
+        const failed =
+          shape === 1
+            ? direct(a0, out, n, flag)
+            : shape === 2
+              ? direct(a0, a1, out, n, flag)
+              : direct(a0, a1, a2, out, n, flag);
+        if (failed) throw new Error(`${fn}: ${lastBatchError(module)}`);
+      };
     return (l0, l1, a0, a1, a2, out, n, checked) => {
       try {
         if (shape === 1) f(a0, out, n, checked);
@@ -255,7 +279,9 @@ function makeBatch(module) {
     if (entry.leading.length > 0) call(l0, l1, 0, 0, 0, 0, 0, true);
     const addresses = [];
     const take = (numbers) => {
-      const address = module._malloc(Math.max(8, 8 * numbers));
+      // More than 2 GiB cannot be addressed by the module (a wasm32 pointer would wrap round): out of memory too.
+      const bytes = Math.max(8, 8 * numbers);
+      const address = bytes <= 2 ** 31 ? module._malloc(bytes) : 0;
       if (!address) {
         addresses.forEach((a) => module._free(a));
         throw new Error(`${fn}: the core is out of memory for ${capacity} items`);
