@@ -44,14 +44,19 @@ describe('the policy on every built page', () => {
       const html = readFileSync(join(dist, file), 'utf8');
       const meta = html.match(/<head>\s*<meta http-equiv="Content-Security-Policy" content="([^"]+)"/);
       expect(meta, file).not.toBeNull();
-      const policy = directives(meta[1]);
-      expect(meta[1]).toBe(META_POLICY);
+      const content = meta[1].replaceAll('&#39;', "'"); // the HTML attribute's escaping
+      const policy = directives(content);
+      expect(content).toBe(META_POLICY);
       expect(policy.get('script-src')).toEqual(["'self'", "'wasm-unsafe-eval'"]);
       expect(policy.get('style-src')).toEqual(["'self'"]);
       expect(policy.get('connect-src')).toEqual(["'self'"]);
       expect(policy.get('object-src')).toEqual(["'none'"]);
       expect(policy.get('base-uri')).toEqual(["'none'"]);
-      expect(meta[1]).not.toMatch(/unsafe-eval'|'unsafe-inline'; |script-src[^;]*unsafe-inline/);
+      for (const [name, sources] of policy) {
+        expect(sources, name).not.toContain("'unsafe-eval'");
+        // KaTeX's style attributes only (docs/security.md): never for scripts or style sheets
+        if (name !== 'style-src-attr') expect(sources, name).not.toContain("'unsafe-inline'");
+      }
       // no inline script: every <script> has a src
       for (const tag of html.match(/<script\b[^>]*>/g) ?? []) expect(tag, file).toMatch(/\ssrc=/);
     }
