@@ -11,10 +11,10 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // 160,000 B, raised twice by what was measured when it was added: by 6,229 B for rodriguesParts, rodriguesTerms,
 // axisAngleByTrace and axisAngleByAtan2 (lesson 3), and by 11,000 B for the one number reader every widget field uses
 // (8,900 B of reader at -O3, 2,000 B of binding; -Os, -Oz, -O2 for that file were not smaller; libc's strtod, 14,000 B
-// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue), and by 1,904 B for issue 20 (measured:
-// 172,070 → 173,974 B): 740 B of range checks that refuse numbers past 1e100, 1,164 B of plain exports for the
+// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue), and by 1,934 B for issue 20 (measured:
+// 172,070 → 174,004 B): 770 B of range checks that refuse numbers past 1e100, 1,164 B of plain exports for the
 // per-frame batches (bindings/batch_raw.cpp; embind's eval-free invoker, which the CSP needs, allocates per call).
-const CORE_BUDGET = 179_133;
+const CORE_BUDGET = 179_163;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -5,11 +5,13 @@
 //  - a refusal has a code, a position inside the text (or -1) and a fragment taken from the text;
 //  - the exercise engine's readBox says exactly what readNumber says (one reader everywhere);
 //  - any finite double printed with 17 significant digits reads back within four units in the last
-//    place (subnormals, 1e308 and −0 included): the reader's own decimal conversion (no strtod in the
-//    module) rounds a 17-digit mantissa and a power of ten, each within about an ulp.
+//    place (subnormals and −0 included), and one past the core's range (1e100) is refused: the reader's own
+//    decimal conversion (no strtod in the module) rounds a 17-digit mantissa and a power of ten, each within
+//    about an ulp.
 #include <cstring>
 
 #include "fuzz_support.hpp"
+#include "rot/conventions.hpp"
 #include "rot/exercise/exercise.hpp"
 #include "rot/number_reader.hpp"
 
@@ -60,6 +62,11 @@ void checkPrinted(double x) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", x);
   const rot::NumberReading r = rot::readNumber(text, rot::NumberUnit::Plain);
+  if (std::abs(x) > rot::kMaxMagnitude * (1 + 1e-15)) {
+    if (r.ok) fail("readNumber", std::string("read a number past the core's range: ") + text);
+    return;
+  }
+  if (std::abs(x) >= rot::kMaxMagnitude * (1 - 1e-15)) return;  // at the edge: either way
   if (!r.ok) fail("readNumber", std::string("refused the printed double ") + text);
   const double ulp = std::nextafter(std::abs(x), INFINITY) - std::abs(x);
   if (!(std::abs(r.value - x) <= 4 * ulp))

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rot/conventions.hpp"
 #include "rot/types.hpp"
 
 namespace rot {
@@ -219,7 +220,8 @@ class Lexer {
   // The value of the literal s_[from, to): its digits as an integer m, scaled by 10^(exponent −
   // decimals). While m < 2^53 and the scale is within 10^±22 both are exact doubles, so one product
   // or quotient is correctly rounded (what strtod gives, without libc's parser in the module);
-  // longer literals are within a few ulps (the fuzzer holds it to four), far below any tolerance of the course.
+  // longer literals are within a few ulps (the fuzzer holds it to four), far below any tolerance of the
+  // course.
   double decimalValue(size_t from, size_t to) const {
     double mantissa = 0;
     int scale = 0;  // power of ten
@@ -446,7 +448,9 @@ NumberReading readNumber(const std::string& text, NumberUnit unit) {
     }
     Parser parser(tokens);
     const double v = parser.read();
-    if (!std::isfinite(v)) throw Refusal{ReadingError::NotFinite, 0, 0};
+    // Past kMaxMagnitude the core refuses a number (rot/conventions.hpp): so does the reader, as it refuses
+    // ∞.
+    if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude) throw Refusal{ReadingError::NotFinite, 0, 0};
     r.ok = true;
     r.value = v;
   } catch (const Refusal& refusal) {

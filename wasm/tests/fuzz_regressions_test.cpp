@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 
+#include "rot/batch.hpp"
 #include "rot/number_reader.hpp"
 #include "rot/rot.hpp"
 
@@ -24,8 +25,8 @@ std::string printed(double x) {
 // Found by fuzz_number_reader: 10^scale underflowed to 0 below about 1e-308, so the smallest normal double
 // and every subnormal printed in full read as 0.
 TEST(FuzzRegressions, TheSmallestDoublesReadAsTheyPrint) {
-  for (double x : {DBL_MIN, std::numeric_limits<double>::denorm_min(), 1e-310, 4.5e-320, 2.5e-308, DBL_MAX,
-                   1e308, 1e-300}) {
+  for (double x :
+       {DBL_MIN, std::numeric_limits<double>::denorm_min(), 1e-310, 4.5e-320, 2.5e-308, 1e99, 1e-300}) {
     const std::string text = printed(x);
     const rot::NumberReading r = rot::readNumber(text);
     ASSERT_TRUE(r.ok) << text;
@@ -33,6 +34,47 @@ TEST(FuzzRegressions, TheSmallestDoublesReadAsTheyPrint) {
     const double ulp = std::nextafter(expected, INFINITY) - expected;
     EXPECT_LE(std::abs(r.value - expected), 4 * ulp) << text << " read as " << printed(r.value);
   }
+}
+
+// What the core refuses, the reader refuses too (as "not-finite"), so a typed 1e200 never reaches a kind.
+TEST(FuzzRegressions, TheReaderRefusesNumbersPastTheCoresRange) {
+  for (const char* text : {"1e200", "1.7976931348623157e308", "-1e101", "10^150"}) {
+    const rot::NumberReading r = rot::readNumber(text);
+    EXPECT_FALSE(r.ok) << text;
+    EXPECT_EQ(r.error, rot::ReadingError::NotFinite) << text;
+  }
+  EXPECT_TRUE(rot::readNumber("1e99").ok);
+}
+
+// Found by fuzz_api: finite numbers near 1e308 overflowed to ±∞ or NaN in products, norms and determinants
+// (quatMultiply, quatNormalize, matApply, matDeterminant…); now refused by name past rot::kMaxMagnitude.
+TEST(FuzzRegressions, NumbersPastTheCoresRangeAreRefusedByName) {
+  const rot::Quat huge = rot::quat(1e308, 1e308, 0, 0);
+  EXPECT_THROW(rot::quatMultiply(huge, huge), rot::InvalidInput);
+  EXPECT_THROW(rot::quatNormalize(huge), rot::InvalidInput);
+  EXPECT_THROW(rot::rotationX(1e101), rot::InvalidInput);
+  try {
+    rot::quatNorm(huge);
+    FAIL() << "quatNorm took 1e308";
+  } catch (const rot::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
+  // the batches refuse what the single-item functions refuse
+  const double a[4] = {1e200, 0, 0, 0}, b[4] = {1, 0, 0, 0};
+  double out[4];
+  EXPECT_THROW(rot::batch::quatMultiply(a, b, out, 1), rot::InvalidInput);
+  // at the edge of the range, results are finite: (1e100)² · 4 is far below DBL_MAX
+  const rot::Quat edge = rot::quat(1e100, -1e100, 1e100, 1e100);
+  const rot::Quat product = rot::quatMultiply(edge, edge);
+  for (double x : {product.w, product.x, product.y, product.z}) EXPECT_TRUE(std::isfinite(x));
+  EXPECT_DOUBLE_EQ(rot::quatNorm(edge), 2e100);
+}
+
+// Found by fuzz_api: quatExp returned ∞ once e^w overflowed (w past about 709.78).
+TEST(FuzzRegressions, TheExponentialRefusesWhatOverflows) {
+  EXPECT_THROW(rot::quatExp(rot::quat(710, 0, 0, 0)), rot::InvalidInput);
+  const rot::Quat q = rot::quatExp(rot::quat(709, 0, 0, 0));
+  EXPECT_DOUBLE_EQ(q.w, std::exp(709.0));
 }
 
 }  // namespace
