@@ -598,9 +598,9 @@ void oneCall(Inputs& in) {
     }
     case 60: {
       const glue::DualQuatJS a = dualQuat(in);
-      const Array3 v = in.vec();
       check("dualQuatTranslation", in,
             [&] { requireFiniteResult("dualQuatTranslation", glue::dualQuatTranslation(a)); });
+      const Array3 v = in.vec();  // drawn after: the translation does not take it
       check("dualQuatTransformPoint", in,
             [&] { requireFiniteResult("dualQuatTransformPoint", glue::dualQuatTransformPoint(a, v)); });
       break;
