@@ -3,12 +3,13 @@
 # under AddressSanitizer and UndefinedBehaviorSanitizer (build/sanitize, incremental), then runs the
 # suite once and replays each fuzz target's committed corpus (wasm/fuzz/corpus/): any sanitizer
 # report, crash or broken property fails. docs/fuzzing.md says what each target checks.
-# -O1 and only these targets keep it within CI's budget (about a minute on 2 cores from scratch).
+# -O1, line tables only (enough for the sanitizers' stack traces) and only these targets keep its cost down: it
+# compiled in 5 min of CPU with full -g on a loaded machine (docs/fuzzing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 command -v clang++ >/dev/null || { echo "sanitize: clang++ is missing; run scripts/setup.sh" >&2; exit 1; }
-flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link"
+flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link"
 if [ ! -f build/sanitize/build.ninja ]; then
   cmake -S wasm -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_CXX_FLAGS="$flags" -DROT_FUZZ=ON >/dev/null
