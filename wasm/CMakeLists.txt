@@ -63,7 +63,7 @@ if(EMSCRIPTEN)
   # kernels and their bindings, an object library of their own compiled for speed (-O3): a file given -Oz and then
   # -O3 is not the same as -O3 alone with emcc 3.1.6 (measured: twice the code, 2-5x slower batches). The link stays
   # at -O3: binaryen's -Oz pass over the whole module made the batches 3-18x slower. docs/benchmarks.md measures it.
-  add_library(rotcore_batch_objects OBJECT src/batch.cpp bindings/batch.cpp)
+  add_library(rotcore_batch_objects OBJECT src/batch.cpp bindings/batch.cpp bindings/batch_raw.cpp)
   target_include_directories(rotcore_batch_objects PRIVATE include bindings ${GLM_LINK_DIR})
   target_compile_options(rotcore_batch_objects PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
@@ -85,7 +85,9 @@ if(EMSCRIPTEN)
     -sEXPORTED_FUNCTIONS=_malloc,_free
     # emmalloc: 7.7 KB less than dlmalloc (2.9 KB gzipped); the batches allocate outside their loops, measured
     # unchanged (docs/benchmarks.md)
-    -sMALLOC=emmalloc)
+    -sMALLOC=emmalloc
+    # No eval/new Function in the glue, so the site's Content-Security-Policy needs no 'unsafe-eval' (docs/security.md).
+    -sDYNAMIC_EXECUTION=0)
 
   # The exercise engine's module: the core's C++ (not its bindings) and the engine, JSON text in and
   # out (web/core/exercise-engine.js is its facade).
@@ -99,7 +101,7 @@ if(EMSCRIPTEN)
   target_link_options(exercise_wasm PRIVATE
     -O3 -fwasm-exceptions --bind
     -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH
-    -sEXPORT_NAME=createExerciseEngine -sFILESYSTEM=0)
+    -sEXPORT_NAME=createExerciseEngine -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0)
 
   # The native benchmark compiled to wasm and run by node: the batches without the JS boundary, so
   # `npm run bench` can tell the compiled code's cost from the copies' (docs/benchmarks.md).
@@ -140,4 +142,9 @@ else()
   add_executable(rotcore_bench bench/bench_native.cpp)
   target_link_libraries(rotcore_bench PRIVATE rotcore)
   target_compile_options(rotcore_bench PRIVATE -O3)
+
+  # The libFuzzer targets, in the sanitized clang build only (scripts/sanitize.sh, docs/fuzzing.md).
+  if(ROT_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
 endif()

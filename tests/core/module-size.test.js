@@ -11,10 +11,14 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // 160,000 B, raised twice by what was measured when it was added: by 6,229 B for rodriguesParts, rodriguesTerms,
 // axisAngleByTrace and axisAngleByAtan2 (lesson 3), and by 11,000 B for the one number reader every widget field uses
 // (8,900 B of reader at -O3, 2,000 B of binding; -Os, -Oz, -O2 for that file were not smaller; libc's strtod, 14,000 B
-// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue); and by 8,336 B for lesson 4's space of
-// rotations (172,070 B → 180,406 B measured: the stereographic projection and its inverse, the two angle readings,
-// batch.stereographicFromQuats and the two seeded samplers with the exercises' PRNG, and their seven bindings).
-const CORE_BUDGET = 185_565;
+// more, is left out on purpose: wasm/src/number_reader.cpp, decimalValue); by 8,336 B for lesson 4's space of
+// rotations (the stereographic projection and its inverse, the two angle readings, batch.stereographicFromQuats and
+// the two seeded samplers with the exercises' PRNG, and their seven bindings), and by 1,934 B for issue 20 (770 B of
+// range checks that refuse numbers past 1e100, 1,164 B of plain exports for the per-frame batches: embind's
+// eval-free invoker, which the CSP needs, allocates per call). Issue 11 then compiled everything but the batch
+// kernels for size (-Oz) and linked emmalloc: 147,305 B measured with all of the above. The budget is that, with
+// the same 5,159 B of room the budget had before (a new function must still say what it costs).
+const CORE_BUDGET = 152_464;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {
