@@ -24,7 +24,7 @@ const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 /** axe-core's serious and critical violations on the page as it is now. */
 async function seriousViolations() {
-  if (!(await page.evaluate(() => 'axe' in window))) await page.addScriptTag({ path: AXE });
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(readFileSync(AXE, 'utf8')); // the CSP refuses addScriptTag's inline script
   return page.evaluate(async () => {
     const result = await window.axe.run(document, { resultTypes: ['violations'] });
     return result.violations
@@ -100,11 +100,15 @@ describe('grade.html', () => {
       'details.csv',
       'details.json',
     ]);
-    const text = (name) =>
-      page.evaluate(
-        (n) => fetch(document.querySelector(`a[download="${n}"]`).href).then((r) => r.text()),
-        name,
-      );
+    // Downloaded as an instructor does, by clicking the link (a fetch of its blob: address is refused by the CSP's
+    // connect-src, and is not what a person does).
+    const text = async (name) => {
+      const [download] = await Promise.all([
+        page.waitForEvent('download'),
+        page.click(`a[download="${name}"]`),
+      ]);
+      return readFileSync(await download.path(), 'utf8');
+    };
     const summary = await page.textContent('.grade-summary');
     expect(summary).toMatch(/Graded: 2 student\(s\)/);
     expect(summary).toMatch(
