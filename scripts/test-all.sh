@@ -3,27 +3,30 @@
 # the vitest suites (core through WebAssembly, lessons, grader) and the end-to-end browser tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each phase says how long the one before it took, so that a slow CI run shows where its time went.
+phase() { phase "$1 (at ${SECONDS} s)"; }
 bash scripts/setup.sh
 
-echo "== lint"
+phase "lint"
 npx eslint .
 npx prettier --check . >/dev/null || { npx prettier --check .; exit 1; }
 bash scripts/clang-format-check.sh
 node scripts/generate-core-api.js --check && npx tsc -p tsconfig.core.json
 
-echo "== native C++ tests"
+phase "native C++ tests"
 bash scripts/build-native.sh
 ctest --test-dir build/native --output-on-failure
 
-echo "== native C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer, fuzz corpora replayed"
+phase "native C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer, fuzz corpora replayed"
 bash scripts/sanitize.sh
 
-echo "== WebAssembly build"
+phase "WebAssembly build"
 bash scripts/build-wasm.sh
 
-echo "== vitest (node, on the WebAssembly build)"
+phase "vitest (node, on the WebAssembly build)"
 npx vitest run --config vitest.config.js
 
-echo "== site build + end-to-end tests in headless Chromium"
+phase "site build + end-to-end tests in headless Chromium"
 npx vite build --logLevel warn
 npx vitest run --config vitest.e2e.config.js
+phase "done"

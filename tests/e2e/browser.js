@@ -159,9 +159,42 @@ export async function screenshot(page, name) {
   await page.screenshot({ path: join(SCREENSHOTS, `${name}.png`), fullPage: false });
 }
 
-/** @param {import('playwright-core').Page} page @returns {Promise<number>} px the page is wider than the window */
-export function horizontalOverflow(page) {
-  return page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+/**
+ * How many px the page is wider than the window, once layout has settled. Right after a resize, a loaded machine may
+ * not yet have run the layout and resize observers that fit the page to the new width, so the count is read again
+ * until it is 0 or `timeout` ms have passed; a real overflow still comes back, with the elements that stick out
+ * written to the test's output so that a failure names its cause.
+ * @param {import('playwright-core').Page} page @param {{ timeout?: number }} [options]
+ * @returns {Promise<number>}
+ */
+export async function horizontalOverflow(page, { timeout = 3_000 } = {}) {
+  const read = () =>
+    page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+  const until = Date.now() + timeout;
+  let overflow = await read();
+  while (overflow > 0 && Date.now() < until) {
+    await page.waitForTimeout(100);
+    overflow = await read();
+  }
+  if (overflow > 0) console.error(`overflow of ${overflow} px by`, await elementsStickingOut(page));
+  return overflow;
+}
+
+/** The outermost elements whose right edge passes the window's, as `tag.class` with that edge, for a failure report. */
+function elementsStickingOut(page) {
+  return page.evaluate(() => {
+    const width = document.documentElement.clientWidth;
+    const out = [...document.body.querySelectorAll('*')].filter(
+      (element) => element.getBoundingClientRect().right > width + 1,
+    );
+    return out
+      .filter((element) => !out.includes(element.parentElement))
+      .slice(0, 10)
+      .map(
+        (e) =>
+          `${e.tagName.toLowerCase()}.${[...e.classList].join('.')} → ${Math.round(e.getBoundingClientRect().right)}`,
+      );
+  });
 }
 
 /**
