@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Each phase says how long the one before it took, so that a slow CI run shows where its time went.
-phase() { phase "$1 (at ${SECONDS} s)"; }
+phase() { echo "== $1 (at ${SECONDS} s)"; }
 bash scripts/setup.sh
 
 phase "lint"
