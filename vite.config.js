@@ -49,6 +49,7 @@ export default defineConfig({
         lesson: fileURLToPath(new URL('./web/lesson.html', import.meta.url)),
         report: fileURLToPath(new URL('./web/report.html', import.meta.url)),
         grade: fileURLToPath(new URL('./web/grade.html', import.meta.url)),
+        converter: fileURLToPath(new URL('./web/converter.html', import.meta.url)),
         // one widget alone, for its end-to-end test (tests/e2e/widgets/)
         widget: fileURLToPath(new URL('./web/widget.html', import.meta.url)),
       },

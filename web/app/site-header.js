@@ -37,7 +37,9 @@ export function mountSiteHeader(host, { lang, onLanguage }) {
 /** @param {HTMLElement} host @param {'fr'|'en'} lang */
 export function renderSiteFooter(host, lang) {
   host.className = 'site-footer';
-  host.innerHTML = '<span></span> · <a href="./report.html"></a>';
+  host.innerHTML =
+    '<span></span> · <a class="converter-link" href="./converter.html"></a> · <a class="report-link" href="./report.html"></a>';
   host.querySelector('span').textContent = t('site.footer', lang);
-  host.querySelector('a').textContent = t('site.classReport', lang);
+  host.querySelector('.converter-link').textContent = t('converter.link', lang);
+  host.querySelector('.report-link').textContent = t('site.classReport', lang);
 }
