@@ -36,7 +36,7 @@ export function readingsOf(core, q, options) {
   const { axis, angle } = core.axisAngleFromQuat(q);
   const inUnit = (a) => (options.unit === 'deg' ? radToDeg(a) : a);
   const halfTurn = Math.abs(angle - Math.PI) < HALF_TURN_TOLERANCE;
-  let gibbs = null;
+  let gibbs;
   try {
     gibbs = core.gibbsVectorFromQuat(core.quatCanonical(q));
   } catch {
