@@ -1,15 +1,14 @@
-// Reads fixtures on standard input (a count, then per fixture: w x y z of a unit quaternion and three angles in
-// radians) and prints what GLM and Eigen do with them, as JSON: scripts/library-conventions.py runs it and merges
-// its output into tests/site/library-conventions.json. Matrices are printed row-major (m[3*row + col]) whatever
-// the library stores, so that the test reads them as the core does.
+// Reads fixtures on standard input (a count, then per fixture: w x y z of a unit quaternion and three angles
+// in radians) and prints what GLM and Eigen do with them, as JSON: scripts/library-conventions.py runs it and
+// merges its output into tests/site/library-conventions.json. Matrices are printed row-major (m[3*row + col])
+// whatever the library stores, so that the test reads them as the core does.
 #define GLM_ENABLE_EXPERIMENTAL
 #include <Eigen/Geometry>
+#include <cstdio>
+#include <functional>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/euler_angles.hpp>
-
-#include <cstdio>
-#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -97,9 +96,9 @@ int main() {
   std::printf("    \"eulerAngle\": {\n");
   for (size_t s = 0; s < 12; ++s) {
     std::string seq = kSequences[s];
-    printList(kSequences[s], fixtures,
-              [&](const Fixture& f) { return rowMajor(glm::dmat3(glmEuler(seq, f.a, f.b, f.c))); },
-              s == 11);
+    printList(
+        kSequences[s], fixtures,
+        [&](const Fixture& f) { return rowMajor(glm::dmat3(glmEuler(seq, f.a, f.b, f.c))); }, s == 11);
   }
   std::printf("    }\n  },\n  \"eigen\": {\n");
   printList("coeffs", fixtures, [](const Fixture& f) {
@@ -110,22 +109,23 @@ int main() {
     return rowMajor(Eigen::Quaterniond(f.w, f.x, f.y, f.z).toRotationMatrix());
   });
   printList("angleAxisProductZYX", fixtures, [](const Fixture& f) {
-    Eigen::Matrix3d m = (Eigen::AngleAxisd(f.a, Eigen::Vector3d::UnitZ()) *
-                         Eigen::AngleAxisd(f.b, Eigen::Vector3d::UnitY()) *
-                         Eigen::AngleAxisd(f.c, Eigen::Vector3d::UnitX()))
-                            .toRotationMatrix();
+    Eigen::Matrix3d m =
+        (Eigen::AngleAxisd(f.a, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(f.b, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(f.c, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
     return rowMajor(m);
   });
   std::printf("    \"eulerAngles\": {\n");
   for (size_t s = 0; s < 12; ++s) {
     std::string seq = kSequences[s];
-    printList(kSequences[s], fixtures,
-              [&](const Fixture& f) {
-                Eigen::Matrix3d m = Eigen::Quaterniond(f.w, f.x, f.y, f.z).toRotationMatrix();
-                Eigen::Vector3d e = m.eulerAngles(axisIndex(seq[0]), axisIndex(seq[1]), axisIndex(seq[2]));
-                return std::vector<double>{e[0], e[1], e[2]};
-              },
-              s == 11);
+    printList(
+        kSequences[s], fixtures,
+        [&](const Fixture& f) {
+          Eigen::Matrix3d m = Eigen::Quaterniond(f.w, f.x, f.y, f.z).toRotationMatrix();
+          Eigen::Vector3d e = m.eulerAngles(axisIndex(seq[0]), axisIndex(seq[1]), axisIndex(seq[2]));
+          return std::vector<double>{e[0], e[1], e[2]};
+        },
+        s == 11);
   }
   std::printf("    }\n  },\n");
   std::printf("  \"versions\": { \"glm\": \"%d.%d.%d.%d\", \"eigen\": \"%d.%d.%d\" }\n}\n", GLM_VERSION_MAJOR,

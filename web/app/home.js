@@ -91,6 +91,7 @@ async function render(message) {
       <h2 id="map-title">${t('home.map', lang)}</h2>
       <ol class="lesson-list">${items.join('')}</ol>
     </section>
+    <p class="converter-promo"><a href="./converter.html">${esc(t('converter.homeLink', lang))}</a></p>
     <section id="state-panel"></section>`;
   // After the page's content: a footer drawn first would be pushed down by it (a layout shift).
   renderSiteFooter(document.getElementById('site-footer'), lang);
