@@ -2,9 +2,12 @@
 // into every other field, each field typed into, a bad input's message at its field, the wxyz/xyzw doubt shown side by
 // side, the state in the address, copy buttons, both languages and both sizes. One page load, plus one for the link.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { DESKTOP, PHONE, horizontalOverflow, launchBrowser, openPage, screenshot } from './browser.js';
 
 const baseUrl = inject('baseUrl');
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 let browser;
 beforeAll(async () => {
   browser = await launchBrowser({ locale: 'fr-FR' });
@@ -163,6 +166,17 @@ describe('the rotation converter', () => {
     await page.setViewportSize(DESKTOP);
     expect(await horizontalOverflow(page)).toBe(0);
     await screenshot(page, 'converter-desktop-en');
+    // axe-core: no serious or critical violation, the order doubt shown (the order is [x, y, z, w] by now)
+    await paste(page, '1 0 0 0');
+    await page.waitForSelector('#cv-doubt:not([hidden])');
+    await page.evaluate(readFileSync(AXE, 'utf8')); // not addScriptTag: the site's CSP refuses an inline script
+    const violations = await page.evaluate(async () => {
+      const result = await window.axe.run(document, { resultTypes: ['violations'] });
+      return result.violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+    });
+    expect(violations).toEqual([]);
     expect(errors).toEqual([]);
   });
 });

@@ -185,7 +185,11 @@ async function copy(text, button, status = null) {
   try {
     await navigator.clipboard.writeText(text);
     if (status) status.textContent = done;
-    else button.textContent = done;
+    else {
+      button.textContent = done;
+      // the button's own word comes back, so that a second copy is seen to happen too
+      setTimeout(() => (button.textContent = t('converter.copy', lang)), 2000);
+    }
   } catch {
     const where = status ?? button.closest('.cv-field')?.querySelector('.cv-msg');
     if (where) where.textContent = t('converter.copyFailed', lang);
