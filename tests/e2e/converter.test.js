@@ -86,6 +86,12 @@ describe('the rotation converter', () => {
     await expect.poll(() => page.inputValue('#cv-quaternion')).toBe(`${H}, 0, ${H}, 0`);
     await page.check('input[name="matrix"][value="row"]');
 
+    // away from a lock, the other triple of the same rotation
+    await page.selectOption('#cv-euler-convention', 'ZXZ-i');
+    await expect.poll(() => page.inputValue('#cv-euler')).toBe('90, 90, -90');
+    expect(await page.textContent('#cv-euler-msg')).toMatch(/L’autre triplet .*\(-90, -90, 90\) degrés/);
+    await page.selectOption('#cv-euler-convention', 'ZYX-i');
+
     // each field typed into
     const typed = [
       ['rotationVector', '0 0 1.5707963267948966'],

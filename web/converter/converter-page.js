@@ -336,6 +336,12 @@ function refresh() {
     edgeNotes.axis = [t('converter.edge.halfTurn', lang, { axis: r.axisText })];
     edgeNotes.gibbs = [t('converter.edge.gibbsInfinite', lang)];
   }
+  if (!r.euler.locked) {
+    const inUnit = (a) => (state.unit === 'deg' ? radToDeg(a) : a);
+    edgeNotes.euler = [
+      t('converter.edge.otherTriple', lang, { angles: fieldList(r.euler.alternative.map(inUnit)), unit }),
+    ];
+  }
   if (r.euler.locked) {
     edgeNotes.euler = [
       t(`converter.edge.lock.${r.euler.family.relation}`, lang, {

@@ -218,6 +218,10 @@ export const STRINGS = {
     fr: 'Blocage de cardan en {seq} {kind} : seule la différence des angles extrêmes est fixée, il y a une infinité de triplets.',
     en: 'Gimbal lock in {seq} {kind}: only the difference of the outer angles is fixed, there are infinitely many triples.',
   },
+  'converter.edge.otherTriple': {
+    fr: 'L’autre triplet de la même rotation dans cette convention : ({angles}) {unit}.',
+    en: 'The other triple of the same rotation in this convention: ({angles}) {unit}.',
+  },
   'converter.edge.lockFamily': {
     fr: 'Par exemple aussi ({first}) et ({second}) {unit}.',
     en: 'For example also ({first}) and ({second}) {unit}.',
