@@ -208,6 +208,7 @@ function parseError(parsed) {
 
 function onInput(id, value) {
   typed[id] = value;
+  if (!core) return; // read when the core has loaded (below)
   editing = id;
   feedback = {};
   doubt = null;
@@ -391,4 +392,6 @@ getCore().then((loaded) => {
   view = mountConverterView(main.querySelector('.cv-scene'), t('converter.view', lang));
   main.dataset.ready = 'true';
   refresh();
+  // what was pasted while the core was loading
+  if (typed.paste) onInput('paste', typed.paste);
 });
