@@ -15,7 +15,8 @@ node scripts/generate-core-api.js --check && npx tsc -p tsconfig.core.json
 
 phase "native C++ tests"
 bash scripts/build-native.sh
-ctest --test-dir build/native --output-on-failure
+# Each test is its own process (gtest_discover_tests): one per core.
+ctest --test-dir build/native --output-on-failure -j "$(nproc)"
 
 phase "native C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer, fuzz corpora replayed"
 bash scripts/sanitize.sh

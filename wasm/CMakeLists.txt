@@ -126,6 +126,8 @@ else()
   target_link_libraries(rotexercise PUBLIC rotcore nlohmann_json::nlohmann_json)
   target_include_directories(rotexercise PUBLIC ${KIND_LIST_DIR})
   target_compile_options(rotexercise PRIVATE -Wall -Wextra -Wpedantic)
+  # CI's time (docs/fuzzing.md, "Cost in CI"): nlohmann/json is most of each kind's compile; parse it once.
+  target_precompile_headers(rotexercise PRIVATE <nlohmann/json.hpp>)
 
   file(GLOB ROT_TESTS CONFIGURE_DEPENDS tests/*_test.cpp)
   add_executable(rotcore_tests ${ROT_TESTS} ${EXERCISE_SPECS})
@@ -133,6 +135,10 @@ else()
   # exercise_variants_test.cpp draws the variants of the lessons' own exercises (lessons/*/lesson.json).
   target_compile_definitions(rotcore_tests PRIVATE ROT_LESSONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../lessons")
   target_link_libraries(rotcore_tests PRIVATE rotexercise GTest::gtest_main)
+  # The tests' own code at -O1 (after the build type's -O3 on the line, so it wins), its heavy headers parsed once:
+  # the code under test keeps the build's flags, and the test binary compiles in about half the CPU time.
+  target_compile_options(rotcore_tests PRIVATE -O1)
+  target_precompile_headers(rotcore_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
   include(GoogleTest)
   gtest_discover_tests(rotcore_tests DISCOVERY_TIMEOUT 60)
 

@@ -153,6 +153,48 @@ export async function waitForFrameAfter(canvas, frames) {
     );
 }
 
+/**
+ * Resolves once every animation frame asked for before the call has run: a scene draws in the animation frame after
+ * its request (web/scene/scene-view.js), so a frame count read after this is not about to change by itself. Tests that
+ * check that nothing is drawn while idle read their starting count after this, never after a fixed wait.
+ * @param {import('playwright-core').Page} page
+ */
+export function afterPendingFrames(page) {
+  return page.evaluate(
+    () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+  );
+}
+
+/**
+ * Resizes the window and resolves once the page has laid itself out at the new size: the window reports the width,
+ * and two animation frames have passed, so the resize observers of the first (the scenes', the widgets') have run.
+ * @param {import('playwright-core').Page} page @param {{ width: number, height: number }} viewport
+ */
+export async function resizeTo(page, viewport) {
+  await page.setViewportSize(viewport);
+  await page.waitForFunction((width) => window.innerWidth === width, viewport.width);
+  await afterPendingFrames(page);
+}
+
+/**
+ * Resolves once the page's IntersectionObservers have seen `element` leave the window (the scenes' observers were made
+ * before this one, so they have been told first): the condition to wait for after scrolling a scene away.
+ * @param {import('playwright-core').Locator} element
+ */
+export async function whenOffScreen(element) {
+  await element.evaluate(
+    (target) =>
+      new Promise((resolve) => {
+        const observer = new IntersectionObserver(([entry]) => {
+          if (entry.isIntersecting) return;
+          observer.disconnect();
+          resolve();
+        });
+        observer.observe(target);
+      }),
+  );
+}
+
 /** @param {import('playwright-core').Page} page @param {string} name file name without extension */
 export async function screenshot(page, name) {
   await mkdir(SCREENSHOTS, { recursive: true });

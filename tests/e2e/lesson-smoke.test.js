@@ -7,6 +7,7 @@ import {
   horizontalOverflow,
   launchBrowser,
   openPage,
+  resizeTo,
   screenshot,
   waitForFrameAfter,
 } from './browser.js';
@@ -117,8 +118,7 @@ describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson %s', (id,
   });
 
   it('fits 390 px: no horizontal overflow, task text then widgets, scenes resized and drawn', async () => {
-    await page.setViewportSize(PHONE);
-    await page.waitForTimeout(200);
+    await resizeTo(page, PHONE);
     expect(await horizontalOverflow(page)).toBe(0);
     for (const step of await page.locator('section.step.with-widgets').all()) {
       // on a phone the widgets follow the paragraphs that say what to do with them (web/app/step-task.js)

@@ -1,5 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { canvasPixels, openPage, screenshot, waitForFrameAfter } from '../browser.js';
+import {
+  afterPendingFrames,
+  canvasPixels,
+  openPage,
+  screenshot,
+  waitForFrameAfter,
+  whenOffScreen,
+} from '../browser.js';
 import {
   deg,
   expectClose,
@@ -130,8 +137,9 @@ describe('the frame-rotation widget', () => {
 
   it('renders on demand: no frame while nothing moves, none while off-screen, one when back', async () => {
     const { page, widget, canvas } = await open();
+    await afterPendingFrames(page);
     const idle = await canvasPixels(canvas);
-    await page.waitForTimeout(400);
+    await page.waitForTimeout(400); // nothing asked for a frame: none may come
     expect((await canvasPixels(canvas)).frames).toBe(idle.frames);
 
     // the widget page holds the widget alone: room below it to scroll it out of view
@@ -141,7 +149,7 @@ describe('the frame-rotation widget', () => {
       document.body.append(spacer);
       window.scrollTo(0, document.body.scrollHeight);
     });
-    await page.waitForTimeout(200);
+    await whenOffScreen(canvas);
     await field(widget, 'turn').fill('77');
     await page.waitForTimeout(300);
     expect((await canvasPixels(canvas)).frames, 'drew while off-screen').toBe(idle.frames);

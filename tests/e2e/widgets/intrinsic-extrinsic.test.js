@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { canvasPixels, waitForFrameAfter } from '../browser.js';
+import { afterPendingFrames, canvasPixels, waitForFrameAfter } from '../browser.js';
 import {
   anglesOf,
   deg,
@@ -64,12 +64,13 @@ describe('step 3, intrinsic-extrinsic: the same product both ways', () => {
     // pause in the middle of a step, then nothing is drawn while idle
     await widget.locator('button[data-action=start]').click();
     await widget.locator('button[data-action=play]').click();
-    await page.waitForTimeout(500);
+    // pause as soon as the motion has moved (a fixed wait could end before it starts on a loaded machine)
+    await page.waitForFunction((el) => Number(el.dataset.progress) > 0, await player.elementHandle());
     await widget.locator('button[data-action=play]').click();
     const paused = Number(await player.getAttribute('data-progress'));
     expect(paused).toBeGreaterThan(0);
     expect(paused).toBeLessThan(3);
-    await page.waitForTimeout(100); // the frame already asked for by the last step of the motion
+    await afterPendingFrames(page); // the frame already asked for by the last step of the motion
     const still = await canvasPixels(canvases.nth(0));
     await page.waitForTimeout(400);
     expect((await canvasPixels(canvases.nth(0))).frames, 'no frames while paused').toBe(still.frames);

@@ -8,6 +8,7 @@ import {
   canvasPixels,
   horizontalOverflow,
   openPage,
+  resizeTo,
   screenshot,
   waitForFrameAfter,
 } from '../browser.js';
@@ -143,8 +144,7 @@ export async function checkSizes(page, widget, name) {
     ['1280x720', DESKTOP],
     ['390x844', PHONE],
   ]) {
-    await page.setViewportSize(viewport);
-    await page.waitForTimeout(150);
+    await resizeTo(page, viewport);
     expect(await horizontalOverflow(page), `overflow at ${size}`).toBeLessThanOrEqual(0);
     const text = await widget.innerText();
     expect(
