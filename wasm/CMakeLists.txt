@@ -9,9 +9,11 @@ set(ROT_SOURCES
   src/axis_angle.cpp
   src/batch.cpp
   src/checks.cpp
+  src/damping.cpp
   src/dual_quaternion.cpp
   src/euler.cpp
   src/interpolation.cpp
+  src/keyframes.cpp
   src/matrix.cpp
   src/normalization.cpp
   src/number_reader.cpp
@@ -69,7 +71,7 @@ if(EMSCRIPTEN)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
   list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp)
   add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
-    bindings/glue.cpp)
+    bindings/glue.cpp bindings/interpolation_batch.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
   # CMAKE_CXX_FLAGS_RELEASE's -O3 comes first on the line; this -Oz wins (the batch objects above never see it).
   target_compile_options(rotcore_wasm PRIVATE -Oz -fwasm-exceptions -Wall -Wextra)

@@ -89,6 +89,13 @@ const SAMPLE = {
   dq: { real: [0.5, 0.5, 0.5, 0.5], dual: [0, 0, 0, 0] },
   'dq[]': [{ real: [1, 0, 0, 0], dual: [0, 0, 0, 0] }],
   'num[]': [1],
+  'q[]': [
+    [1, 0, 0, 0],
+    [0.5, 0.5, 0.5, 0.5],
+  ],
+  pathMethod: 'slerp',
+  pathOptions: {},
+  keyframeMethod: 'squad',
 };
 
 /** Whether `value` has the TypeScript type `type` as the table writes it. */
@@ -98,6 +105,8 @@ function hasType(value, type) {
     return Array.isArray(value) && value.length === tuple && value.every((x) => typeof x === 'number');
   if (type === 'number' || type === 'boolean' || type === 'string') return typeof value === type;
   if (type === 'number[]') return Array.isArray(value) && value.every((x) => typeof x === 'number');
+  if (type === 'Float64Array') return value instanceof Float64Array;
+  if (type === 'Quat[]') return Array.isArray(value) && value.every((x) => hasType(x, 'Quat'));
   if (type === 'EulerSequence') return EULER_SEQUENCES.includes(value);
   if (type === 'EulerSequence[]')
     return Array.isArray(value) && value.every((x) => hasType(x, 'EulerSequence'));

@@ -33,4 +33,20 @@ val angularSpeedAlong(const std::string& method, const val& q0, const val& q1, i
 /// dqs: n·8 numbers (real w x y z, dual w x y z); weights: n numbers. Returns 8 numbers.
 val dualQuatBlend(const val& dqs, const val& weights);
 
+// Lesson 6's interpolation paths (interpolation_batch.cpp). Quaternion lists cross as Float64Arrays of
+// 4 numbers per item; each returns one view of numbers that the facade (web/core/interpolation-functions.js)
+// copies out at once and splits.
+/// quats 4n | norms n | angular speeds n. seq and kind are read for "euler" only.
+val interpolationPath(const std::string& method, const std::string& seq, const std::string& kind,
+                      const val& q0, const val& q1, int n);
+val alignKeySigns(const val& keys);
+val squadControlPoints(const val& keys);
+val squad(const val& keys, const val& controls, double t);
+val piecewiseSlerp(const val& keys, double t);
+/// quats 4n | ω 3n | speeds n.
+val keyframePath(const std::string& method, const val& keys, int n);
+val keyframeAngularVelocity(const std::string& method, const val& keys, double t, bool fromLeft);
+/// quats 4·frames | angle to the target after each frame.
+val turnTowards(const val& q, const val& target, double k, double dt, int frames, bool naive);
+
 }  // namespace batch

@@ -178,6 +178,8 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(slerp);
   BIND(slerpByPower);
   BIND(interpolate);
+  BIND(slerpNaive);
+  BIND(dampedSlerpFactor);
   BIND(compositionDrift);
   BIND(dualQuatFromRotationTranslation);
   BIND(dualQuatTranslation);
@@ -197,4 +199,12 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND_BATCH(randomQuatsEulerUniform);
   BIND_BATCH(angularSpeedAlong);
   BIND_BATCH(dualQuatBlend);
+  BIND_BATCH(interpolationPath);
+  BIND_BATCH(alignKeySigns);
+  BIND_BATCH(squadControlPoints);
+  BIND_BATCH(squad);
+  BIND_BATCH(piecewiseSlerp);
+  BIND_BATCH(keyframePath);
+  BIND_BATCH(keyframeAngularVelocity);
+  BIND_BATCH(turnTowards);
 }

@@ -165,6 +165,10 @@ Array4 slerpByPower(const Array4& q0, const Array4& q1, double t) {
 Array4 interpolate(const std::string& method, const Array4& q0, const Array4& q1, double t) {
   return toArray(rot::interpolate(parseInterpolationMethod(method), Q(q0), Q(q1), t));
 }
+Array4 slerpNaive(const Array4& q0, const Array4& q1, double t) {
+  return toArray(rot::slerpNaive(Q(q0), Q(q1), t));
+}
+double dampedSlerpFactor(double k, double dt) { return rot::dampedSlerpFactor(k, dt); }
 
 DriftJS compositionDrift(const Array3& axis, double stepAngle, int steps) {
   const DriftReport r = rot::compositionDrift(V(axis), stepAngle, steps);

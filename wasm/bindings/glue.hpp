@@ -148,6 +148,8 @@ Array4 nlerp(const Array4& q0, const Array4& q1, double t);
 Array4 slerp(const Array4& q0, const Array4& q1, double t, bool longWay);
 Array4 slerpByPower(const Array4& q0, const Array4& q1, double t);
 Array4 interpolate(const std::string& method, const Array4& q0, const Array4& q1, double t);
+Array4 slerpNaive(const Array4& q0, const Array4& q1, double t);
+double dampedSlerpFactor(double k, double dt);
 
 // Drift, dual quaternions
 DriftJS compositionDrift(const Array3& axis, double stepAngle, int steps);

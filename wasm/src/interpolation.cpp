@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rot/checks.hpp"
+#include "rot/euler.hpp"
 #include "rot/kernels.hpp"
 #include "rot/quaternion.hpp"
 
@@ -42,10 +43,27 @@ Quat slerp(const Quat& q0, const Quat& q1In, double t, Path path) {
   return kernel::slerpArc(q0, q1, t);
 }
 
-Quat slerpByPower(const Quat& q0, const Quat& q1, double t) {
+Quat slerpByPower(const Quat& q0In, const Quat& q1In, double t) {
+  requireUnit(q0In, "q0");
+  requireUnit(q1In, "q1");
+  requireFinite(t, "t");
+  // Inputs within 1e-6 of unit are accepted; raised to a large power t their norm error grew by |t|
+  // (a fuzz finding, docs/fuzzing.md). So: unit inputs, the power of the unit relative rotation
+  // through its pure logarithm (exp of a pure quaternion is unit for every t), a unit result.
+  const Quat q0 = quatNormalize(q0In), q1 = quatNormalize(q1In);
+  const Quat l = quatLog(quatNormalize(quatMultiply(quatConjugate(q0), q1)));
+  return quatNormalize(quatMultiply(q0, quatExp(quat(0, t * l.x, t * l.y, t * l.z))));
+}
+
+Quat slerpNaive(const Quat& q0, const Quat& q1, double t) {
   requireUnit(q0, "q0");
   requireUnit(q1, "q1");
-  return quatMultiply(q0, quatPow(quatMultiply(quatConjugate(q0), q1), t));
+  requireFinite(t, "t");
+  const double omega = std::acos(std::fmax(-1.0, std::fmin(1.0, dot(q0, q1))));
+  const double s = std::sin(omega);
+  if (s == 0)
+    throw InvalidInput("sin Ω = 0 (q0·q1 rounds to ±1, q1 = ±q0): the textbook formula is 0/0 here");
+  return sum(scaled(q0, std::sin((1 - t) * omega) / s), scaled(q1, std::sin(t * omega) / s));
 }
 
 InterpolationMethod parseInterpolationMethod(const std::string& name) {
@@ -71,18 +89,75 @@ Quat interpolate(InterpolationMethod method, const Quat& q0, const Quat& q1, dou
   }
 }
 
+namespace {
+void requireSampleCount(int n, const char* what) {
+  if (n < 2 || n > 100000)
+    throw InvalidInput(std::string(what) + " must be between 2 and 100000, got " + std::to_string(n));
+}
+double sampleT(int i, int n) { return static_cast<double>(i) / (n - 1); }
+
+// The speed of the rotation path f at t, by a central difference of the geodesic angle (exact for
+// SLERP up to rounding; h = 1e-5 keeps both the truncation, O(h²), and the rounding, O(ε/h), near 1e-10).
+template <typename F>
+double speedAt(const F& f, double t) {
+  const double h = 1e-5;
+  return geodesicAngle(f(t - h), f(t + h)) / (2 * h);
+}
+}  // namespace
+
 std::vector<double> angularSpeedAlong(InterpolationMethod method, const Quat& q0, const Quat& q1,
                                       int samples) {
-  if (samples < 2 || samples > 100000)
-    throw InvalidInput("samples must be between 2 and 100000, got " + std::to_string(samples));
-  const double h = 1e-5;
+  requireSampleCount(samples, "samples");
   std::vector<double> speeds(samples);
-  for (int n = 0; n < samples; ++n) {
-    const double t = static_cast<double>(n) / (samples - 1);
-    const Quat a = interpolate(method, q0, q1, t - h), b = interpolate(method, q0, q1, t + h);
-    speeds[n] = geodesicAngle(a, b) / (2 * h);
-  }
+  const auto f = [&](double t) { return interpolate(method, q0, q1, t); };
+  for (int n = 0; n < samples; ++n) speeds[n] = speedAt(f, sampleT(n, samples));
   return speeds;
+}
+
+// PathMethod extends InterpolationMethod: the first four have the same values.
+static_assert(static_cast<int>(PathMethod::SlerpLong) == static_cast<int>(InterpolationMethod::SlerpLong));
+
+PathMethod parsePathMethod(const std::string& name) {
+  if (name == "euler") return PathMethod::Euler;
+  if (name == "lerp" || name == "nlerp" || name == "slerp" || name == "slerp-long")
+    return static_cast<PathMethod>(parseInterpolationMethod(name));
+  throw InvalidInput("unknown path method \"" + name + "\": use lerp, nlerp, slerp, slerp-long or euler");
+}
+
+InterpolationPath interpolationPath(PathMethod method, const Quat& q0, const Quat& q1, int n,
+                                    const EulerConvention& euler) {
+  requireSampleCount(n, "n");
+  requireUnit(q0, "q0");
+  requireUnit(q1, "q1");
+  InterpolationPath path;
+  path.quats.resize(n);
+  path.norms.resize(n);
+  path.angularSpeed.resize(n);
+  if (method == PathMethod::Euler) {
+    const Vec3 a0 = eulerFromQuat(euler.seq, euler.kind, q0).angles;
+    const Vec3 a1 = eulerFromQuat(euler.seq, euler.kind, q1).angles;
+    // quatFromEuler of the read angles is ±q0: the sign that makes the drawn path start at q0.
+    const double sign = dot(quatFromEuler(euler.seq, euler.kind, a0), q0) < 0 ? -1.0 : 1.0;
+    const auto f = [&](double t) {
+      return scaled(quatFromEuler(euler.seq, euler.kind, (1 - t) * a0 + t * a1), sign);
+    };
+    for (int i = 0; i < n; ++i) {
+      const double t = sampleT(i, n);
+      path.quats[i] = f(t);
+      path.norms[i] = kernel::norm(path.quats[i]);
+      path.angularSpeed[i] = speedAt(f, t);
+    }
+    return path;
+  }
+  const auto m = static_cast<InterpolationMethod>(method);
+  const std::vector<double> speeds = angularSpeedAlong(m, q0, q1, n);
+  for (int i = 0; i < n; ++i) {
+    const double t = sampleT(i, n);
+    path.quats[i] = method == PathMethod::Lerp ? lerp(q0, q1, t) : interpolate(m, q0, q1, t);
+    path.norms[i] = kernel::norm(path.quats[i]);
+    path.angularSpeed[i] = speeds[i];
+  }
+  return path;
 }
 
 }  // namespace rot

@@ -10,11 +10,12 @@
  *
  * Argument kinds: v3 [x, y, z]; q [w, x, y, z]; m 9 numbers row-major; rad a number in radians; num a number; int an
  * integer; bool; str; seq an Euler sequence name; kind 'intrinsic' | 'extrinsic'; method an interpolation method;
- * dq a dual quaternion { real, dual }; unit the unit a typed number is asked in. An optional third element gives the
- * default: { default: value }.
+ * dq a dual quaternion { real, dual }; unit the unit a typed number is asked in; q[] a list of quaternions;
+ * pathMethod, keyframeMethod the methods of interpolationPath and keyframePath; pathOptions { seq, kind } for the
+ * 'euler' path. An optional third element gives the default: { default: value }.
  */
 
-/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]' | 'unit'} ArgKind */
+/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]' | 'unit' | 'q[]' | 'pathMethod' | 'pathOptions' | 'keyframeMethod'} ArgKind */
 /** @typedef {[string, ArgKind] | [string, ArgKind, { default: unknown }]} ArgSpec */
 /**
  * @typedef {object} CoreFunction
@@ -42,6 +43,10 @@ export const KIND_TYPES = Object.freeze({
   'dq[]': 'DualQuat[]',
   'num[]': 'number[]',
   unit: "'plain' | 'degrees' | 'radians'",
+  'q[]': 'Quat[]',
+  pathMethod: "'lerp' | 'nlerp' | 'slerp' | 'slerp-long' | 'euler'",
+  pathOptions: '{ seq?: EulerSequence; kind?: EulerKind }',
+  keyframeMethod: "'piecewise-slerp' | 'squad'",
 });
 
 /** The fields of the objects the core returns (value objects in bindings.cpp). */
@@ -66,6 +71,9 @@ export const TYPE_FIELDS = Object.freeze({
     floatQuatAngleError: 'number',
     doubleQuatAngleError: 'number',
   },
+  InterpolationPath: { quats: 'Float64Array', norms: 'Float64Array', angularSpeed: 'Float64Array' },
+  KeyframePath: { quats: 'Float64Array', angularVelocity: 'Float64Array', angularSpeed: 'Float64Array' },
+  TurnTowardsFrames: { quats: 'Float64Array', angleToTarget: 'Float64Array' },
 });
 
 /** @type {readonly { title: string, functions: CoreFunction[] }[]} */
@@ -551,6 +559,115 @@ export const CORE_API = [
         ],
         returns: 'number[]',
         doc: 'angular speed (rad per unit t) at `samples` evenly spaced t in [0, 1]',
+        custom: true,
+      },
+      {
+        name: 'slerpNaive',
+        args: [
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: 'the textbook $\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}q_0 + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}q_1$, $\\Omega = \\cos^{-1}(q_0\\cdot q_1)$, kept naive: no sign check (the long way when $q_0\\cdot q_1<0$), no small-angle fallback, not renormalized; its relative precision collapses as $\\Omega\\to0$; throws when $\\sin\\Omega$ rounds to 0',
+      },
+      {
+        name: 'interpolationPath',
+        args: [
+          ['method', 'pathMethod'],
+          ['q0', 'q'],
+          ['q1', 'q'],
+          ['n', 'int'],
+          ['options', 'pathOptions', { default: {} }],
+        ],
+        returns: 'InterpolationPath',
+        doc: "the path at `n` (2 to 100000) evenly spaced $t_i = i/(n-1)$: `quats` (4 per point; `'lerp'` as computed, no sign check, its norm sagging below 1), `norms`, `angularSpeed` (rad per unit t, as `angularSpeedAlong`); `'euler'` interpolates the angles `eulerFromQuat(seq, kind, ·)` reads linearly (`options.seq`, `options.kind` required), signed to start at `q0`",
+        custom: true,
+      },
+    ],
+  },
+  {
+    title: 'Keyframes and animation',
+    functions: [
+      {
+        name: 'alignKeySigns',
+        args: [['keys', 'q[]']],
+        returns: 'Quat[]',
+        doc: 'the keys (2 to 64 unit quaternions) each negated when its dot product with the one before is negative: the same rotations, every segment the short way',
+        custom: true,
+      },
+      {
+        name: 'squadControlPoints',
+        args: [['keys', 'q[]']],
+        returns: 'Quat[]',
+        doc: "Shoemake's $s_i = q_i\\exp\\bigl(-\\tfrac14(\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1}))\\bigr)$ of the aligned keys; $s_0 = q_0$, $s_{K-1} = q_{K-1}$",
+        custom: true,
+      },
+      {
+        name: 'squad',
+        args: [
+          ['keys', 'q[]'],
+          ['controls', 'q[]'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: 'SQUAD at $t\\in[0,1]$, key $i$ at $t = i/(K-1)$: on segment $i$, $\\mathrm{slerp}(\\mathrm{slerp}(q_i,q_{i+1},h), \\mathrm{slerp}(s_i,s_{i+1},h), 2h(1-h))$, $h = (K-1)t - i$, keys aligned first',
+        custom: true,
+      },
+      {
+        name: 'piecewiseSlerp',
+        args: [
+          ['keys', 'q[]'],
+          ['t', 'num'],
+        ],
+        returns: 'Quat',
+        doc: '$\\mathrm{slerp}(q_i, q_{i+1}, h)$ on segment $i$ of the aligned keys, $t\\in[0,1]$',
+        custom: true,
+      },
+      {
+        name: 'keyframePath',
+        args: [
+          ['method', 'keyframeMethod'],
+          ['keys', 'q[]'],
+          ['n', 'int'],
+        ],
+        returns: 'KeyframePath',
+        doc: 'the curve at `n` evenly spaced t in [0, 1]: `quats` (4 per point), `angularVelocity` $\\omega$ in the fixed frame ($\\dot q = \\frac12\\omega q$, 3 per point, rad per unit t, of the segment starting at a key), `angularSpeed` $\\lVert\\omega\\rVert$: piecewise SLERP jumps at the keys, SQUAD does not',
+        custom: true,
+      },
+      {
+        name: 'keyframeAngularVelocity',
+        args: [
+          ['method', 'keyframeMethod'],
+          ['keys', 'q[]'],
+          ['t', 'num'],
+          ['fromLeft', 'bool', { default: false }],
+        ],
+        returns: 'Vec3',
+        doc: '$\\omega$ at `t`; at a key, of the segment ending there (`fromLeft`) or starting there',
+        custom: true,
+      },
+      {
+        name: 'dampedSlerpFactor',
+        args: [
+          ['k', 'num'],
+          ['dt', 'num'],
+        ],
+        returns: 'number',
+        doc: '$1 - e^{-k\\,dt}$ (`k` ≥ 0 per second, `dt` ≥ 0 seconds): the frame-rate-independent $t$ of "turn towards a target"',
+      },
+      {
+        name: 'turnTowards',
+        args: [
+          ['q', 'q'],
+          ['target', 'q'],
+          ['k', 'num'],
+          ['dt', 'num'],
+          ['frames', 'int'],
+          ['naive', 'bool', { default: false }],
+        ],
+        returns: 'TurnTowardsFrames',
+        doc: '`frames` (0 to 100000) steps of $q \\leftarrow \\mathrm{slerp}(q, \\text{target}, 1 - e^{-k\\,dt})$ from `q`, or of the naive $\\mathrm{slerp}(q, \\text{target}, k\\,dt)$: `quats` (4 per frame, after each frame), `angleToTarget` (rad) after each frame',
         custom: true,
       },
     ],

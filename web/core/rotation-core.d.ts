@@ -77,6 +77,20 @@ export interface DriftReport {
   floatQuatAngleError: number;
   doubleQuatAngleError: number;
 }
+export interface InterpolationPath {
+  quats: Float64Array;
+  norms: Float64Array;
+  angularSpeed: Float64Array;
+}
+export interface KeyframePath {
+  quats: Float64Array;
+  angularVelocity: Float64Array;
+  angularSpeed: Float64Array;
+}
+export interface TurnTowardsFrames {
+  quats: Float64Array;
+  angleToTarget: Float64Array;
+}
 
 /** Batch entry points: n items over flat Float64Arrays; `out`, if given, receives the result. */
 export interface RotationBatch {
@@ -266,6 +280,27 @@ export interface RotationCore {
   interpolate(method: InterpolationMethod, q0: Quat, q1: Quat, t: number): Quat;
   /** angular speed (rad per unit t) at `samples` evenly spaced t in [0, 1] */
   angularSpeedAlong(method: InterpolationMethod, q0: Quat, q1: Quat, samples: number): number[];
+  /** the textbook $\frac{\sin((1-t)\Omega)}{\sin\Omega}q_0 + \frac{\sin(t\Omega)}{\sin\Omega}q_1$, $\Omega = \cos^{-1}(q_0\cdot q_1)$, kept naive: no sign check (the long way when $q_0\cdot q_1<0$), no small-angle fallback, not renormalized; its relative precision collapses as $\Omega\to0$; throws when $\sin\Omega$ rounds to 0 */
+  slerpNaive(q0: Quat, q1: Quat, t: number): Quat;
+  /** the path at `n` (2 to 100000) evenly spaced $t_i = i/(n-1)$: `quats` (4 per point; `'lerp'` as computed, no sign check, its norm sagging below 1), `norms`, `angularSpeed` (rad per unit t, as `angularSpeedAlong`); `'euler'` interpolates the angles `eulerFromQuat(seq, kind, ·)` reads linearly (`options.seq`, `options.kind` required), signed to start at `q0` */
+  interpolationPath(method: 'lerp' | 'nlerp' | 'slerp' | 'slerp-long' | 'euler', q0: Quat, q1: Quat, n: number, options?: { seq?: EulerSequence; kind?: EulerKind }): InterpolationPath;
+  // Keyframes and animation
+  /** the keys (2 to 64 unit quaternions) each negated when its dot product with the one before is negative: the same rotations, every segment the short way */
+  alignKeySigns(keys: Quat[]): Quat[];
+  /** Shoemake's $s_i = q_i\exp\bigl(-\tfrac14(\log(q_i^{-1}q_{i+1}) + \log(q_i^{-1}q_{i-1}))\bigr)$ of the aligned keys; $s_0 = q_0$, $s_{K-1} = q_{K-1}$ */
+  squadControlPoints(keys: Quat[]): Quat[];
+  /** SQUAD at $t\in[0,1]$, key $i$ at $t = i/(K-1)$: on segment $i$, $\mathrm{slerp}(\mathrm{slerp}(q_i,q_{i+1},h), \mathrm{slerp}(s_i,s_{i+1},h), 2h(1-h))$, $h = (K-1)t - i$, keys aligned first */
+  squad(keys: Quat[], controls: Quat[], t: number): Quat;
+  /** $\mathrm{slerp}(q_i, q_{i+1}, h)$ on segment $i$ of the aligned keys, $t\in[0,1]$ */
+  piecewiseSlerp(keys: Quat[], t: number): Quat;
+  /** the curve at `n` evenly spaced t in [0, 1]: `quats` (4 per point), `angularVelocity` $\omega$ in the fixed frame ($\dot q = \frac12\omega q$, 3 per point, rad per unit t, of the segment starting at a key), `angularSpeed` $\lVert\omega\rVert$: piecewise SLERP jumps at the keys, SQUAD does not */
+  keyframePath(method: 'piecewise-slerp' | 'squad', keys: Quat[], n: number): KeyframePath;
+  /** $\omega$ at `t`; at a key, of the segment ending there (`fromLeft`) or starting there */
+  keyframeAngularVelocity(method: 'piecewise-slerp' | 'squad', keys: Quat[], t: number, fromLeft?: boolean): Vec3;
+  /** $1 - e^{-k\,dt}$ (`k` ≥ 0 per second, `dt` ≥ 0 seconds): the frame-rate-independent $t$ of "turn towards a target" */
+  dampedSlerpFactor(k: number, dt: number): number;
+  /** `frames` (0 to 100000) steps of $q \leftarrow \mathrm{slerp}(q, \text{target}, 1 - e^{-k\,dt})$ from `q`, or of the naive $\mathrm{slerp}(q, \text{target}, k\,dt)$: `quats` (4 per frame, after each frame), `angleToTarget` (rad) after each frame */
+  turnTowards(q: Quat, target: Quat, k: number, dt: number, frames: number, naive?: boolean): TurnTowardsFrames;
   // Drift, rigid motions
   /** composes one small rotation `steps` times in float and double, as matrices and quaternions */
   compositionDrift(axis: Vec3, stepAngle: number, steps: number): DriftReport;

@@ -17,6 +17,7 @@ import createRotationCore from './gen/rotcore.mjs';
 import { moduleOptions } from './module-options.js';
 
 import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from './core-api-table.js';
+import { interpolationFunctions } from './interpolation-functions.js';
 
 export { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from './euler-sequences.js';
 
@@ -412,6 +413,8 @@ export async function loadRotationCore(options = {}) {
       return rethrow(fn, err);
     }
   };
+
+  Object.assign(core, interpolationFunctions(module, { checkArg, rethrow }));
 
   return Object.freeze(core);
 }

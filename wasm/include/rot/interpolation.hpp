@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rot/euler.hpp"
 #include "rot/types.hpp"
 
 namespace rot {
@@ -29,6 +30,38 @@ InterpolationMethod parseInterpolationMethod(const std::string& name);
 
 /// The interpolated rotation at t by `method` (lerp normalized, since a rotation needs |q| = 1).
 Quat interpolate(InterpolationMethod method, const Quat& q0, const Quat& q1, double t);
+
+/// The textbook formula (q0 sin((1 − t)Ω) + q1 sin(tΩ)) / sin Ω with Ω = acos(q0·q1), kept naive for
+/// teaching: no sign check (it goes the long way when q0·q1 < 0), no small-angle fallback and no
+/// renormalisation, so its relative precision collapses as Ω → 0 (acos near 1 keeps only about √ε of
+/// Ω). The dot product is clamped into [−1, 1] (else acos is NaN). Throws when sin Ω is 0 as computed
+/// (q1 = ±q0 to rounding): the formula is then 0/0. q0 and q1 must be unit quaternions.
+Quat slerpNaive(const Quat& q0, const Quat& q1, double t);
+
+/// The interpolation methods a path can be drawn with: interpolate()'s four, and the three Euler
+/// angles interpolated linearly (the angles of q0 and q1 as eulerFromQuat reads them).
+enum class PathMethod { Lerp, Nlerp, Slerp, SlerpLong, Euler };
+PathMethod parsePathMethod(const std::string& name);
+
+/// The Euler reading the 'euler' path interpolates in (ignored by the others).
+struct EulerConvention {
+  EulerSequence seq;
+  EulerKind kind;
+};
+
+/// A path sampled at n evenly spaced t in [0, 1] (t_i = i / (n − 1)).
+struct InterpolationPath {
+  std::vector<Quat> quats;           ///< the points of S³; LERP's as computed (|q| < 1 inside)
+  std::vector<double> norms;         ///< |q| of each point (1 but for LERP)
+  std::vector<double> angularSpeed;  ///< radians of rotation per unit t, as angularSpeedAlong
+};
+
+/// The path from q0 to q1 by `method` at n points (2 ≤ n ≤ 100000). 'lerp' is (1 − t) q0 + t q1 with
+/// no sign check and no normalisation (its speed is that of the rotation q/|q|); 'euler' interpolates
+/// the angles of `euler` and is sign-aligned so that it starts at q0, not −q0. For the first four
+/// methods the speeds are exactly angularSpeedAlong's.
+InterpolationPath interpolationPath(PathMethod method, const Quat& q0, const Quat& q1, int n,
+                                    const EulerConvention& euler);
 
 /// The angular speed (radians of rotation per unit of t) of the path at `samples` evenly spaced
 /// t in [0, 1], by central differences of the geodesic angle. Constant for SLERP; not for NLERP.
