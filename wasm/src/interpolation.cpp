@@ -51,8 +51,12 @@ Quat slerpByPower(const Quat& q0In, const Quat& q1In, double t) {
   // (a fuzz finding, docs/fuzzing.md). So: unit inputs, the power of the unit relative rotation
   // through its pure logarithm (exp of a pure quaternion is unit for every t), a unit result.
   const Quat q0 = quatNormalize(q0In), q1 = quatNormalize(q1In);
-  const Quat l = quatLog(quatNormalize(quatMultiply(quatConjugate(q0), q1)));
-  return quatNormalize(quatMultiply(q0, quatExp(quat(0, t * l.x, t * l.y, t * l.z))));
+  const Quat l = quatLog(quatNormalize(quatMultiply(quatConjugate(q0), q1)));  // [0, (θ/2) u]
+  const double half = std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
+  // exp(t [0, (θ/2) u]) = [cos(tθ/2), sin(tθ/2) u], written out: quatExp would refuse t·θ/2 past 1e100.
+  const double a = t * half, f = half > 0 ? std::sin(a) / half : 0;
+  const Quat power = half > 0 ? quat(std::cos(a), f * l.x, f * l.y, f * l.z) : quat(1, 0, 0, 0);
+  return quatNormalize(quatMultiply(q0, power));
 }
 
 Quat slerpNaive(const Quat& q0, const Quat& q1, double t) {
