@@ -123,8 +123,10 @@ function hasType(value, type) {
 }
 
 describe('every function returns what the table declares', () => {
+  // The samples of a function the shared ones cannot serve: the textbook SLERP refuses q1 = q0 (0/0).
+  const OWN_SAMPLES = { slerpNaive: [[1, 0, 0, 0], SAMPLE.q, 0.5] };
   it.each(CORE_FUNCTIONS.map((f) => [f.name, f]))('%s', (name, fn) => {
-    const result = core[name](...fn.args.map(([, kind]) => SAMPLE[kind]));
+    const result = core[name](...(OWN_SAMPLES[name] ?? fn.args.map(([, kind]) => SAMPLE[kind])));
     expect(hasType(result, fn.returns), `${name} returned ${JSON.stringify(result)}`).toBe(true);
   });
 

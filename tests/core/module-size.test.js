@@ -17,8 +17,13 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // range checks that refuse numbers past 1e100, 1,164 B of plain exports for the per-frame batches: embind's
 // eval-free invoker, which the CSP needs, allocates per call). Issue 11 then compiled everything but the batch
 // kernels for size (-Oz) and linked emmalloc: 147,305 B measured with all of the above. The budget is that, with
-// the same 5,159 B of room the budget had before (a new function must still say what it costs).
-const CORE_BUDGET = 152_464;
+// the same 5,159 B of room the budget had before (a new function must still say what it costs). Lesson 6's
+// interpolation raised it by 22,199 B, measured (147,305 → 169,504 B): slerpNaive, interpolationPath with its Euler
+// path, the keyframes (alignKeySigns, squadControlPoints, squad, piecewiseSlerp, keyframePath,
+// keyframeAngularVelocity: wasm/src/keyframes.cpp), dampedSlerpFactor and turnTowards, and their bindings
+// (wasm/bindings/interpolation_batch.cpp, Float64Arrays through embind's val: the larger part; entries over
+// addresses in the module's memory, as batch_raw.cpp does, would be smaller).
+const CORE_BUDGET = 174_663;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -111,6 +111,23 @@ const CALLS = {
   slerpByPower: () => core.slerpByPower([1, 0, 0, 0], q, 0)[0] === 1,
   interpolate: () => core.interpolate('nlerp', [1, 0, 0, 0], q, 1).length === 4,
   angularSpeedAlong: () => core.angularSpeedAlong('slerp', [1, 0, 0, 0], q, 3).length === 3,
+  slerpNaive: () => Math.abs(core.slerpNaive([1, 0, 0, 0], [0, 1, 0, 0], 0.5)[1] - Math.SQRT1_2) < 1e-15,
+  interpolationPath: () =>
+    core.interpolationPath('euler', [1, 0, 0, 0], q, 3, { seq: 'ZYX', kind: 'intrinsic' }).quats.length ===
+    12,
+  alignKeySigns: () =>
+    core.alignKeySigns([
+      [1, 0, 0, 0],
+      [-1, 0, 0, 0],
+    ])[1][0] === 1,
+  squadControlPoints: () => core.squadControlPoints([[1, 0, 0, 0], q]).length === 2,
+  squad: () => core.squad([[1, 0, 0, 0], q], [[1, 0, 0, 0], q], 0)[0] === 1,
+  piecewiseSlerp: () => core.piecewiseSlerp([[1, 0, 0, 0], q], 1).length === 4,
+  keyframePath: () => core.keyframePath('squad', [[1, 0, 0, 0], q], 3).angularSpeed.length === 3,
+  keyframeAngularVelocity: () =>
+    core.keyframeAngularVelocity('piecewise-slerp', [[1, 0, 0, 0], q], 0.5).length === 3,
+  dampedSlerpFactor: () => core.dampedSlerpFactor(0, 1) === 0,
+  turnTowards: () => core.turnTowards([1, 0, 0, 0], q, 1, 0.1, 2).angleToTarget.length === 2,
   compositionDrift: () => core.compositionDrift([0, 0, 1], 0.01, 10).doubleQuatNormError < 1e-12,
   dualQuatFromRotationTranslation: () =>
     core.dualQuatFromRotationTranslation([1, 0, 0, 0], [1, 0, 0]).dual[1] === 0.5,

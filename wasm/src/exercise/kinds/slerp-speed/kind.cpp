@@ -1,7 +1,7 @@
 // The angular speed of SLERP: t runs from 0 to 1 in T seconds, and SLERP (with its sign check) turns the body
 // through θ = 2 acos |q0·q1| at a constant rate, θ/T degrees per second. q1's sign is drawn. Mistakes: Ω =
 // θ/2 taken for the rotation angle (Ω/T), and the long way when q0·q1 < 0, (360° − θ)/T. The tolerance is
-// 1°/s.
+// 0.2°/s (the quaternions are shown exactly, so θ is exact too).
 #include <cmath>
 
 #include "../kinds.hpp"
@@ -19,7 +19,7 @@ class SlerpSpeed : public Kind {
  public:
   std::string name() const override { return "slerp-speed"; }
   std::vector<std::string> misconceptions() const override { return {"omega-as-angle", "long-way"}; }
-  Value defaults() const override { return {{"tolerance", 1}}; }
+  Value defaults() const override { return {{"tolerance", 0.2}}; }
   Variant generate(const Value&, Rng& rng) const override {
     static const std::vector<int> kSeconds = {2, 3, 4, 5};
     int seconds = 2;

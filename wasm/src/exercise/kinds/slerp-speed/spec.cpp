@@ -20,7 +20,7 @@ KindSpec specSlerpSpeed() {
   };
   return {[thetaOf](const Json& v) {
             const double T = v["values"]["seconds"]["value"].get<double>();
-            return std::vector<Json>{submit({thetaOf(v) / T - 0.5})};
+            return std::vector<Json>{submit({thetaOf(v) / T - 0.1})};
           },
           [thetaOf](const Json& v) {
             const ref::Q4 q0 = shown(v, "q0"), q1 = shown(v, "q1");
