@@ -79,7 +79,7 @@ export const STRINGS = {
     en: 'the great circle of S³ through q₀ and q₁, with −q₁, the arc mix follows and the arc slerp follows',
   },
   'shortestPath.caption': {
-    fr: 'Le grand cercle de S³ par q₀ et q₁ : en orange l’arc de mix, vers q₁ tel qu’il est ; en bleu celui de slerp, vers le plus proche de q₁ et −q₁. L’objet tourne de deux fois l’arc.',
-    en: 'The great circle of S³ through q₀ and q₁: in orange the arc of mix, towards q₁ as it is; in blue that of slerp, towards the nearer of q₁ and −q₁. The body turns by twice the arc.',
+    fr: 'Le grand cercle de S³ par q₀ et q₁ : en orange l’arc de mix, vers q₁ tel qu’il est ; en bleu celui de slerp, vers le plus proche de q₁ et −q₁ ; m et s, où en sont mix et slerp à l’instant t. L’objet tourne de deux fois l’arc.',
+    en: 'The great circle of S³ through q₀ and q₁: in orange the arc of mix, towards q₁ as it is; in blue that of slerp, towards the nearer of q₁ and −q₁; m and s, where mix and slerp are at instant t. The body turns by twice the arc.',
   },
 };

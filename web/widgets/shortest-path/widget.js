@@ -49,7 +49,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     title: 'shortestPath.title',
     hint: 'shortestPath.hint',
     sceneLabel: 'shortestPath.scene',
-    camera: [0, -3.6, 1.6],
+    camera: [0, -3.1, 1.3],
     layout: `
     <div class="goal-box"></div>
     <div class="scene-box"></div>
@@ -248,8 +248,8 @@ export function mount(host, { core, props, lang, saved, save }) {
         { name: '−q₁', at: [-dot, -across], kind: 'hollow' },
         ...(moving
           ? [
-              { name: 'mix', at: [Math.cos(shown * toGiven), Math.sin(shown * toGiven)], kind: 'hollow' },
-              { name: 'slerp', at: [Math.cos(shown * toNearer), Math.sin(shown * toNearer)], kind: 'hollow' },
+              { name: 'm', at: [Math.cos(shown * toGiven), Math.sin(shown * toGiven)], kind: 'hollow' },
+              { name: 's', at: [Math.cos(shown * toNearer), Math.sin(shown * toNearer)], kind: 'hollow' },
             ]
           : []),
       ],
