@@ -32,6 +32,16 @@ export function quaternionFromCore(q, target = new Quaternion()) {
 }
 
 /**
+ * A core quaternion [w, x, y, z] from a three.js Quaternion (x, y, z, w), for a widget that shows what three.js's own
+ * maths (Quaternion.slerp) gives beside the core's.
+ * @param {Quaternion} q
+ * @returns {number[]}
+ */
+export function coreFromQuaternion(q) {
+  return [q.w, q.x, q.y, q.z];
+}
+
+/**
  * Poses `object` by a core rotation matrix: its local matrix is set directly (three.js does not decompose it into
  * its own Euler angles or quaternion), so what is drawn is exactly the core's matrix.
  * @param {import('three').Object3D} object
