@@ -1,14 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { canvasPixels } from '../browser.js';
-import {
-  expectClose,
-  itFitsBothSizesAndLanguages,
-  json,
-  lastSaved,
-  pixelsAfter,
-  setAngle,
-  widgetTestbed,
-} from './kit.js';
+import { itFitsBothSizesAndLanguages, json, lastSaved, pixelsAfter, setAngle, widgetTestbed } from './kit.js';
 import { PI, diffUpToSign, qaxis, qmul } from '../../core/reference.js';
 
 // The euler-detour widget alone on its page: the linear interpolation of three intrinsic ZYX angles beside SLERP

@@ -33,11 +33,13 @@ export class GreatCircle {
    * Draws the circle with its two axes, arcs and points.
    * @param {{ axes: { e1: string, e2: string },
    *   arcs?: { from: number, to: number, kind?: string }[],
+   *   chords?: { from: number[], to: number[], kind?: string }[],
    *   points: { name: string, at: number[], kind?: 'filled' | 'hollow' | 'muted' }[] }} picture
    *   `arcs` go from angle `from` to angle `to` (radians in the plane, counter-clockwise from e₁, any length);
-   *   `points` are plane coordinates [q·e₁, q·e₂] of unit quaternions
+   *   `chords` are straight segments between plane coordinates, inside the disc (a linear interpolation's path);
+   *   `points` are plane coordinates [q·e₁, q·e₂] of unit quaternions, or of others inside the disc
    */
-  draw({ axes, arcs = [], points }) {
+  draw({ axes, arcs = [], chords = [], points }) {
     const x = (u) => C + RADIUS * u;
     const y = (v) => C - RADIUS * v;
     const arc = ({ from, to, kind = 'path' }) => {
@@ -48,6 +50,8 @@ export class GreatCircle {
       });
       return `<polyline class="arc arc-${kind}" points="${coords.join(' ')}"/>`;
     };
+    const chord = ({ from, to, kind = 'path' }) =>
+      `<line class="chord chord-${kind}" x1="${x(from[0]).toFixed(1)}" y1="${y(from[1]).toFixed(1)}" x2="${x(to[0]).toFixed(1)}" y2="${y(to[1]).toFixed(1)}"/>`;
     /** @type {number[][]} the labels placed so far, so that the next one does not sit on them */
     const placed = [];
     const point = ({ name, at, kind = 'filled' }) => {
@@ -76,6 +80,7 @@ export class GreatCircle {
       <text class="axis-name" x="${C - 8}" y="12" text-anchor="end">${axes.e2}</text>
       <circle class="circle" cx="${C}" cy="${C}" r="${RADIUS}"/>
       ${arcs.map(arc).join('')}
+      ${chords.map(chord).join('')}
       ${points.map(point).join('')}`;
     this.element.dataset.points = JSON.stringify(points.map(({ name, at }) => ({ name, at })));
   }

@@ -1,0 +1,233 @@
+// What lesson 6 (slerp) states, recomputed: every number of fr.md / en.md is checked against independent maths
+// written here from the definitions (quaternions of elementary turns from tests/core/reference.js, the chord, the
+// sine formula, the closed form of NLERP's speed, sums of small turns), and, where the prose speaks of what the core
+// does, against the core loaded as the site loads it. Each claim is also found, word for word, in both texts.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { core as loadCore } from '../core/load.js';
+import { readLessonFile } from './course-files.js';
+import { qaxis, qmul } from '../core/reference.js';
+
+const deg = Math.PI / 180;
+const fr = readLessonFile('slerp', 'fr.md');
+const en = readLessonFile('slerp', 'en.md');
+/** the same text in both languages: 347{,}7 in French is 347.7 in English */
+const both = (frText, enText = frText.replaceAll('{,}', '.')) => {
+  expect(fr).toContain(frText);
+  expect(en).toContain(enText);
+};
+
+const dot = (a, b) => a.reduce((sum, c, i) => sum + c * b[i], 0);
+/** the angle of the rotation from a to b (unit quaternions): 2 acos |a·b| */
+const rotationAngle = (a, b) => 2 * Math.acos(Math.min(1, Math.abs(dot(a, b))));
+/** intrinsic ZYX (φ about z, θ about y′, ψ about x″): q = q_z(φ) q_y(θ) q_x(ψ) */
+const zyx = ([phi, theta, psi]) =>
+  qmul(qmul(qaxis([0, 0, 1], phi * deg), qaxis([0, 1, 0], theta * deg)), qaxis([1, 0, 0], psi * deg));
+/** how far a body turns along the linear interpolation of its angles: the sum of many small turns */
+function eulerPathLength(a, b, steps = 20000) {
+  let length = 0;
+  let previous = zyx(a);
+  for (let k = 1; k <= steps; k++) {
+    const q = zyx(a.map((x, i) => x + ((b[i] - x) * k) / steps));
+    length += rotationAngle(previous, q);
+    previous = q;
+  }
+  return length;
+}
+/** SLERP by the sine formula, after the sign check */
+function slerp(q0, q1In, t) {
+  const q1 = dot(q0, q1In) < 0 ? q1In.map((c) => -c) : q1In;
+  const omega = Math.acos(Math.min(1, dot(q0, q1)));
+  return q0.map((c, i) => (Math.sin((1 - t) * omega) * c + Math.sin(t * omega) * q1[i]) / Math.sin(omega));
+}
+
+let core;
+beforeAll(async () => {
+  core = await loadCore();
+});
+
+describe('step euler-interpolation', () => {
+  const pair = (beta) => [
+    [-90, beta, 90],
+    [90, beta, -90],
+  ];
+  it('(−90°, β, 90°) and (90°, β, −90°) are 180° − 2β apart: 60° for β = 60°, 20° for β = 80°', () => {
+    for (const beta of [0, 30, 60, 80, 89]) {
+      const [a, b] = pair(beta);
+      expect(rotationAngle(zyx(a), zyx(b)) / deg).toBeCloseTo(180 - 2 * beta, 9);
+      expect(
+        core.geodesicAngle(
+          core.quatFromEuler(
+            'ZYX',
+            'intrinsic',
+            a.map((x) => x * deg),
+          ),
+          core.quatFromEuler(
+            'ZYX',
+            'intrinsic',
+            b.map((x) => x * deg),
+          ),
+        ) / deg,
+      ).toBeCloseTo(180 - 2 * beta, 9);
+    }
+    both(
+      'à $180° - 2\\beta$ l’une de l’autre : $60°$ pour $\\beta = 60°$, $20°$ pour $\\beta = 80°$'.replace(
+        ' :',
+        '\u202f:',
+      ),
+      'are $180° - 2\\beta$ apart: $60°$ for $\\beta = 60°$, $20°$ for $\\beta = 80°$',
+    );
+  });
+  it('interpolating the angles turns the body by 347.7° for β = 60° and by 358.6° for β = 80°', () => {
+    expect((eulerPathLength(...pair(60)) / deg).toFixed(1)).toBe('347.7');
+    expect((eulerPathLength(...pair(80)) / deg).toFixed(1)).toBe('358.6');
+    both(
+      'de $347{,}7°$ au total pour $\\beta = 60°$, et de $358{,}6°$ pour $\\beta = 80°$',
+      'by $347.7°$ in all for $\\beta = 60°$, and by $358.6°$ for $\\beta = 80°$',
+    );
+  });
+  it('half-way the angles are (0°, β, 0°) = R_y(β), 180° away from SLERP whatever β', () => {
+    for (const beta of [5, 30, 60, 80, 89]) {
+      const [a, b] = pair(beta);
+      const middle = zyx([0, beta, 0]);
+      expect(Math.max(...middle.map((c, i) => Math.abs(c - qaxis([0, 1, 0], beta * deg)[i])))).toBeLessThan(
+        1e-15,
+      );
+      expect(rotationAngle(middle, slerp(zyx(a), zyx(b), 0.5)) / deg).toBeCloseTo(180, 6);
+    }
+    both(
+      'les angles valent $(0°, \\beta, 0°)$, c’est-à-dire $R_y(\\beta)$',
+      'the angles are $(0°, \\beta, 0°)$, that is $R_y(\\beta)$',
+    );
+    both(
+      'à $180°$ de celui de la SLERP, quel que soit $\\beta$',
+      '$180°$ away from the SLERP one, whatever $\\beta$',
+    );
+  });
+});
+
+describe('step three-paths', () => {
+  const ONE = [1, 0, 0, 0];
+  const pairOf = (thetaDeg) => [ONE, qaxis([0, 0, 1], thetaDeg * deg)];
+  it('Ω, from cos Ω = q₀·q₁, is half the angle of the rotation from q₀ to q₁', () => {
+    for (const theta of [10, 90, 180]) {
+      const [q0, q1] = pairOf(theta);
+      expect(Math.acos(dot(q0, q1)) / deg).toBeCloseTo(theta / 2, 9);
+    }
+  });
+  it('LERP’s norm falls to cos(Ω/2) in the middle, 0.7071 at 180°, and scales lengths by 0.5', () => {
+    const [q0, q1] = pairOf(180);
+    const middle = q0.map((c, i) => (c + q1[i]) / 2);
+    const norm = Math.hypot(...middle);
+    expect(norm).toBeCloseTo(Math.cos(Math.PI / 4), 15);
+    expect(norm.toFixed(4)).toBe('0.7071');
+    // p ↦ q p q* with |q| = 0.7071 multiplies lengths by |q|² = 0.5
+    const p = [0, 1, 2, 3];
+    const image = qmul(qmul(middle, p), [middle[0], -middle[1], -middle[2], -middle[3]]);
+    expect(Math.hypot(...image) / Math.hypot(...p)).toBeCloseTo(0.5, 15);
+    const path = core.interpolationPath('lerp', q0, q1, 101, {});
+    expect(Math.min(...path.norms)).toBeCloseTo(Math.SQRT1_2, 12);
+    both('soit $0{,}7071$ pour $\\theta = 180°$', 'that is $0.7071$ for $\\theta = 180°$');
+    both('multiplie les longueurs par $0{,}5$', 'multiplies lengths by $0.5$');
+  });
+  it('NLERP’s speed 2 sin Ω/|LERP|² runs from 2 sin Ω to 2 sin Ω/cos²(Ω/2): ratio 1.17 at 90°, 2 at 180°', () => {
+    for (const [theta, ratio] of [
+      [90, '1.17'],
+      [180, '2.00'],
+    ]) {
+      const [q0, q1] = pairOf(theta);
+      const omega = (theta / 2) * deg;
+      // the speed by differences of the angle along the arc, atan2(t sin Ω, 1 − t + t cos Ω), doubled
+      const along = (t) => 2 * Math.atan2(t * Math.sin(omega), 1 - t + t * Math.cos(omega));
+      const h = 1e-6;
+      const speed = (t) => (along(t + h) - along(t - h)) / (2 * h);
+      expect(speed(0.3)).toBeCloseTo(
+        (2 * Math.sin(omega)) / Math.hypot(0.7 + 0.3 * Math.cos(omega), 0.3 * Math.sin(omega)) ** 2,
+        6,
+      );
+      expect(speed(h)).toBeCloseTo(2 * Math.sin(omega), 5);
+      expect(speed(0.5)).toBeCloseTo((2 * Math.sin(omega)) / Math.cos(omega / 2) ** 2, 6);
+      expect((1 / Math.cos(omega / 2) ** 2).toFixed(2)).toBe(ratio);
+      const speeds = core.interpolationPath('nlerp', q0, q1, 101, {}).angularSpeed;
+      expect(Math.max(...speeds) / Math.min(...speeds)).toBeCloseTo(1 / Math.cos(omega / 2) ** 2, 6);
+      // SLERP: constant, θ per unit of t
+      const slerpSpeeds = core.interpolationPath('slerp', q0, q1, 101, {}).angularSpeed;
+      for (const s of slerpSpeeds) expect(s).toBeCloseTo(theta * deg, 6);
+    }
+    both(
+      '$1{,}17$ pour $\\theta = 90°$, $2$ pour $\\theta = 180°$',
+      '$1.17$ for $\\theta = 90°$, $2$ for $\\theta = 180°$',
+    );
+  });
+});
+
+describe('step formula', () => {
+  it('the power form and the sine formula give one point (the core’s two forms agree with the reference)', () => {
+    const q0 = qaxis([1, 0, 0], 1);
+    const q1 = qmul(q0, qaxis([0.6, 0, 0.8], 1.3));
+    for (const t of [0, 0.25, 0.5, 0.9, 1]) {
+      const reference = qmul(q0, qaxis([0.6, 0, 0.8], 1.3 * t));
+      const sine = slerp(q0, q1, t);
+      expect(Math.max(...sine.map((c, i) => Math.abs(c - reference[i])))).toBeLessThan(1e-14);
+      for (const q of [core.slerpByPower(q0, q1, t), core.slerpNaive(q0, q1, t), core.slerp(q0, q1, t)])
+        expect(Math.max(...q.map((c, i) => Math.abs(c - reference[i])))).toBeLessThan(1e-14);
+    }
+  });
+  it('below Ω ≈ 1.5 × 10⁻⁸, q₀·q₁ = cos Ω rounds to exactly 1 and the sine formula is 0/0', () => {
+    // cos Ω = 1 − Ω²/2 rounds to 1 once Ω²/2 is under half the gap below 1, 2⁻⁵⁴
+    const threshold = Math.sqrt(2 * 2 ** -54);
+    expect(threshold).toBeCloseTo(1.49e-8, 10);
+    expect(Math.cos(1.6e-8)).toBeLessThan(1);
+    expect(Math.cos(1.4e-8)).toBe(1);
+    const q0 = [1, 0, 0, 0];
+    expect(() => core.slerpNaive(q0, [Math.cos(1.4e-8), Math.sin(1.4e-8), 0, 0], 0.5)).toThrow(/0\/0/);
+    expect(core.slerp(q0, [Math.cos(1.4e-8), Math.sin(1.4e-8), 0, 0], 0.5)[1]).toBeCloseTo(0.7e-8, 22);
+    both('sous $1{,}5 \\times 10^{-8}$ environ', 'below about $1.5 \\times 10^{-8}$');
+  });
+});
+
+describe('step shortest-path', () => {
+  it('the rotation by 300° about z: q₁ ≈ (−0.8660, 0, 0, 0.5), q₀·q₁ < 0, SLERP as it stands turns by 300°, towards −q₁ by 60°', () => {
+    const q0 = [1, 0, 0, 0];
+    const q1 = qaxis([0, 0, 1], 300 * deg);
+    expect(q1.map((c) => c.toFixed(4))).toEqual(['-0.8660', '0.0000', '0.0000', '0.5000']);
+    expect(dot(q0, q1)).toBeLessThan(0);
+    // the turn travelled along q₀ (q₀⁻¹ q₁)^t: the angle 2 atan2(|v|, w) of its end, followed continuously
+    const longWay = core.slerpByPower(q0, q1, 1);
+    expect(Math.max(...longWay.map((c, i) => Math.abs(c - q1[i])))).toBeLessThan(1e-12);
+    const half = core.slerpByPower(q0, q1, 0.5);
+    expect((2 * Math.atan2(Math.hypot(half[1], half[2], half[3]), half[0])) / deg).toBeCloseTo(150, 9);
+    const shortHalf = core.slerp(q0, q1, 0.5);
+    expect(
+      (2 * Math.atan2(Math.hypot(shortHalf[1], shortHalf[2], shortHalf[3]), Math.abs(shortHalf[0]))) / deg,
+    ).toBeCloseTo(30, 9);
+    both('\\approx (-0{,}8660\\ ;\\ 0\\ ;\\ 0\\ ;\\ 0{,}5)$', '\\approx (-0.8660, 0, 0, 0.5)$');
+    both('tourne de $300°$, celle vers $-q_1$ de $60°$', 'turns by $300°$, the one towards $-q_1$ by $60°$');
+  });
+});
+
+describe('step in-practice', () => {
+  it('with k = 0.1 per frame, 0.9¹⁵ ≈ 20.6 % remains after 0.5 s at 30 fps and 0.9⁷² ≈ 0.05 % at 144 fps', () => {
+    expect(0.5 * 30).toBe(15);
+    expect(0.5 * 144).toBe(72);
+    expect((100 * 0.9 ** 15).toFixed(1)).toBe('20.6');
+    expect((100 * 0.9 ** 72).toFixed(2)).toBe('0.05');
+    // SLERP towards the target by k leaves (1 − k) of the angle: checked on the core’s slerp
+    const target = qaxis([0, 0, 1], 2);
+    let q = [1, 0, 0, 0];
+    for (let frame = 0; frame < 15; frame++) q = core.slerp(q, target, 0.1);
+    expect(rotationAngle(q, target)).toBeCloseTo(2 * 0.9 ** 15, 12);
+    both('$0{,}9^{15} \\approx 20{,}6\\,\\%$', '$0.9^{15} \\approx 20.6\\,\\%$');
+    both('$0{,}9^{72} \\approx 0{,}05\\,\\%$', '$0.9^{72} \\approx 0.05\\,\\%$');
+  });
+  it('with t = 1 − e^{−λΔt}, e^{−λT} remains whatever the rate: e^{−2.5} ≈ 8.2 % for λ = 5 s⁻¹, T = 0.5 s', () => {
+    const target = qaxis([0, 1, 0], 2);
+    for (const fps of [30, 60, 144]) {
+      let q = [1, 0, 0, 0];
+      const t = 1 - Math.exp(-5 / fps);
+      for (let frame = 0; frame < fps / 2; frame++) q = core.slerp(q, target, t);
+      expect(rotationAngle(q, target)).toBeCloseTo(2 * Math.exp(-2.5), 12);
+    }
+    expect((100 * Math.exp(-2.5)).toFixed(1)).toBe('8.2');
+    both('$e^{-2{,}5} \\approx 8{,}2\\,\\%$', '$e^{-2.5} \\approx 8.2\\,\\%$');
+  });
+});
