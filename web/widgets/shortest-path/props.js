@@ -3,7 +3,7 @@ import { bilingual, degreeTriple, eulerKind, eulerSequence } from '../prop-types
 export const props = {
   type: 'object',
   description:
-    'q₀ and q₁ set by Euler angles (`core.quatFromEuler`), the sign of q₁ flipped by a button (the same matrix, `core.matrixFromQuat`): the live q₀·q₁, two bodies driven from q₀ to q₁ at the same t, one by GLM’s `mix` (q₁ as given, `core.slerpByPower`), one by `slerp` (negates q₁ when q₀·q₁ < 0, `core.slerp`), the angles they turn (θ and 360° − θ, `core.angleFromQuatByAtan2`) and both arcs on the great circle of S³ through q₀ and q₁; asks first which way the body driven by `mix` turns',
+    'q₀ and q₁ set by Euler angles (`core.quatFromEuler`), the sign of q₁ flipped by a button (the same matrix, `core.matrixFromQuat`): the live q₀·q₁, two bodies driven from q₀ to q₁ at the same t, one by GLM’s `mix` (q₁ as given, `core.slerpNaive`), one by `slerp` (negates q₁ when q₀·q₁ < 0, `core.slerp`), the angles they turn (θ and 360° − θ, `core.angleFromQuatByAtan2`) and both arcs on the great circle of S³ through q₀ and q₁; asks first which way the body driven by `mix` turns',
   additionalProperties: false,
   properties: {
     sequence: { ...eulerSequence, default: 'ZYX' },

@@ -16,8 +16,11 @@ import './shortest-path.css';
 /** the bodies' places in the scene: mix on the left, slerp on the right */
 const LEFT = [-0.95, 0, 0];
 const RIGHT = [0.95, 0, 0];
-/** below this (radians) q₁ = ±q₀: one orientation, nothing to interpolate */
-const SAME = 1e-9;
+/**
+ * below this (radians) q₁ = ±q₀: one orientation, nothing to interpolate (and slerpNaive, which divides by sin Ω,
+ * may refuse two triples that give one rotation up to rounding, as at the lock)
+ */
+const SAME = 1e-6;
 /** playing runs t from 0 to 1 in this time */
 const PLAY_MS = 3000;
 
@@ -28,8 +31,8 @@ const degrees = (radians, lang) => `${formatNumber(radToDeg(radians), lang, 1)}�
  * The shortest path, and the sign check that finds it. q and −q are one rotation (their matrices agree), but on S³
  * they are opposite points, so interpolating from q₀ "to q₁" has two great arcs to choose from: towards q₁ and towards
  * −q₁, of lengths Ω and π − Ω, and the body turns by twice the arc, θ or 360° − θ. GLM's `mix` follows q₁ as it is
- * given (here `core.slerpByPower`, the lecture's q₀(q₀⁻¹q₁)ᵗ, which is the same path); GLM's `slerp` first negates q₁
- * when q₀·q₁ < 0 (`core.slerp`). Two bodies run side by side at the same t; the angle each has turned is read off
+ * given (`core.slerpNaive`, the sine formula with no sign check); GLM's `slerp` first negates q₁ when q₀·q₁ < 0
+ * (`core.slerp`). Two bodies run side by side at the same t; the angle each has turned is read off
  * q₀* q(t) with `core.angleFromQuatByAtan2`, in [0°, 360°], so that the long way shows as more than 180°.
  * The student first says which way the `mix` body turns; the paths stay hidden until then.
  * Props and their defaults: props.js. Saved: { angles1, flipped, t, done }.
@@ -180,7 +183,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     // what the body has turned by, from q₀ to q: the angle of q₀* q with its sign kept, in [0, 2π]
     const turned = (q) => core.angleFromQuatByAtan2(core.quatMultiply(core.quatConjugate(q0), q));
     const shown = prediction.revealed ? along : 0;
-    const mixNow = equal ? q0 : core.slerpByPower(q0, q1, shown);
+    const mixNow = equal ? q0 : core.slerpNaive(q0, q1, shown);
     const slerpNow = equal ? q0 : core.slerp(q0, q1, shown);
     const mixTotal = equal ? 0 : turned(q1);
     const slerpTotal = theta;

@@ -57,8 +57,8 @@ export const STRINGS = {
     en: 'Naive: {gap} apart between 30 and 144 fps. Damped: {dampedGap}.',
   },
   'turnTowards.three': {
-    fr: 'Quaternion.slerp de three.js, la boucle d’un moteur de jeu, et le cœur (core.slerp, core.turnTowards) : écart {error} sur les composantes.',
-    en: 'three.js’s Quaternion.slerp, as a game engine’s loop calls it, and the core (core.slerp, core.turnTowards): off by {error} in the components.',
+    fr: 'Quaternion.slerp de three.js, la boucle d’un moteur de jeu, et le cœur (core.turnTowards) : écart {error} sur les composantes.',
+    en: 'three.js’s Quaternion.slerp, as a game engine’s loop calls it, and the core (core.turnTowards): off by {error} in the components.',
   },
   'turnTowards.plot': {
     fr: 'l’angle qui reste jusqu’à la cible en fonction du temps, de 0 à 2 s, naïf et amorti, à 30 et à 144 images par seconde',

@@ -9,18 +9,14 @@ export const COMPARED = [30, 144];
 export const framesIn = (time, fps) => Math.floor(time * fps + 1e-9);
 
 /**
- * The turn as the core runs it, frame by frame: q ← core.slerp(q, target, factor), and the angle left to the target
- * after each frame (core.geodesicAngle), from frame 0 to `frames`.
- * @returns {{ q: number[], left: number[] }} q after the last frame; left[n] after n frames (radians)
+ * The turn as the core runs it (`core.turnTowards`, frame by frame, naive factor k·dt or damped 1 − e^(−k·dt)):
+ * the quaternion after the last frame and the angle left to the target after each frame, frame 0 included.
+ * @returns {{ q: number[], left: number[] }} left[n] after n frames (radians)
  */
-export function coreTurn(core, q0, target, factor, frames) {
-  let q = q0;
-  const left = [core.geodesicAngle(q, target)];
-  for (let n = 0; n < frames; n++) {
-    q = core.slerp(q, target, factor);
-    left.push(core.geodesicAngle(q, target));
-  }
-  return { q, left };
+export function coreTurn(core, q0, target, { rate, fps, frames, naive }) {
+  const { quats, angleToTarget } = core.turnTowards(q0, target, rate, 1 / fps, frames, naive);
+  const q = frames > 0 ? Array.from(quats.slice(4 * (frames - 1), 4 * frames)) : [...q0];
+  return { q, left: [core.geodesicAngle(q0, target), ...angleToTarget] };
 }
 
 const scratch = new Quaternion();

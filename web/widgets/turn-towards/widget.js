@@ -29,8 +29,8 @@ const degrees = (radians, lang, digits = 1) => `${formatNumber(radToDeg(radians)
  * f = k·dt the turn after a time t is (1 − k·dt)^(t/dt) of the start angle, which depends on the frame rate; with
  * f = 1 − e^(−k·dt) (`core.dampedSlerpFactor`) it is e^(−kt) whatever dt is, since (e^(−k·dt))^(t/dt) = e^(−kt).
  * The two heads of the scene are driven by three.js's own `Quaternion.slerp` (what an engine built on three.js
- * calls); the table, the plot and every readout come from the core (`core.slerp` frame by frame,
- * `core.turnTowards`, `core.geodesicAngle`), and the gap between the two is shown. The student picks 30, 60 or
+ * calls); the table, the plot and every readout come from the core (`core.turnTowards` frame by frame in both
+ * modes, `core.geodesicAngle`), and the gap between the two is shown. The student picks 30, 60 or
  * 144 fps; the table and the plot compare 30 and 144. The student first says whether the naive turn depends on
  * the frame rate; the results stay hidden until then.
  * Props and their defaults: props.js. Saved: { rate, fps, time, done }.
@@ -201,9 +201,9 @@ export function mount(host, { core, props, lang, saved, save }) {
     setObjectRotation(heads[0], core.matrixFromQuat(core.quatNormalize(threeNaive)), LEFT);
     setObjectRotation(heads[1], core.matrixFromQuat(core.quatNormalize(threeDamped)), RIGHT);
 
-    // the same turns by the core: frame by frame with core.slerp, and in one call with core.turnTowards
-    const coreNaive = coreTurn(core, q0, target, now.naive, n).q;
-    const coreDamped = core.turnTowards(q0, target, rate, 1 / fps, n);
+    // the same turns by the core
+    const coreNaive = coreTurn(core, q0, target, { rate, fps, frames: n, naive: true }).q;
+    const coreDamped = coreTurn(core, q0, target, { rate, fps, frames: n, naive: false }).q;
     const threeVsCore = Math.max(
       ...threeNaive.map((c, i) => Math.abs(c - coreNaive[i])),
       ...threeDamped.map((c, i) => Math.abs(c - coreDamped[i])),
@@ -212,15 +212,9 @@ export function mount(host, { core, props, lang, saved, save }) {
     // the table and the plot: 30 and 144 fps over the whole span, angles left from the core
     const curves = Object.fromEntries(
       COMPARED.map((f) => {
-        const { naive, damped } = factors(f);
-        const all = framesIn(SPAN, f);
-        return [
-          f,
-          {
-            naive: coreTurn(core, q0, target, naive, all).left,
-            damped: coreTurn(core, q0, target, damped, all).left,
-          },
-        ];
+        const run = (naive) =>
+          coreTurn(core, q0, target, { rate, fps: f, frames: framesIn(SPAN, f), naive }).left;
+        return [f, { naive: run(true), damped: run(false) }];
       }),
     );
     const at = (f, kind) => curves[f][kind][framesIn(time, f)];
