@@ -172,16 +172,16 @@ describe('step formula', () => {
         expect(Math.max(...q.map((c, i) => Math.abs(c - reference[i])))).toBeLessThan(1e-14);
     }
   });
-  it('below Ω ≈ 1.5 × 10⁻⁸, q₀·q₁ = cos Ω rounds to exactly 1 and the sine formula is 0/0', () => {
-    // cos Ω = 1 − Ω²/2 rounds to 1 once Ω²/2 is under half the gap below 1, 2⁻⁵⁴
+  it('below Ω ≈ 1.05 × 10⁻⁸, q₀·q₁ = cos Ω rounds to exactly 1 and the sine formula is 0/0', () => {
+    // cos Ω = 1 − Ω²/2 rounds to 1 once Ω²/2 is under half the gap 2⁻⁵³ between 1 and the double below it
     const threshold = Math.sqrt(2 * 2 ** -54);
-    expect(threshold).toBeCloseTo(1.49e-8, 10);
-    expect(Math.cos(1.6e-8)).toBeLessThan(1);
-    expect(Math.cos(1.4e-8)).toBe(1);
+    expect(threshold.toPrecision(3)).toBe('1.05e-8');
+    expect(Math.cos(1.1e-8)).toBeLessThan(1);
+    expect(Math.cos(1.0e-8)).toBe(1);
     const q0 = [1, 0, 0, 0];
-    expect(() => core.slerpNaive(q0, [Math.cos(1.4e-8), Math.sin(1.4e-8), 0, 0], 0.5)).toThrow(/0\/0/);
-    expect(core.slerp(q0, [Math.cos(1.4e-8), Math.sin(1.4e-8), 0, 0], 0.5)[1]).toBeCloseTo(0.7e-8, 22);
-    both('sous $1{,}5 \\times 10^{-8}$ environ', 'below about $1.5 \\times 10^{-8}$');
+    expect(() => core.slerpNaive(q0, [Math.cos(1.0e-8), Math.sin(1.0e-8), 0, 0], 0.5)).toThrow(/0\/0/);
+    expect(core.slerp(q0, [Math.cos(1.0e-8), Math.sin(1.0e-8), 0, 0], 0.5)[1]).toBeCloseTo(0.5e-8, 22);
+    both('sous $1{,}05 \\times 10^{-8}$ environ', 'below about $1.05 \\times 10^{-8}$');
   });
 });
 
@@ -206,28 +206,28 @@ describe('step shortest-path', () => {
 });
 
 describe('step in-practice', () => {
-  it('with k = 0.1 per frame, 0.9¹⁵ ≈ 20.6 % remains after 0.5 s at 30 fps and 0.9⁷² ≈ 0.05 % at 144 fps', () => {
+  /** the angle left after `seconds` of frames q ← slerp(q, target, factor), by the core's slerp */
+  function leftAfter(factor, fps, seconds) {
+    const target = qaxis([0, 0.6, 0.8], 2);
+    let q = [1, 0, 0, 0];
+    for (let frame = 0; frame < Math.round(fps * seconds); frame++) q = core.slerp(q, target, factor);
+    return rotationAngle(q, target) / 2;
+  }
+  it('with t = kΔt, k = 4 s⁻¹, (1 − 4/30)¹⁵ ≈ 11.7 % remains after 0.5 s at 30 fps and (1 − 4/144)⁷² ≈ 13.2 % at 144', () => {
     expect(0.5 * 30).toBe(15);
     expect(0.5 * 144).toBe(72);
-    expect((100 * 0.9 ** 15).toFixed(1)).toBe('20.6');
-    expect((100 * 0.9 ** 72).toFixed(2)).toBe('0.05');
-    // SLERP towards the target by k leaves (1 − k) of the angle: checked on the core’s slerp
-    const target = qaxis([0, 0, 1], 2);
-    let q = [1, 0, 0, 0];
-    for (let frame = 0; frame < 15; frame++) q = core.slerp(q, target, 0.1);
-    expect(rotationAngle(q, target)).toBeCloseTo(2 * 0.9 ** 15, 12);
-    both('$0{,}9^{15} \\approx 20{,}6\\,\\%$', '$0.9^{15} \\approx 20.6\\,\\%$');
-    both('$0{,}9^{72} \\approx 0{,}05\\,\\%$', '$0.9^{72} \\approx 0.05\\,\\%$');
+    expect((100 * (1 - 4 / 30) ** 15).toFixed(1)).toBe('11.7');
+    expect((100 * (1 - 4 / 144) ** 72).toFixed(1)).toBe('13.2');
+    // SLERP along the arc leaves (1 − t) of the angle at each frame
+    expect(leftAfter(4 / 30, 30, 0.5)).toBeCloseTo((1 - 4 / 30) ** 15, 12);
+    expect(leftAfter(4 / 144, 144, 0.5)).toBeCloseTo((1 - 4 / 144) ** 72, 12);
+    both('$(1 - 4/30)^{15} \\approx 11{,}7\\,\\%$', '$(1 - 4/30)^{15} \\approx 11.7\\,\\%$');
+    both('$(1 - 4/144)^{72} \\approx 13{,}2\\,\\%$', '$(1 - 4/144)^{72} \\approx 13.2\\,\\%$');
   });
-  it('with t = 1 − e^{−λΔt}, e^{−λT} remains whatever the rate: e^{−2.5} ≈ 8.2 % for λ = 5 s⁻¹, T = 0.5 s', () => {
-    const target = qaxis([0, 1, 0], 2);
-    for (const fps of [30, 60, 144]) {
-      let q = [1, 0, 0, 0];
-      const t = 1 - Math.exp(-5 / fps);
-      for (let frame = 0; frame < fps / 2; frame++) q = core.slerp(q, target, t);
-      expect(rotationAngle(q, target)).toBeCloseTo(2 * Math.exp(-2.5), 12);
-    }
-    expect((100 * Math.exp(-2.5)).toFixed(1)).toBe('8.2');
-    both('$e^{-2{,}5} \\approx 8{,}2\\,\\%$', '$e^{-2.5} \\approx 8.2\\,\\%$');
+  it('with t = 1 − e^{−kΔt}, e^{−kT} remains whatever the rate: e^{−2} ≈ 13.5 % after 0.5 s', () => {
+    for (const fps of [30, 60, 144])
+      expect(leftAfter(1 - Math.exp(-4 / fps), fps, 0.5)).toBeCloseTo(Math.exp(-2), 12);
+    expect((100 * Math.exp(-2)).toFixed(1)).toBe('13.5');
+    both('$e^{-2} \\approx 13{,}5\\,\\%$', '$e^{-2} \\approx 13.5\\,\\%$');
   });
 });

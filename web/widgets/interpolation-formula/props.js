@@ -3,7 +3,7 @@ import { bilingual, vector3 } from '../prop-types.js';
 export const props = {
   type: 'object',
   description:
-    'SLERP from q₀ to q₁ = q₀·`core.quatFromAxisAngle(axis, θ)` with θ = 10^exponent rad shrinking to 10⁻¹²: the textbook sine formula as it stands (`core.slerpNaive`, which gives up at 0/0), the lecture’s power form (`core.slerpByPower`) and the core’s `slerp` (NLERP fallback), each compared with the exact point q₀·quatFromAxisAngle(axis, tθ); Ω read by arccos (`core.angleFromQuatByAcos`) and by atan2 (`core.geodesicAngle`); a log–log plot of the errors over θ; asks first from which angle the sine formula gives no result',
+    'SLERP from q₀ to q₁ = q₀·`core.quatFromAxisAngle(axis, θ)` with θ = 10^exponent rad shrinking to 10⁻¹²: the textbook sine formula as it stands (`core.slerpNaive`, which gives up at 0/0), the lecture’s power form (`core.slerpByPower`) and the core’s `slerp` (NLERP fallback), each compared with the exact point q₀·quatFromAxisAngle(axis, tθ); Ω read by arccos (`core.angleFromQuatByAcos`) and by atan2 (`core.geodesicAngle`); a log–log plot of Ω’s relative errors over θ; asks first from which angle the sine formula gives no result',
   additionalProperties: false,
   properties: {
     /** the axis of the turn from q₀ to q₁ (normalized by the core) */

@@ -58,14 +58,14 @@ export const STRINGS = {
     en: 'The core’s SLERP: error {error}, that is {relative} of |q₁ − q₀|.',
   },
   'slerpFormula.plot': {
-    fr: 'l’erreur relative à |q₁ − q₀| de la formule en sinus et de la SLERP du cœur, en fonction de θ, en échelles logarithmiques',
-    en: 'the error relative to |q₁ − q₀| of the sine formula and of the core’s SLERP against θ, on logarithmic scales',
+    fr: 'l’erreur relative sur Ω lu par arccos(q₀·q₁) et par atan2, en fonction de θ, en échelles logarithmiques',
+    en: 'the relative error of Ω read by arccos(q₀·q₁) and by atan2, against θ, on logarithmic scales',
   },
-  'slerpFormula.errorAxis': { fr: 'log₁₀ erreur relative', en: 'log₁₀ relative error' },
+  'slerpFormula.errorAxis': { fr: 'log₁₀ erreur relative sur Ω', en: 'log₁₀ relative error of Ω' },
   'slerpFormula.thetaAxis': { fr: 'log₁₀ θ', en: 'log₁₀ θ' },
-  'slerpFormula.legendNaive': {
-    fr: 'formule en sinus (absente là où elle donne 0/0)',
-    en: 'sine formula (missing where it gives 0/0)',
+  'slerpFormula.legendAcos': {
+    fr: 'Ω par arccos(q₀·q₁), comme la formule en sinus',
+    en: 'Ω by arccos(q₀·q₁), as the sine formula reads it',
   },
-  'slerpFormula.legendCore': { fr: 'SLERP du cœur', en: 'the core’s SLERP' },
+  'slerpFormula.legendAtan2': { fr: 'Ω par atan2, comme le cœur', en: 'Ω by atan2, as the core reads it' },
 };

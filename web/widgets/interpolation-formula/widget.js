@@ -29,8 +29,9 @@ const exponents = Array.from({ length: (HIGH - LOW) / STEP + 1 }, (_, k) => LOW 
  * At t, the sine formula as it stands (core.slerpNaive: Ω = arccos(q₀·q₁), no small-angle care), the lecture's power
  * form (core.slerpByPower) and the core's slerp (which falls back to NLERP for a tiny Ω) are each compared with the
  * exact point q₀·quatFromAxisAngle(axis, tθ), made without any cancellation; their errors are shown relative to the
- * distance |q₁ − q₀|, now and on a log–log plot over θ. Ω itself is read two ways: arccos(q₀·q₁), which loses half its
- * digits, and the core's atan2 (core.geodesicAngle / 2). The student first says from which θ the sine formula gives
+ * distance |q₁ − q₀|: all stay at the level of the rounding of q₁ itself while the sine formula gives a result, since
+ * sin(tΩ)/sin Ω hardly depends on Ω when Ω is small. What collapses is Ω as the formula reads it, arccos(q₀·q₁), beside
+ * the core's atan2 (core.geodesicAngle / 2): both relative errors now and on a log–log plot over θ. The student first says from which θ the sine formula gives
  * no result (where core.slerpNaive refuses 0/0); the numbers wait until then.
  * Props and their defaults: props.js. Saved: { exponent, done }.
  */
@@ -62,8 +63,8 @@ export function mount(host, { core, props, lang, saved, save }) {
       <p class="readout-line" data-readout="omegaAtan2"></p>
       <figure class="formula-plot"><div class="plot-slot"></div>
         <ul class="curve-legend">
-          <li class="series-a" data-label="legendNaive"></li>
-          <li class="series-c" data-label="legendCore"></li>
+          <li class="series-a" data-label="legendAcos"></li>
+          <li class="series-c" data-label="legendAtan2"></li>
         </ul></figure>
     </div>`,
   });
@@ -155,10 +156,11 @@ export function mount(host, { core, props, lang, saved, save }) {
       : Object.keys(ANSWERS).reduce((best, key) =>
           Math.abs(ANSWERS[key] - firstFailure) < Math.abs(ANSWERS[best] - firstFailure) ? key : best,
         );
-  const logRelative = (m, which) => {
-    const err = m.errors[which];
-    if (err === null) return NaN; // no point: the plot leaves a gap
-    return Math.max(FLOOR, Math.log10(err / m.distance || 10 ** FLOOR));
+  /** log₁₀ of Ω's relative error read one way, an exact reading drawn at the floor */
+  const logOmegaError = (m, which) => {
+    const omega = m.theta / 2;
+    const err = Math.abs(m[which] - omega) / omega;
+    return Math.max(FLOOR, err > 0 ? Math.log10(err) : FLOOR);
   };
 
   function update() {
@@ -214,15 +216,26 @@ export function mount(host, { core, props, lang, saved, save }) {
         })),
       },
       series: [
-        { name: 'naive', kind: 'a', points: curve.map((c) => [c.exponent, logRelative(c, 'naive')]) },
-        { name: 'slerp', kind: 'c', points: curve.map((c) => [c.exponent, logRelative(c, 'slerp')]) },
+        { name: 'acos', kind: 'a', points: curve.map((c) => [c.exponent, logOmegaError(c, 'omegaAcos')]) },
+        { name: 'atan2', kind: 'c', points: curve.map((c) => [c.exponent, logOmegaError(c, 'omegaAtan2')]) },
       ],
       marks: [exponent],
     });
 
     if (prediction.revealed) prediction.judge(prediction.committed === answer);
     results.dataset.reveal = prediction.revealed ? 'shown' : 'hidden';
-    results.dataset.values = JSON.stringify({ ...m, t: progress, q0, firstFailure, answer });
+    results.dataset.values = JSON.stringify({
+      ...m,
+      t: progress,
+      q0,
+      firstFailure,
+      answer,
+      omegaErrors: curve.map((c) => ({
+        exponent: c.exponent,
+        acos: Math.abs(c.omegaAcos - c.theta / 2) / (c.theta / 2),
+        atan2: Math.abs(c.omegaAtan2 - c.theta / 2) / (c.theta / 2),
+      })),
+    });
     view.requestRender();
     if (prediction.revealed) done = true;
     stepGoal?.setDone(done);
@@ -235,8 +248,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);
     shell.$('[data-label="exponent"]').textContent = t('slerpFormula.exponentLabel', next);
-    shell.$('[data-label="legendNaive"]').textContent = t('slerpFormula.legendNaive', next);
-    shell.$('[data-label="legendCore"]').textContent = t('slerpFormula.legendCore', next);
+    shell.$('[data-label="legendAcos"]').textContent = t('slerpFormula.legendAcos', next);
+    shell.$('[data-label="legendAtan2"]').textContent = t('slerpFormula.legendAtan2', next);
     exponentInput.setAttribute('aria-label', t('slerpFormula.exponentSpoken', next));
     plot.setLabel(t('slerpFormula.plot', next));
     update();

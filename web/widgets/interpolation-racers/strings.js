@@ -13,7 +13,6 @@ export const STRINGS = {
     fr: 'De gauche à droite : LERP (agrandi ou réduit par |q|²), NLERP, SLERP. Glisser : tourner la vue.',
     en: 'Left to right: LERP (scaled by |q|²), NLERP, SLERP. Drag: turn the view.',
   },
-  'racers.angleLabel': { fr: 'Angle θ de q₀ à q₁', en: 'Angle θ from q₀ to q₁' },
   'racers.angleSpoken': {
     fr: 'angle de la rotation de q₀ à q₁, en degrés',
     en: 'angle of the rotation from q₀ to q₁, in degrees',
