@@ -185,6 +185,35 @@ describe('step formula', () => {
   });
 });
 
+describe('step formula, precision', () => {
+  it('Ω read by arccos errs by about ε/Ω² (ε ≈ 2.2 × 10⁻¹⁶), by atan2 it keeps its digits; the point stays right', () => {
+    expect(Number.EPSILON.toPrecision(2)).toBe('2.2e-16');
+    const q0 = qaxis([1, 0, 0], 1);
+    const u = [1 / 3, 2 / 3, 2 / 3];
+    let worstAcos = 0;
+    for (const theta of [1e-3, 1e-4, 1e-5, 1e-6, 1e-7]) {
+      const omega = theta / 2;
+      const q1 = qmul(q0, qaxis(u, theta));
+      const turn = core.quatMultiply(core.quatConjugate(q0), q1);
+      const byAcos = Math.abs(core.angleFromQuatByAcos(turn) / 2 - omega) / omega;
+      const byAtan2 = Math.abs(core.geodesicAngle(q0, q1) / 2 - omega) / omega;
+      worstAcos = Math.max(worstAcos, byAcos / (Number.EPSILON / omega ** 2));
+      // atan2 is limited only by the rounding of q₁ itself, about ε/Ω
+      expect(byAtan2).toBeLessThan((10 * Number.EPSILON) / omega);
+      // the sine formula's point, while it gives one, is the arc's point to rounding
+      const exact = qmul(q0, qaxis(u, 0.3 * theta));
+      const naive = core.slerpNaive(q0, q1, 0.3);
+      expect(Math.max(...naive.map((c, i) => Math.abs(c - exact[i])))).toBeLessThan(1e-15);
+    }
+    // of the order of ε/Ω²: never more than a few times it
+    expect(worstAcos).toBeLessThan(4);
+    both(
+      'de l’ordre de $\\varepsilon/\\Omega^2$, où $\\varepsilon \\approx 2{,}2 \\times 10^{-16}$',
+      'of the order of $\\varepsilon/\\Omega^2$, where $\\varepsilon \\approx 2.2 \\times 10^{-16}$',
+    );
+  });
+});
+
 describe('step shortest-path', () => {
   it('the rotation by 300° about z: q₁ ≈ (−0.8660, 0, 0, 0.5), q₀·q₁ < 0, SLERP as it stands turns by 300°, towards −q₁ by 60°', () => {
     const q0 = [1, 0, 0, 0];
