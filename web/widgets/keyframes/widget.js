@@ -30,6 +30,11 @@ const NO_JUMP = 1e-4;
 const PLAY_MS = 4000;
 const SEQUENCE = 'ZYX';
 const TRAIL_COLORS = [0xe08a00, 0x1f6fd1];
+const PRESET_WORDS = {
+  zigzag: 'keyframes.preset.zigzag',
+  oneAxis: 'keyframes.preset.oneAxis',
+  tumble: 'keyframes.preset.tumble',
+};
 
 const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 
@@ -142,7 +147,9 @@ export function mount(host, { core, props, lang, saved, save }) {
       // every preset has five keys; a lesson that asks for four takes the first four
       keys = PRESETS[button.dataset.preset].slice(0, keys.length).map((k) => [...k]);
       anglesInput.show(keys[selected]);
-      prediction.reset();
+      // new keys, a new question (unless the lesson asks for none)
+      if (props.predict) prediction.reset();
+      else update();
     });
   }
   alongInput.addEventListener('input', () => {
@@ -312,7 +319,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     for (const [name, key] of Object.entries(labels))
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);
     for (const button of shell.$$('[data-preset]'))
-      button.textContent = t(`keyframes.preset.${button.dataset.preset}`, next);
+      button.textContent = t(PRESET_WORDS[button.dataset.preset], next);
     for (const button of shell.$$('[data-key]'))
       button.setAttribute('aria-label', t('keyframes.key', next, { n: Number(button.dataset.key) + 1 }));
     shell.$('[data-legend="piecewise"]').textContent = t('keyframes.legendPiecewise', next);

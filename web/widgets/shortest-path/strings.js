@@ -25,7 +25,6 @@ export const STRINGS = {
     fr: 'q₁ et −q₁ ont la même matrice (écart {error}) : c’est la même rotation.',
     en: 'q₁ and −q₁ have the same matrix (off by {error}): it is the same rotation.',
   },
-  'shortestPath.dot': { fr: 'q₀·q₁ = {dot}', en: 'q₀·q₁ = {dot}' },
   'shortestPath.dotNegative': {
     fr: 'q₀·q₁ = {dot} < 0 : q₁ est dans l’hémisphère opposé à q₀.',
     en: 'q₀·q₁ = {dot} < 0: q₁ lies in the hemisphere opposite q₀.',
