@@ -29,9 +29,9 @@ const neg = (q) => q.map((c) => -c);
 /** each key negated when it lies in the other hemisphere from the one before */
 const aligned = (keys) =>
   keys.reduce((out, q) => [...out, out.length && dot(out[out.length - 1], q) < 0 ? neg(q) : q], []);
-const slerp = (a, b0, t) => {
-  const b = dot(a, b0) < 0 ? neg(b0) : b0;
-  const omega = Math.acos(Math.min(1, dot(a, b)));
+/** the sine formula on the arc from a to b as given (no sign check) */
+const arc = (a, b, t) => {
+  const omega = Math.acos(Math.max(-1, Math.min(1, dot(a, b))));
   if (omega < 1e-12) return a;
   return a.map((c, i) => (Math.sin((1 - t) * omega) * c + Math.sin(t * omega) * b[i]) / Math.sin(omega));
 };
@@ -60,12 +60,14 @@ const segment = (K, t) => {
 };
 const piecewise = (q, t) => {
   const [i, h] = segment(q.length, t);
-  return slerp(q[i], q[i + 1], h);
+  return arc(q[i], q[i + 1], h); // the keys are aligned: every segment is the short way
 };
 const squad = (q, t) => {
   const s = controls(q);
   const [i, h] = segment(q.length, t);
-  return slerp(slerp(q[i], q[i + 1], h), slerp(s[i], s[i + 1], h), 2 * h * (1 - h));
+  // Shoemake's slerps take the points as they are: the control points are made from the aligned keys, and
+  // flipping one of them (s_i·s_{i+1} < 0 happens) would break the curve's smoothness at the keys
+  return arc(arc(q[i], q[i + 1], h), arc(s[i], s[i + 1], h), 2 * h * (1 - h));
 };
 /** the fixed-frame angular velocity of segment i of piecewise SLERP: (K − 1) × the rotation vector of q_{i+1} q_i* */
 const segmentOmega = (q, i) => {

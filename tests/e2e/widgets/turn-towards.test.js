@@ -65,7 +65,13 @@ function expectReference(v) {
   // the heads are what three.js's own slerp gives, here as in the page
   expectClose(v.threeNaive, threeLoop(k / fps, v.frames), 12);
   expectClose(v.threeDamped, threeLoop(1 - Math.exp(-k / fps), v.frames), 12);
-  expect(v.threeVsCore).toBeLessThan(1e-12);
+  // three.js's slerp is the sine formula until q·target ≥ 0.9995, where it lerps and normalizes instead
+  const lastStepFrom = (f) => THETA0 * (1 - f) ** Math.max(0, v.frames - 1);
+  const lerped =
+    v.frames > 0 &&
+    Math.min(lastStepFrom(k / fps), lastStepFrom(1 - Math.exp(-k / fps))) < 2 * Math.acos(0.9995);
+  expect(v.threeLerped).toBe(lerped);
+  expect(v.threeVsCore).toBeLessThan(lerped ? 1e-6 : 1e-12);
   expect(v.continuous).toBeCloseTo(THETA0 * Math.exp(-k * time), 9);
 }
 
@@ -82,6 +88,7 @@ describe('the turn-towards widget', () => {
     expect(v.answer).toBe('ahead30');
     expect(v.left[30].naive).toBeLessThan(v.left[144].naive);
     expect(v.dampedGap).toBeLessThan(1e-9);
+    expect(v.threeLerped).toBe(false);
     // the table prints the angles left, French style
     const cell = widget.locator('[data-row="144"] [data-cell="naive"]');
     expect(await cell.textContent()).toBe(
@@ -120,6 +127,10 @@ describe('the turn-towards widget', () => {
     expectReference(v);
     expect(v.naiveGap).toBeGreaterThan(1e-3);
     expect(v.dampedGap).toBeLessThan(1e-9);
+    // 1.5 s at k = 4: within 3.6° of the target, where three.js's slerp is NLERP, and the page says so
+    expect(v.threeLerped).toBe(true);
+    expect(v.threeVsCore).toBeGreaterThan(1e-12);
+    expect(await widget.locator('[data-readout="nlerp"]').textContent()).toContain('NLERP');
     await canvas.scrollIntoViewIfNeeded();
     expect((await pixelsAfter(canvas, before)).digest, 'the heads turn on').not.toBe(before.digest);
 

@@ -57,8 +57,12 @@ export const STRINGS = {
     en: 'Naive: {gap} apart between 30 and 144 fps. Damped: {dampedGap}.',
   },
   'turnTowards.three': {
-    fr: 'Quaternion.slerp de three.js, la boucle d’un moteur de jeu, et le cœur (core.turnTowards) : écart {error} sur les composantes.',
-    en: 'three.js’s Quaternion.slerp, as a game engine’s loop calls it, and the core (core.turnTowards): off by {error} in the components.',
+    fr: 'Quaternion.slerp de three.js, appelé comme dans la boucle d’un moteur de jeu, et le cœur (core.turnTowards) : écart {error} sur les composantes.',
+    en: 'three.js’s Quaternion.slerp, called as in a game engine’s loop, and the core (core.turnTowards): off by {error} in the components.',
+  },
+  'turnTowards.threeNlerp': {
+    fr: 'Près de la cible (q·cible ≥ 0,9995, moins de 3,6°), Quaternion.slerp de three.js ne fait plus SLERP mais NLERP : c’est de là que vient l’écart, minuscule mais bien réel.',
+    en: 'Near the target (q·target ≥ 0.9995, within 3.6°), three.js’s Quaternion.slerp no longer does SLERP but NLERP: that is where the gap comes from, tiny but real.',
   },
   'turnTowards.plot': {
     fr: 'l’angle qui reste jusqu’à la cible en fonction du temps, de 0 à 2 s, naïf et amorti, à 30 et à 144 images par seconde',

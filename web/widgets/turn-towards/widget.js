@@ -20,6 +20,8 @@ const SPAN = 2;
 /** two angles closer than this (radians) are "the same place" */
 const SAME = 1e-9;
 const SEQUENCE = 'ZYX';
+/** three.js's Quaternion.slerp turns into NLERP when the dot product reaches 0.9995: within this angle (radians) */
+const THREE_NLERP_ANGLE = 2 * Math.acos(0.9995);
 
 const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const degrees = (radians, lang, digits = 1) => `${formatNumber(radToDeg(radians), lang, digits)}°`;
@@ -89,6 +91,7 @@ export function mount(host, { core, props, lang, saved, save }) {
           <p class="readout-line" data-readout="gap"></p>
           <p class="readout-line" data-readout="limit"></p>
           <p class="readout-line" data-readout="three"></p>
+          <p class="readout-line" data-readout="nlerp"></p>
         </div>
         <figure class="turn-plot"><div class="plot-slot"></div>
           <ul class="curve-legend">${COMPARED.map(
@@ -202,8 +205,12 @@ export function mount(host, { core, props, lang, saved, save }) {
     setObjectRotation(heads[1], core.matrixFromQuat(core.quatNormalize(threeDamped)), RIGHT);
 
     // the same turns by the core
-    const coreNaive = coreTurn(core, q0, target, { rate, fps, frames: n, naive: true }).q;
-    const coreDamped = coreTurn(core, q0, target, { rate, fps, frames: n, naive: false }).q;
+    const naiveRun = coreTurn(core, q0, target, { rate, fps, frames: n, naive: true });
+    const dampedRun = coreTurn(core, q0, target, { rate, fps, frames: n, naive: false });
+    const coreNaive = naiveRun.q;
+    const coreDamped = dampedRun.q;
+    // three.js r187's Quaternion.slerp lerps and normalizes once q·target ≥ 0.9995: did a head step from there?
+    const threeLerped = n > 0 && Math.min(naiveRun.left[n - 1], dampedRun.left[n - 1]) < THREE_NLERP_ANGLE;
     const threeVsCore = Math.max(
       ...threeNaive.map((c, i) => Math.abs(c - coreNaive[i])),
       ...threeDamped.map((c, i) => Math.abs(c - coreDamped[i])),
@@ -261,6 +268,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     readout('three').textContent = t('turnTowards.three', language, {
       error: formatError(threeVsCore, language),
     });
+    readout('nlerp').textContent = threeLerped ? t('turnTowards.threeNlerp', language) : '';
 
     const top = Math.max(10, Math.ceil(radToDeg(theta0) / 30) * 30);
     const series = (f, kind, name, dashed) => ({
@@ -305,6 +313,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       coreNaive,
       coreDamped,
       threeVsCore,
+      threeLerped,
       left,
       naiveGap,
       dampedGap,
