@@ -196,6 +196,7 @@ describe(`the ${NAME} widget on its page`, () => {
   itFitsBothSizesAndLanguages(async () => {
     const opened = await open({ props: { t: 0.4 } });
     await opened.widget.locator('[data-prediction="where-jerk"] button[data-value="keys"]').click();
+    await opened.canvas.scrollIntoViewIfNeeded(); // the screenshots start with the scene drawn
     return opened;
   }, NAME);
 });

@@ -173,6 +173,7 @@ describe(`the ${NAME} widget on its page`, () => {
   itFitsBothSizesAndLanguages(async () => {
     const opened = await open({ props: { t: 0.4 } });
     await opened.widget.locator('[data-prediction="which-way"] button[data-value="long"]').click();
+    await opened.canvas.scrollIntoViewIfNeeded(); // the screenshots start with the scene drawn
     return opened;
   }, NAME);
 });

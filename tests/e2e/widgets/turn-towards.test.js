@@ -99,6 +99,8 @@ describe('the turn-towards widget', () => {
       widget.locator(`[data-plot="angle-left"] [data-series="${series}"]`).getAttribute('points');
     expect((await points('naive-144')).split(' ')).toHaveLength(frames(2, 144) + 1);
     expect((await points('damped-30')).split(' ')).toHaveLength(frames(2, 30) + 1);
+    const gaps = widget.locator('[data-plot="gap"] [data-series]');
+    expect(await gaps.count()).toBe(4);
     expect(await lastSaved(page)).toEqual({ rate: 4, fps: 30, time: 0.5, done: true });
     expect(errors).toEqual([]);
     await page.close();
@@ -175,6 +177,7 @@ describe(`the ${NAME} widget on its page`, () => {
   itFitsBothSizesAndLanguages(async () => {
     const opened = await open();
     await opened.widget.locator('[data-prediction="frame-rate"] button[data-value="ahead30"]').click();
+    await opened.canvas.scrollIntoViewIfNeeded(); // the screenshots start with the scene drawn
     return opened;
   }, NAME);
 });

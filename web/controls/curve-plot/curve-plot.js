@@ -32,10 +32,11 @@ export class CurvePlot {
 
   /**
    * @param {{ x: Axis, y: Axis, series: { name: string, kind: string, points: number[][], dashed?: boolean }[],
-   *   marks?: number[] }} picture `points` are [x, y] pairs; `marks` x values drawn as thin vertical lines
+   *   marks?: number[], cursor?: number }} picture `points` are [x, y] pairs; `marks` x values drawn as thin dotted
+   *   vertical lines (the keys of a spline), `cursor` one x drawn as a solid one (where the widget is now)
    * @typedef {{ min: number, max: number, name: string, ticks: { at: number, text: string }[] }} Axis
    */
-  draw({ x, y, series, marks = [] }) {
+  draw({ x, y, series, marks = [], cursor }) {
     const px = (v) => LEFT + ((v - x.min) / (x.max - x.min || 1)) * (W - LEFT - RIGHT);
     // a value beyond the axis is drawn at its edge, so that a spike stays inside the picture
     const py = (v) => {
@@ -66,6 +67,7 @@ export class CurvePlot {
       ${yTicks}
       ${xTicks}
       ${marks.map((m) => `<line class="mark" x1="${px(m)}" x2="${px(m)}" y1="${TOP}" y2="${H - BOTTOM}"/>`).join('')}
+      ${cursor === undefined ? '' : `<line class="cursor" x1="${px(cursor)}" x2="${px(cursor)}" y1="${TOP}" y2="${H - BOTTOM}"/>`}
       <line class="axis" x1="${LEFT}" x2="${W - RIGHT}" y1="${H - BOTTOM}" y2="${H - BOTTOM}"/>
       <line class="axis" x1="${LEFT}" x2="${LEFT}" y1="${TOP}" y2="${H - BOTTOM}"/>
       <text class="axis-name" x="${W - RIGHT}" y="${H - 4}" text-anchor="end">${x.name}</text>

@@ -278,7 +278,8 @@ export function mount(host, { core, props, lang, saved, save }) {
         name: t('keyframes.axisSpeed', language),
         ticks: [0, top / 2, top].map((s) => ({ at: s, text: formatNumber(s, language, 1) })),
       },
-      marks: [...inner, shown],
+      marks: inner,
+      cursor: shown,
       series: speeds.map((list, m) => ({
         name: METHODS[m],
         kind: 'ab'[m],

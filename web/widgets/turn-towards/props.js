@@ -3,7 +3,7 @@ import { bilingual, degreeTriple } from '../prop-types.js';
 export const props = {
   type: 'object',
   description:
-    'a head turned towards a target each frame as a game loop does it, with three.js’s `Quaternion.slerp` (its numbers beside `core.turnTowards`): the naive factor k·dt and the damped factor 1 − e^{−k·dt} (`core.dampedSlerpFactor`) side by side, at 30, 60 or 144 frames per second; the angle left to the target (`core.geodesicAngle`) after a time the student scrubs, in a table and a plot for 30 and 144 fps: the naive turn depends on the frame rate, the damped one does not; asks first how the frame rate changes the naive turn',
+    'a head turned towards a target each frame as a game loop does it, with three.js’s `Quaternion.slerp` (its numbers beside `core.turnTowards`): the naive factor k·dt and the damped factor 1 − e^{−k·dt} (`core.dampedSlerpFactor`) side by side, at 30, 60 or 144 frames per second; the angle left to the target (`core.geodesicAngle`) after a time the student scrubs, in a table and two plots for 30 and 144 fps (the angle left, and its gap to θ₀e^{−kt}): the naive turn depends on the frame rate, the damped one does not; asks first how the frame rate changes the naive turn',
   additionalProperties: false,
   properties: {
     /** the head's start and the target, intrinsic ZYX Euler angles, degrees */

@@ -72,6 +72,15 @@ export const STRINGS = {
     fr: 'Angle restant (degrés) en fonction du temps (s). Les deux courbes amorties se superposent.',
     en: 'Angle left (degrees) against time (s). The two damped curves lie on each other.',
   },
+  'turnTowards.gapPlot': {
+    fr: 'l’écart de chaque courbe à θ₀·e^(−kt) en fonction du temps : nul pour l’amortissement à toute cadence, négatif pour le facteur naïf, d’autant plus que la cadence est basse',
+    en: 'how far each curve is from θ₀·e^(−kt) against time: zero for damping at any frame rate, negative for the naive factor, the more so the lower the frame rate',
+  },
+  'turnTowards.gapCaption': {
+    fr: 'Angle restant moins θ₀·e^(−kt) (degrés) : les courbes amorties restent sur 0, les naïves s’en écartent, chacune à sa façon.',
+    en: 'Angle left minus θ₀·e^(−kt) (degrees): the damped curves stay on 0, the naive ones leave it, each its own way.',
+  },
+  'turnTowards.axisGap': { fr: 'écart (°)', en: 'gap (°)' },
   'turnTowards.axisTime': { fr: 't (s)', en: 't (s)' },
   'turnTowards.axisAngle': { fr: 'angle (°)', en: 'angle (°)' },
   'turnTowards.legendNaive': { fr: 'naïf, {fps} images/s', en: 'naive, {fps} fps' },

@@ -99,7 +99,8 @@ export function mount(host, { core, props, lang, saved, save }) {
           ).join('')}${COMPARED.map(
             (f, i) => `<li class="series-${'bd'[i]}${i ? ' dashed' : ''}" data-legend="damped-${f}"></li>`,
           ).join('')}</ul>
-          <figcaption data-label="plotCaption"></figcaption></figure>
+          <figcaption data-label="plotCaption"></figcaption>
+          <div class="gap-slot"></div><figcaption data-label="gapCaption"></figcaption></figure>
       </div>
     </div>`,
   });
@@ -127,7 +128,9 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(...frames, ...targets, ...heads);
 
   const plot = new CurvePlot({ name: 'angle-left' });
+  const gapPlot = new CurvePlot({ name: 'gap' });
   shell.$('.plot-slot').append(plot.element);
+  shell.$('.gap-slot').append(gapPlot.element);
 
   const prediction = new Prediction({
     lang,
@@ -271,32 +274,59 @@ export function mount(host, { core, props, lang, saved, save }) {
     readout('nlerp').textContent = threeLerped ? t('turnTowards.threeNlerp', language) : '';
 
     const top = Math.max(10, Math.ceil(radToDeg(theta0) / 30) * 30);
-    const series = (f, kind, name, dashed) => ({
-      name,
-      kind,
-      dashed,
-      points: curves[f][name.split('-')[0]].map((angle, k) => [k / f, radToDeg(angle)]),
-    });
+    const timeAxis = {
+      min: 0,
+      max: SPAN,
+      name: t('turnTowards.axisTime', language),
+      ticks: [0, 0.5, 1, 1.5, 2].map((s) => ({ at: s, text: formatNumber(s, language, 1) })),
+    };
+    const kinds = [
+      [slow, 'naive', 'a', false],
+      [fast, 'naive', 'c', false],
+      [slow, 'damped', 'b', false],
+      [fast, 'damped', 'd', true],
+    ];
     plot.draw({
-      x: {
-        min: 0,
-        max: SPAN,
-        name: t('turnTowards.axisTime', language),
-        ticks: [0, 0.5, 1, 1.5, 2].map((s) => ({ at: s, text: formatNumber(s, language, 1) })),
-      },
+      x: timeAxis,
       y: {
         min: 0,
         max: top,
         name: t('turnTowards.axisAngle', language),
         ticks: [0, top / 2, top].map((a) => ({ at: a, text: formatNumber(a, language, 0) })),
       },
-      marks: [time],
-      series: [
-        series(slow, 'a', `naive-${slow}`),
-        series(fast, 'c', `naive-${fast}`),
-        series(slow, 'b', `damped-${slow}`),
-        series(fast, 'd', `damped-${fast}`, true),
-      ],
+      cursor: time,
+      series: kinds.map(([f, mode, kind, dashed]) => ({
+        name: `${mode}-${f}`,
+        kind,
+        dashed,
+        points: curves[f][mode].map((angle, k) => [k / f, radToDeg(angle)]),
+      })),
+    });
+    // the same curves less what damping leaves at that time, θ₀ e^(−kt) = θ₀ (1 − dampedSlerpFactor(k, t)): the
+    // damped ones lie on 0 at every frame rate, the naive ones below it, each by its own amount
+    const deviations = kinds.map(([f, mode]) =>
+      curves[f][mode].map((angle, k) => [
+        k / f,
+        radToDeg(angle - theta0 * (1 - core.dampedSlerpFactor(rate, k / f))),
+      ]),
+    );
+    const deepest = Math.max(0.1, ...deviations.flat().map(([, d]) => -d));
+    const bottom = -Math.ceil(deepest * 10) / 10;
+    gapPlot.draw({
+      x: timeAxis,
+      y: {
+        min: bottom,
+        max: -bottom / 4,
+        name: t('turnTowards.axisGap', language),
+        ticks: [bottom, bottom / 2, 0].map((a) => ({ at: a, text: formatNumber(a, language, 1) })),
+      },
+      cursor: time,
+      series: kinds.map(([f, mode, kind, dashed], i) => ({
+        name: `${mode}-${f}`,
+        kind,
+        dashed,
+        points: deviations[i],
+      })),
     });
 
     if (prediction.revealed) prediction.judge(prediction.committed === answer);
@@ -339,6 +369,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       naive: 'turnTowards.naive',
       damped: 'turnTowards.damped',
       plotCaption: 'turnTowards.plotCaption',
+      gapCaption: 'turnTowards.gapCaption',
     };
     for (const [name, key] of Object.entries(labels))
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);
@@ -352,6 +383,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     timeInput.setAttribute('aria-label', t('turnTowards.timeSpoken', next));
     playButton.textContent = t(frame ? 'turnTowards.pause' : 'turnTowards.play', next);
     plot.setLabel(t('turnTowards.plot', next));
+    gapPlot.setLabel(t('turnTowards.gapPlot', next));
     update();
   }
 
