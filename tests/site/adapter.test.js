@@ -1,6 +1,11 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Object3D, Vector3 } from 'three';
-import { matrix4FromCore, quaternionFromCore, setObjectRotation } from '../../web/scene/adapter.js';
+import {
+  coreFromQuaternion,
+  matrix4FromCore,
+  quaternionFromCore,
+  setObjectRotation,
+} from '../../web/scene/adapter.js';
 import { loadRotationCore } from '../../web/core/rotation-core.js';
 
 let core;
@@ -38,6 +43,13 @@ describe('the adapter from the core to three.js', () => {
     expect(drawn.x).toBeCloseTo(computed[0], 12);
     expect(drawn.y).toBeCloseTo(computed[1], 12);
     expect(drawn.z).toBeCloseTo(computed[2], 12);
+  });
+
+  it('reads a three.js Quaternion back as [w, x, y, z]: the inverse of quaternionFromCore', () => {
+    const q = core.quatFromEuler('ZYX', 'intrinsic', [0.4, 0.2, -0.9]);
+    const three = quaternionFromCore(q);
+    expect([three.x, three.y, three.z, three.w]).toEqual([q[1], q[2], q[3], q[0]]);
+    expect(coreFromQuaternion(three)).toEqual(q);
   });
 
   it('poses an object by the core matrix itself, and refuses wrong shapes', () => {

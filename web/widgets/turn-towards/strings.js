@@ -46,8 +46,8 @@ export const STRINGS = {
     en: 'Angle left to the target after {time} s',
   },
   'turnTowards.rate': { fr: 'cadence', en: 'frame rate' },
-  'turnTowards.naive': { fr: 'naïf, k·dt', en: 'naive, k·dt' },
-  'turnTowards.damped': { fr: 'amorti, 1 − e^(−k·dt)', en: 'damped, 1 − e^(−k·dt)' },
+  'turnTowards.naive': { fr: 'naïf', en: 'naive' },
+  'turnTowards.damped': { fr: 'amorti', en: 'damped' },
   'turnTowards.limit': {
     fr: 'L’amortissement laisse θ₀·e^(−kt) = {angle} quelle que soit la cadence : (1 − f)ⁿ = e^(−k·n·dt) = e^(−kt). Le facteur naïf donne (1 − k·dt)ⁿ, qui dépend de dt.',
     en: 'Damping leaves θ₀·e^(−kt) = {angle} whatever the frame rate: (1 − f)ⁿ = e^(−k·n·dt) = e^(−kt). The naive factor gives (1 − k·dt)ⁿ, which depends on dt.',
