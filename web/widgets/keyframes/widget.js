@@ -102,6 +102,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(...axes, ...bodies);
   /** what update() rebuilds: the trails and the keys' dots */
   let drawn = [];
+  /** the keys, selection and reveal `drawn` was made for */
+  let drawnFor = '';
 
   const plot = new CurvePlot({ name: 'angular-speed' });
   shell.$('.plot-slot').append(plot.element);
@@ -232,16 +234,22 @@ export function mount(host, { core, props, lang, saved, save }) {
       const q = revealed ? now[m] : quats[0];
       setObjectRotation(bodies[m], core.matrixFromQuat(q), PLACES[m]);
     });
-    clearDrawn();
-    PLACES.forEach((at, m) => {
-      for (const [i, q] of quats.entries()) {
-        const dot = makePoint({ radius: i === selected ? 0.05 : 0.035, color: TRAIL_COLORS[m] });
-        dot.position.set(...core.quatRotate(q, NOSE).map((c, k) => c + at[k]));
-        drawn.push(dot);
-      }
-      if (revealed) drawn.push(makePolyline(trail(paths[m].quats, SAMPLES, at), { color: TRAIL_COLORS[m] }));
-    });
-    view.scene.add(...drawn);
+    // the keys' dots and the trails change with the keys, not with t: rebuilt only then (playing allocates nothing)
+    const scenery = JSON.stringify([keys, selected, revealed]);
+    if (scenery !== drawnFor) {
+      drawnFor = scenery;
+      clearDrawn();
+      PLACES.forEach((at, m) => {
+        for (const [i, q] of quats.entries()) {
+          const dot = makePoint({ radius: i === selected ? 0.05 : 0.035, color: TRAIL_COLORS[m] });
+          dot.position.set(...core.quatRotate(q, NOSE).map((c, k) => c + at[k]));
+          drawn.push(dot);
+        }
+        if (revealed)
+          drawn.push(makePolyline(trail(paths[m].quats, SAMPLES, at), { color: TRAIL_COLORS[m] }));
+      });
+      view.scene.add(...drawn);
+    }
 
     for (const button of shell.$$('[data-key]'))
       button.setAttribute('aria-pressed', String(Number(button.dataset.key) === selected));
