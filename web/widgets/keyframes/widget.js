@@ -30,6 +30,11 @@ const NO_JUMP = 1e-4;
 const PLAY_MS = 4000;
 const SEQUENCE = 'ZYX';
 const TRAIL_COLORS = [0xe08a00, 0x1f6fd1];
+const PRESET_WORDS = {
+  zigzag: 'keyframes.preset.zigzag',
+  oneAxis: 'keyframes.preset.oneAxis',
+  tumble: 'keyframes.preset.tumble',
+};
 
 const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 
@@ -97,6 +102,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(...axes, ...bodies);
   /** what update() rebuilds: the trails and the keys' dots */
   let drawn = [];
+  /** the keys, selection and reveal `drawn` was made for */
+  let drawnFor = '';
 
   const plot = new CurvePlot({ name: 'angular-speed' });
   shell.$('.plot-slot').append(plot.element);
@@ -142,7 +149,9 @@ export function mount(host, { core, props, lang, saved, save }) {
       // every preset has five keys; a lesson that asks for four takes the first four
       keys = PRESETS[button.dataset.preset].slice(0, keys.length).map((k) => [...k]);
       anglesInput.show(keys[selected]);
-      prediction.reset();
+      // new keys, a new question (unless the lesson asks for none)
+      if (props.predict) prediction.reset();
+      else update();
     });
   }
   alongInput.addEventListener('input', () => {
@@ -225,16 +234,22 @@ export function mount(host, { core, props, lang, saved, save }) {
       const q = revealed ? now[m] : quats[0];
       setObjectRotation(bodies[m], core.matrixFromQuat(q), PLACES[m]);
     });
-    clearDrawn();
-    PLACES.forEach((at, m) => {
-      for (const [i, q] of quats.entries()) {
-        const dot = makePoint({ radius: i === selected ? 0.05 : 0.035, color: TRAIL_COLORS[m] });
-        dot.position.set(...core.quatRotate(q, NOSE).map((c, k) => c + at[k]));
-        drawn.push(dot);
-      }
-      if (revealed) drawn.push(makePolyline(trail(paths[m].quats, SAMPLES, at), { color: TRAIL_COLORS[m] }));
-    });
-    view.scene.add(...drawn);
+    // the keys' dots and the trails change with the keys, not with t: rebuilt only then (playing allocates nothing)
+    const scenery = JSON.stringify([keys, selected, revealed]);
+    if (scenery !== drawnFor) {
+      drawnFor = scenery;
+      clearDrawn();
+      PLACES.forEach((at, m) => {
+        for (const [i, q] of quats.entries()) {
+          const dot = makePoint({ radius: i === selected ? 0.05 : 0.035, color: TRAIL_COLORS[m] });
+          dot.position.set(...core.quatRotate(q, NOSE).map((c, k) => c + at[k]));
+          drawn.push(dot);
+        }
+        if (revealed)
+          drawn.push(makePolyline(trail(paths[m].quats, SAMPLES, at), { color: TRAIL_COLORS[m] }));
+      });
+      view.scene.add(...drawn);
+    }
 
     for (const button of shell.$$('[data-key]'))
       button.setAttribute('aria-pressed', String(Number(button.dataset.key) === selected));
@@ -271,7 +286,8 @@ export function mount(host, { core, props, lang, saved, save }) {
         name: t('keyframes.axisSpeed', language),
         ticks: [0, top / 2, top].map((s) => ({ at: s, text: formatNumber(s, language, 1) })),
       },
-      marks: [...inner, shown],
+      marks: inner,
+      cursor: shown,
       series: speeds.map((list, m) => ({
         name: METHODS[m],
         kind: 'ab'[m],
@@ -312,7 +328,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     for (const [name, key] of Object.entries(labels))
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);
     for (const button of shell.$$('[data-preset]'))
-      button.textContent = t(`keyframes.preset.${button.dataset.preset}`, next);
+      button.textContent = t(PRESET_WORDS[button.dataset.preset], next);
     for (const button of shell.$$('[data-key]'))
       button.setAttribute('aria-label', t('keyframes.key', next, { n: Number(button.dataset.key) + 1 }));
     shell.$('[data-legend="piecewise"]').textContent = t('keyframes.legendPiecewise', next);

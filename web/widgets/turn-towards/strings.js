@@ -46,8 +46,8 @@ export const STRINGS = {
     en: 'Angle left to the target after {time} s',
   },
   'turnTowards.rate': { fr: 'cadence', en: 'frame rate' },
-  'turnTowards.naive': { fr: 'naïf, k·dt', en: 'naive, k·dt' },
-  'turnTowards.damped': { fr: 'amorti, 1 − e^(−k·dt)', en: 'damped, 1 − e^(−k·dt)' },
+  'turnTowards.naive': { fr: 'naïf', en: 'naive' },
+  'turnTowards.damped': { fr: 'amorti', en: 'damped' },
   'turnTowards.limit': {
     fr: 'L’amortissement laisse θ₀·e^(−kt) = {angle} quelle que soit la cadence : (1 − f)ⁿ = e^(−k·n·dt) = e^(−kt). Le facteur naïf donne (1 − k·dt)ⁿ, qui dépend de dt.',
     en: 'Damping leaves θ₀·e^(−kt) = {angle} whatever the frame rate: (1 − f)ⁿ = e^(−k·n·dt) = e^(−kt). The naive factor gives (1 − k·dt)ⁿ, which depends on dt.',
@@ -57,8 +57,12 @@ export const STRINGS = {
     en: 'Naive: {gap} apart between 30 and 144 fps. Damped: {dampedGap}.',
   },
   'turnTowards.three': {
-    fr: 'Quaternion.slerp de three.js, la boucle d’un moteur de jeu, et le cœur (core.turnTowards) : écart {error} sur les composantes.',
-    en: 'three.js’s Quaternion.slerp, as a game engine’s loop calls it, and the core (core.turnTowards): off by {error} in the components.',
+    fr: 'Quaternion.slerp de three.js, appelé comme dans la boucle d’un moteur de jeu, et le cœur (core.turnTowards) : écart {error} sur les composantes.',
+    en: 'three.js’s Quaternion.slerp, called as in a game engine’s loop, and the core (core.turnTowards): off by {error} in the components.',
+  },
+  'turnTowards.threeNlerp': {
+    fr: 'Près de la cible (q·cible ≥ 0,9995, moins de 3,6°), Quaternion.slerp de three.js ne fait plus SLERP mais NLERP : c’est de là que vient l’écart, minuscule mais bien réel.',
+    en: 'Near the target (q·target ≥ 0.9995, within 3.6°), three.js’s Quaternion.slerp no longer does SLERP but NLERP: that is where the gap comes from, tiny but real.',
   },
   'turnTowards.plot': {
     fr: 'l’angle qui reste jusqu’à la cible en fonction du temps, de 0 à 2 s, naïf et amorti, à 30 et à 144 images par seconde',
@@ -68,6 +72,15 @@ export const STRINGS = {
     fr: 'Angle restant (degrés) en fonction du temps (s). Les deux courbes amorties se superposent.',
     en: 'Angle left (degrees) against time (s). The two damped curves lie on each other.',
   },
+  'turnTowards.gapPlot': {
+    fr: 'l’écart de chaque courbe à θ₀·e^(−kt) en fonction du temps : nul pour l’amortissement à toute cadence, négatif pour le facteur naïf, d’autant plus que la cadence est basse',
+    en: 'how far each curve is from θ₀·e^(−kt) against time: zero for damping at any frame rate, negative for the naive factor, the more so the lower the frame rate',
+  },
+  'turnTowards.gapCaption': {
+    fr: 'Angle restant moins θ₀·e^(−kt) (degrés) : les courbes amorties restent sur 0, les naïves s’en écartent, chacune à sa façon.',
+    en: 'Angle left minus θ₀·e^(−kt) (degrees): the damped curves stay on 0, the naive ones leave it, each its own way.',
+  },
+  'turnTowards.axisGap': { fr: 'écart (°)', en: 'gap (°)' },
   'turnTowards.axisTime': { fr: 't (s)', en: 't (s)' },
   'turnTowards.axisAngle': { fr: 'angle (°)', en: 'angle (°)' },
   'turnTowards.legendNaive': { fr: 'naïf, {fps} images/s', en: 'naive, {fps} fps' },

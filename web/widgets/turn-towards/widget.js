@@ -20,6 +20,8 @@ const SPAN = 2;
 /** two angles closer than this (radians) are "the same place" */
 const SAME = 1e-9;
 const SEQUENCE = 'ZYX';
+/** three.js's Quaternion.slerp turns into NLERP when the dot product reaches 0.9995: within this angle (radians) */
+const THREE_NLERP_ANGLE = 2 * Math.acos(0.9995);
 
 const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const degrees = (radians, lang, digits = 1) => `${formatNumber(radToDeg(radians), lang, digits)}°`;
@@ -89,6 +91,7 @@ export function mount(host, { core, props, lang, saved, save }) {
           <p class="readout-line" data-readout="gap"></p>
           <p class="readout-line" data-readout="limit"></p>
           <p class="readout-line" data-readout="three"></p>
+          <p class="readout-line" data-readout="nlerp"></p>
         </div>
         <figure class="turn-plot"><div class="plot-slot"></div>
           <ul class="curve-legend">${COMPARED.map(
@@ -96,7 +99,8 @@ export function mount(host, { core, props, lang, saved, save }) {
           ).join('')}${COMPARED.map(
             (f, i) => `<li class="series-${'bd'[i]}${i ? ' dashed' : ''}" data-legend="damped-${f}"></li>`,
           ).join('')}</ul>
-          <figcaption data-label="plotCaption"></figcaption></figure>
+          <figcaption data-label="plotCaption"></figcaption>
+          <div class="gap-slot"></div><figcaption data-label="gapCaption"></figcaption></figure>
       </div>
     </div>`,
   });
@@ -124,7 +128,9 @@ export function mount(host, { core, props, lang, saved, save }) {
   view.scene.add(...frames, ...targets, ...heads);
 
   const plot = new CurvePlot({ name: 'angle-left' });
+  const gapPlot = new CurvePlot({ name: 'gap' });
   shell.$('.plot-slot').append(plot.element);
+  shell.$('.gap-slot').append(gapPlot.element);
 
   const prediction = new Prediction({
     lang,
@@ -202,8 +208,12 @@ export function mount(host, { core, props, lang, saved, save }) {
     setObjectRotation(heads[1], core.matrixFromQuat(core.quatNormalize(threeDamped)), RIGHT);
 
     // the same turns by the core
-    const coreNaive = coreTurn(core, q0, target, { rate, fps, frames: n, naive: true }).q;
-    const coreDamped = coreTurn(core, q0, target, { rate, fps, frames: n, naive: false }).q;
+    const naiveRun = coreTurn(core, q0, target, { rate, fps, frames: n, naive: true });
+    const dampedRun = coreTurn(core, q0, target, { rate, fps, frames: n, naive: false });
+    const coreNaive = naiveRun.q;
+    const coreDamped = dampedRun.q;
+    // three.js r187's Quaternion.slerp lerps and normalizes once q·target ≥ 0.9995: did a head step from there?
+    const threeLerped = n > 0 && Math.min(naiveRun.left[n - 1], dampedRun.left[n - 1]) < THREE_NLERP_ANGLE;
     const threeVsCore = Math.max(
       ...threeNaive.map((c, i) => Math.abs(c - coreNaive[i])),
       ...threeDamped.map((c, i) => Math.abs(c - coreDamped[i])),
@@ -261,34 +271,62 @@ export function mount(host, { core, props, lang, saved, save }) {
     readout('three').textContent = t('turnTowards.three', language, {
       error: formatError(threeVsCore, language),
     });
+    readout('nlerp').textContent = threeLerped ? t('turnTowards.threeNlerp', language) : '';
 
     const top = Math.max(10, Math.ceil(radToDeg(theta0) / 30) * 30);
-    const series = (f, kind, name, dashed) => ({
-      name,
-      kind,
-      dashed,
-      points: curves[f][name.split('-')[0]].map((angle, k) => [k / f, radToDeg(angle)]),
-    });
+    const timeAxis = {
+      min: 0,
+      max: SPAN,
+      name: t('turnTowards.axisTime', language),
+      ticks: [0, 0.5, 1, 1.5, 2].map((s) => ({ at: s, text: formatNumber(s, language, 1) })),
+    };
+    const kinds = [
+      [slow, 'naive', 'a', false],
+      [fast, 'naive', 'c', false],
+      [slow, 'damped', 'b', false],
+      [fast, 'damped', 'd', true],
+    ];
     plot.draw({
-      x: {
-        min: 0,
-        max: SPAN,
-        name: t('turnTowards.axisTime', language),
-        ticks: [0, 0.5, 1, 1.5, 2].map((s) => ({ at: s, text: formatNumber(s, language, 1) })),
-      },
+      x: timeAxis,
       y: {
         min: 0,
         max: top,
         name: t('turnTowards.axisAngle', language),
         ticks: [0, top / 2, top].map((a) => ({ at: a, text: formatNumber(a, language, 0) })),
       },
-      marks: [time],
-      series: [
-        series(slow, 'a', `naive-${slow}`),
-        series(fast, 'c', `naive-${fast}`),
-        series(slow, 'b', `damped-${slow}`),
-        series(fast, 'd', `damped-${fast}`, true),
-      ],
+      cursor: time,
+      series: kinds.map(([f, mode, kind, dashed]) => ({
+        name: `${mode}-${f}`,
+        kind,
+        dashed,
+        points: curves[f][mode].map((angle, k) => [k / f, radToDeg(angle)]),
+      })),
+    });
+    // the same curves less what damping leaves at that time, θ₀ e^(−kt) = θ₀ (1 − dampedSlerpFactor(k, t)): the
+    // damped ones lie on 0 at every frame rate, the naive ones below it, each by its own amount
+    const deviations = kinds.map(([f, mode]) =>
+      curves[f][mode].map((angle, k) => [
+        k / f,
+        radToDeg(angle - theta0 * (1 - core.dampedSlerpFactor(rate, k / f))),
+      ]),
+    );
+    const deepest = Math.max(0.1, ...deviations.flat().map(([, d]) => -d));
+    const bottom = -Math.ceil(deepest * 10) / 10;
+    gapPlot.draw({
+      x: timeAxis,
+      y: {
+        min: bottom,
+        max: -bottom / 4,
+        name: t('turnTowards.axisGap', language),
+        ticks: [bottom, bottom / 2, 0].map((a) => ({ at: a, text: formatNumber(a, language, 1) })),
+      },
+      cursor: time,
+      series: kinds.map(([f, mode, kind, dashed], i) => ({
+        name: `${mode}-${f}`,
+        kind,
+        dashed,
+        points: deviations[i],
+      })),
     });
 
     if (prediction.revealed) prediction.judge(prediction.committed === answer);
@@ -305,6 +343,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       coreNaive,
       coreDamped,
       threeVsCore,
+      threeLerped,
       left,
       naiveGap,
       dampedGap,
@@ -330,6 +369,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       naive: 'turnTowards.naive',
       damped: 'turnTowards.damped',
       plotCaption: 'turnTowards.plotCaption',
+      gapCaption: 'turnTowards.gapCaption',
     };
     for (const [name, key] of Object.entries(labels))
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);
@@ -343,6 +383,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     timeInput.setAttribute('aria-label', t('turnTowards.timeSpoken', next));
     playButton.textContent = t(frame ? 'turnTowards.pause' : 'turnTowards.play', next);
     plot.setLabel(t('turnTowards.plot', next));
+    gapPlot.setLabel(t('turnTowards.gapPlot', next));
     update();
   }
 
