@@ -6,6 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { core as loadCore } from '../core/load.js';
 import { readLessonFile } from './course-files.js';
 import { qaxis, qmul } from '../core/reference.js';
+import { Quaternion } from 'three';
 
 const deg = Math.PI / 180;
 const fr = readLessonFile('slerp', 'fr.md');
@@ -235,6 +236,34 @@ describe('step shortest-path', () => {
 });
 
 describe('step in-practice', () => {
+  it('three.js’s Quaternion.slerp flips the sign, applies the sine formula, and below a 3.62° turn (dot ≥ 0.9995) computes NLERP, at most 10⁻⁶ rad off', () => {
+    const toThree = (q) => new Quaternion(q[1], q[2], q[3], q[0]);
+    const fromThree = (q) => [q.w, q.x, q.y, q.z];
+    const q0 = qaxis([0, 0, 1], 0.4);
+    // far apart, with q₁ given on the long side: the short arc, as the core's slerp
+    const q1 = qaxis([0.6, 0.8, 0], 2.5).map((c) => -c);
+    for (const t of [0.2, 0.5, 0.8]) {
+      const three = fromThree(toThree(q0).slerp(toThree(q1), t));
+      const ours = core.slerp(q0, q1, t);
+      expect(Math.max(...three.map((c, i) => Math.abs(c - ours[i])))).toBeLessThan(1e-12);
+    }
+    // the threshold: cos Ω = 0.9995, a rotation of 2Ω ≈ 3.62°
+    expect(((2 * Math.acos(0.9995)) / deg).toFixed(2)).toBe('3.62');
+    // just inside it, NLERP: three.js gives the core's nlerp, and is at most about 10⁻⁶ rad from SLERP
+    const near = qmul(q0, qaxis([0.6, 0.8, 0], 2 * Math.acos(0.9995) * 0.999));
+    let worst = 0;
+    for (let k = 0; k <= 200; k++) {
+      const t = k / 200;
+      const three = fromThree(toThree(q0).slerp(toThree(near), t));
+      const nlerp = core.nlerp(q0, near, t);
+      expect(Math.max(...three.map((c, i) => Math.abs(c - nlerp[i])))).toBeLessThan(1e-12);
+      worst = Math.max(worst, rotationAngle(three, core.slerp(q0, near, t)));
+    }
+    expect(worst).toBeGreaterThan(0.5e-6);
+    expect(worst).toBeLessThan(1.1e-6);
+    both('rotation de moins de $3{,}62°$ environ', 'rotation of less than about $3.62°$');
+    both('au plus de $10^{-6}$ rad environ', 'at most about $10^{-6}$ rad');
+  });
   /** the angle left after `seconds` of frames q ← slerp(q, target, factor), by the core's slerp */
   function leftAfter(factor, fps, seconds) {
     const target = qaxis([0, 0.6, 0.8], 2);
