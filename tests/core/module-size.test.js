@@ -18,12 +18,12 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // eval-free invoker, which the CSP needs, allocates per call). Issue 11 then compiled everything but the batch
 // kernels for size (-Oz) and linked emmalloc: 147,305 B measured with all of the above. The budget is that, with
 // the same 5,159 B of room the budget had before (a new function must still say what it costs). Lesson 6's
-// interpolation raised it by 22,199 B, measured (147,305 → 169,504 B): slerpNaive, interpolationPath with its Euler
+// interpolation raised it by 22,323 B, measured (147,305 → 169,628 B): slerpNaive, interpolationPath with its Euler
 // path, the keyframes (alignKeySigns, squadControlPoints, squad, piecewiseSlerp, keyframePath,
 // keyframeAngularVelocity: wasm/src/keyframes.cpp), dampedSlerpFactor and turnTowards, and their bindings
 // (wasm/bindings/interpolation_batch.cpp, Float64Arrays through embind's val: the larger part; entries over
 // addresses in the module's memory, as batch_raw.cpp does, would be smaller).
-const CORE_BUDGET = 174_663;
+const CORE_BUDGET = 174_787;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -148,7 +148,7 @@ describe('what the variants are, checked independently', () => {
           v.values[`angles${l}`].value.every((x, i) => Math.abs(x - row[i]) < 1e-6) &&
           v.values[`norms${l}`].value.every((n) => Math.abs(n - 1) < 1e-9),
       );
-      expect(slerps).toEqual([v.expected.choice]);
+      expect(slerps.map((l) => `path-${l.toLowerCase()}`)).toEqual([v.expected.choice]);
       expect(rotationAngle(v.values.q0.value, v.values.q1.value)).toBeGreaterThanOrEqual(119.99);
     }
   });

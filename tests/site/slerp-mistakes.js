@@ -75,12 +75,13 @@ export const MISTAKES = {
   'which-path'(values) {
     const m = {};
     for (const label of ['A', 'B', 'C']) {
+      const choice = `path-${label.toLowerCase()}`;
       const angles = values[`angles${label}`].value,
         norms = values[`norms${label}`].value;
-      if (norms[1] < 1 - 1e-6) m['lerp-unnormalized'] = { choice: label };
+      if (norms[1] < 1 - 1e-6) m['lerp-unnormalized'] = { choice };
       else if (near(angles, slerpRow(values), 1e-6)) continue;
-      else if (near(angles, nlerpRow(values), 1e-6)) m['nlerp-speed'] = { choice: label };
-      else m['euler-interpolation'] = { choice: label };
+      else if (near(angles, nlerpRow(values), 1e-6)) m['nlerp-speed'] = { choice };
+      else m['euler-interpolation'] = { choice };
     }
     return m;
   },

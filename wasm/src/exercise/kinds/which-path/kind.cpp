@@ -2,9 +2,9 @@
 // |q| at t = ¼, ½, ¾. SLERP's angles are θ/4, θ/2, 3θ/4 and its norms 1; LERP's norms sag below 1; NLERP's
 // are 1 but its angles are not proportional to t (slow at the ends, fast in the middle); the Euler-angle path
 // (ZYX, intrinsic) has norms 1 and angles off the proportion too (a detour). The three are SLERP and two of
-// the others, in a drawn order under the labels A, B, C. Mistakes: each wrong path chosen names its
-// misconception. θ is 120° or more, so NLERP's angles differ from SLERP's by 2° or more; the Euler path is
-// kept only if it does too.
+// the others, in a drawn order as the rows A, B, C (the choices path-a, path-b, path-c). Mistakes: each wrong
+// path chosen names its misconception. θ is 120° or more, so NLERP's angles differ from SLERP's by 2° or
+// more; the Euler path is kept only if it does too.
 #include <algorithm>
 #include <cmath>
 
@@ -13,7 +13,8 @@
 
 namespace rot::exercise {
 namespace {
-const std::vector<std::string> kLabels = {"A", "B", "C"};
+const std::vector<std::string> kLabels = {"A", "B", "C"};                  // the rows of the statement
+const std::vector<std::string> kOptions = {"path-a", "path-b", "path-c"};  // the choices, one per row
 const std::vector<double> kTimes = {0.25, 0.5, 0.75};
 
 struct Samples {
@@ -85,11 +86,14 @@ class WhichPath : public Kind {
     for (size_t i = 0; i < 3; ++i) {
       values["angles" + kLabels[i]] = vectorValue(samples[i].angles);
       values["norms" + kLabels[i]] = vectorValue(samples[i].norms);
-      hidden[kLabels[i]] = methods[i];
-      if (methods[i] == "slerp") right = kLabels[i];
+      hidden[kOptions[i]] = methods[i];
+      if (methods[i] == "slerp") right = kOptions[i];
     }
     hidden["right"] = right;
-    return {values, {{"type", "choice"}, {"options", {"A", "B", "C"}}}, {{"choice", right}}, hidden};
+    return {values,
+            {{"type", "choice"}, {"options", {kOptions[0], kOptions[1], kOptions[2]}}},
+            {{"choice", right}},
+            hidden};
   }
   Judgement judge(const Value&, const Variant& v, const Answer& a) const override {
     if (a.choice == v.hidden["right"].str()) return {true, ""};

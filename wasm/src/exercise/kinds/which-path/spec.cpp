@@ -44,16 +44,17 @@ KindSpec specWhichPath() {
             std::map<std::string, Json> m;
             int slerps = 0;
             for (const std::string label : {"A", "B", "C"}) {
+              const std::string option = "path-" + std::string(1, static_cast<char>(label[0] - 'A' + 'a'));
               const auto n = v["values"]["norms" + label]["value"].get<std::vector<double>>();
               if (rowIs(v, label, slerpAngles, 1.0)) {
                 ++slerps;
-                EXPECT_EQ(v["expected"]["choice"], label) << v.dump();
+                EXPECT_EQ(v["expected"]["choice"], option) << v.dump();
               } else if (n[1] < 1 - 1e-6) {
-                m["lerp-unnormalized"] = Json{{"choice", label}};
+                m["lerp-unnormalized"] = Json{{"choice", option}};
               } else if (rowIs(v, label, nlerpAngles, 1.0)) {
-                m["nlerp-speed"] = Json{{"choice", label}};
+                m["nlerp-speed"] = Json{{"choice", option}};
               } else {
-                m["euler-interpolation"] = Json{{"choice", label}};
+                m["euler-interpolation"] = Json{{"choice", option}};
               }
             }
             EXPECT_EQ(slerps, 1) << v.dump();
