@@ -27,7 +27,7 @@ const rightAnswer = (id, v) =>
 describeExercisesAsStudent({
   title: 'lesson 6 exercises, as a student',
   lessonId: 'slerp',
-  landing: 'euler-interpolation',
+  landing: 'three-paths',
   student: { id: '21906666', name: 'Ken Shoemake' },
   plan: PLAN,
   rightAnswer,

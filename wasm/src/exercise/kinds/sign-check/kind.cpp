@@ -16,7 +16,7 @@ class SignCheck : public Kind {
     const slerp::Pair p = slerp::nicePair(rng, 30, 165, true);
     const std::string right = p.dot < 0 ? "negate" : "keep";
     return {{{"q0", quaternionValue(p.q0)}, {"q1", quaternionValue(p.q1)}},
-            {{"type", "choice"}, {"options", {"keep", "negate"}}},
+            {{"type", "choice"}, {"options", {"keep", "negate", "either"}}},
             {{"choice", right}},
             {{"right", right}}};
   }

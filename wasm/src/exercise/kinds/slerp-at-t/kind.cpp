@@ -56,7 +56,11 @@ class SlerpAtT : public Kind {
         [&] {
           Setting c;
           // Two or three angles that are multiples of 30°, the middle one away from ±90° (no gimbal lock).
-          c.deg = Vec3(30 * rng.integer(-5, 6), 30 * rng.integer(-2, 2), 30 * rng.integer(-5, 6));
+          // One draw per statement: the order of a call's arguments is unspecified (random.hpp).
+          const int a = rng.integer(-5, 6);
+          const int b = rng.integer(-2, 2);
+          const int g = rng.integer(-5, 6);
+          c.deg = Vec3(30 * a, 30 * b, 30 * g);
           c.q1 = quatFromEuler(zyx(), EulerKind::Intrinsic, c.deg * kDeg);
           if (rng.integer(0, 1)) c.q1 = -c.q1;
           c.t = rng.pick(kTimes);
