@@ -145,11 +145,12 @@ describe('what the variants are, checked independently', () => {
       const row = slerpRow(v.values);
       const slerps = ['A', 'B', 'C'].filter(
         (l) =>
-          v.values[`angles${l}`].value.every((x, i) => Math.abs(x - row[i]) < 1e-6) &&
+          v.values[`angles${l}`].value.every((x, i) => Math.abs(x - row[i]) < 6e-4) &&
           v.values[`norms${l}`].value.every((n) => Math.abs(n - 1) < 1e-9),
       );
       expect(slerps.map((l) => `path-${l.toLowerCase()}`)).toEqual([v.expected.choice]);
       expect(rotationAngle(v.values.q0.value, v.values.q1.value)).toBeGreaterThanOrEqual(119.99);
+      expect(v.values.theta.value).toBeCloseTo(rotationAngle(v.values.q0.value, v.values.q1.value), 2);
     }
   });
 });

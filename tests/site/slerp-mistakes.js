@@ -79,8 +79,8 @@ export const MISTAKES = {
       const angles = values[`angles${label}`].value,
         norms = values[`norms${label}`].value;
       if (norms[1] < 1 - 1e-6) m['lerp-unnormalized'] = { choice };
-      else if (near(angles, slerpRow(values), 1e-6)) continue;
-      else if (near(angles, nlerpRow(values), 1e-6)) m['nlerp-speed'] = { choice };
+      else if (near(angles, slerpRow(values), 6e-4)) continue;
+      else if (near(angles, nlerpRow(values), 6e-4)) m['nlerp-speed'] = { choice };
       else m['euler-interpolation'] = { choice };
     }
     return m;

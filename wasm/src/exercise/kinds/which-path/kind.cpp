@@ -78,14 +78,19 @@ class WhichPath : public Kind {
           }
           return true;
         });
+    // Shown rounded (to what the page prints): the last of 12 digits of an atan2 may differ between builds.
+    const auto rounded = [](const Vec3& v, double unit) {
+      return Vec3(std::round(v.x / unit) * unit, std::round(v.y / unit) * unit,
+                  std::round(v.z / unit) * unit);
+    };
     Value values = {{"q0", quaternionValue(p.q0)},
                     {"q1", quaternionValue(p.q1)},
-                    {"theta", numberValue(p.thetaDeg, "deg")}};
+                    {"theta", numberValue(std::round(p.thetaDeg * 100) / 100, "deg")}};
     Value hidden = Value::object();
     std::string right;
     for (size_t i = 0; i < 3; ++i) {
-      values["angles" + kLabels[i]] = vectorValue(samples[i].angles);
-      values["norms" + kLabels[i]] = vectorValue(samples[i].norms);
+      values["angles" + kLabels[i]] = vectorValue(rounded(samples[i].angles, 1e-3));
+      values["norms" + kLabels[i]] = vectorValue(rounded(samples[i].norms, 1e-3));
       hidden[kOptions[i]] = methods[i];
       if (methods[i] == "slerp") right = kOptions[i];
     }

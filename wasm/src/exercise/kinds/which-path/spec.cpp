@@ -19,7 +19,8 @@ bool rowIs(const Json& v, const std::string& label, const std::vector<double>& a
   const auto a = v["values"]["angles" + label]["value"].get<std::vector<double>>();
   const auto n = v["values"]["norms" + label]["value"].get<std::vector<double>>();
   for (int k = 0; k < 3; ++k)
-    if (std::abs(a[k] - angles[k]) > 1e-6 || (norm > 0 && std::abs(n[k] - norm) > 1e-9)) return false;
+    if (std::abs(a[k] - angles[k]) > 6e-4 || (norm > 0 && std::abs(n[k] - norm) > 1e-9))
+      return false;  // shown to 3 decimals
   return true;
 }
 }  // namespace
