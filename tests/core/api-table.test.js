@@ -89,6 +89,13 @@ const SAMPLE = {
   dq: { real: [0.5, 0.5, 0.5, 0.5], dual: [0, 0, 0, 0] },
   'dq[]': [{ real: [1, 0, 0, 0], dual: [0, 0, 0, 0] }],
   'num[]': [1],
+  'q[]': [
+    [1, 0, 0, 0],
+    [0.5, 0.5, 0.5, 0.5],
+  ],
+  pathMethod: 'slerp',
+  pathOptions: {},
+  keyframeMethod: 'squad',
 };
 
 /** Whether `value` has the TypeScript type `type` as the table writes it. */
@@ -98,6 +105,8 @@ function hasType(value, type) {
     return Array.isArray(value) && value.length === tuple && value.every((x) => typeof x === 'number');
   if (type === 'number' || type === 'boolean' || type === 'string') return typeof value === type;
   if (type === 'number[]') return Array.isArray(value) && value.every((x) => typeof x === 'number');
+  if (type === 'Float64Array') return value instanceof Float64Array;
+  if (type === 'Quat[]') return Array.isArray(value) && value.every((x) => hasType(x, 'Quat'));
   if (type === 'EulerSequence') return EULER_SEQUENCES.includes(value);
   if (type === 'EulerSequence[]')
     return Array.isArray(value) && value.every((x) => hasType(x, 'EulerSequence'));
@@ -114,8 +123,10 @@ function hasType(value, type) {
 }
 
 describe('every function returns what the table declares', () => {
+  // The samples of a function the shared ones cannot serve: the textbook SLERP refuses q1 = q0 (0/0).
+  const OWN_SAMPLES = { slerpNaive: [[1, 0, 0, 0], SAMPLE.q, 0.5] };
   it.each(CORE_FUNCTIONS.map((f) => [f.name, f]))('%s', (name, fn) => {
-    const result = core[name](...fn.args.map(([, kind]) => SAMPLE[kind]));
+    const result = core[name](...(OWN_SAMPLES[name] ?? fn.args.map(([, kind]) => SAMPLE[kind])));
     expect(hasType(result, fn.returns), `${name} returned ${JSON.stringify(result)}`).toBe(true);
   });
 
