@@ -196,8 +196,10 @@ void oneCall(Inputs& in) {
     case 3: {
       const Array9 m = in.matrix();
       const Array3 i{m[0], m[3], m[6]}, j{m[1], m[4], m[7]}, k{m[2], m[5], m[8]};
+      // Any three axes make a frame matrix (a left-handed or skewed frame too: lesson 1 builds them), so the
+      // property is a finite result, not a rotation.
       check("matrixFromFrameAxes", in,
-            [&] { requireRotationResult("matrixFromFrameAxes", glue::matrixFromFrameAxes(i, j, k)); });
+            [&] { requireFiniteResult("matrixFromFrameAxes", glue::matrixFromFrameAxes(i, j, k)); });
       break;
     }
     case 4: {
@@ -238,8 +240,9 @@ void oneCall(Inputs& in) {
     }
     case 10: {
       const Array9 m = in.matrix();
+      // The slide's R(RᵀR)^(1/2) is the erratum the lessons show: it is not a rotation, only finite.
       check("slideNormalization", in,
-            [&] { requireRotationResult("slideNormalization", glue::slideNormalization(m)); });
+            [&] { requireFiniteResult("slideNormalization", glue::slideNormalization(m)); });
       break;
     }
     case 11: {

@@ -5,6 +5,7 @@
 
 #include "rot/axis_angle.hpp"
 #include "rot/checks.hpp"
+#include "rot/conventions.hpp"
 #include "rot/kernels.hpp"
 #include "rot/matrix.hpp"
 #include "rot/quaternion.hpp"
@@ -55,6 +56,17 @@ Mat3 symmetricPower(const Mat3& s, double p) {
   return V * D * glm::transpose(V);
 }
 
+namespace {
+// Refuses MᵀM's eigenvalues λ = σ² when σ_max/σ_min passes kMaxConditionNumber (rot/conventions.hpp).
+void requireConditioned(const Vec3& lambda) {
+  const double largest = std::max({lambda[0], lambda[1], lambda[2]});
+  const double smallest = std::min({lambda[0], lambda[1], lambda[2]});
+  if (!(largest > 0) || !(smallest * kMaxConditionNumber * kMaxConditionNumber >= largest))
+    throw InvalidInput("matrix is singular or too close to it (condition number above " +
+                       formatNumber(kMaxConditionNumber) + "): it has no reliable nearest rotation");
+}
+}  // namespace
+
 Mat3 nearestRotation(const Mat3& m) {
   requireFinite(m, "matrix");
   const Mat3 mtm = glm::transpose(m) * m;
@@ -63,12 +75,10 @@ Mat3 nearestRotation(const Mat3& m) {
   symmetricEigen(mtm, V, lambda);
   // m = U Σ Vᵀ with Σ = sqrt(λ); the nearest rotation is U D Vᵀ, D = diag(1, 1, sign det m) on the
   // smallest singular value.
+  requireConditioned(lambda);
   int smallest = 0;
   for (int i = 1; i < 3; ++i)
     if (lambda[i] < lambda[smallest]) smallest = i;
-  const double scale = std::max({lambda[0], lambda[1], lambda[2]});
-  if (!(lambda[smallest] > 1e-24 * scale) || !(scale > 0))
-    throw InvalidInput("matrix is singular (rank < 3): it has no unique nearest rotation");
   Mat3 D(0.0);
   for (int i = 0; i < 3; ++i) D[i][i] = 1 / std::sqrt(lambda[i]);
   Mat3 polar = m * V * D * glm::transpose(V);  // orthogonal polar factor, det = sign det m
@@ -80,7 +90,15 @@ Mat3 nearestRotation(const Mat3& m) {
   return polar;
 }
 
-Mat3 slideNormalization(const Mat3& m) { return m * symmetricPower(glm::transpose(m) * m, 0.5); }
+Mat3 slideNormalization(const Mat3& m) {
+  requireFinite(m, "matrix");
+  const Mat3 mtm = glm::transpose(m) * m;
+  Mat3 V;
+  Vec3 lambda;
+  symmetricEigen(mtm, V, lambda);
+  requireConditioned(lambda);
+  return m * symmetricPower(mtm, 0.5);
+}
 
 DriftReport compositionDrift(const Vec3& axis, double stepAngle, int steps) {
   requireFinite(stepAngle, "stepAngle");

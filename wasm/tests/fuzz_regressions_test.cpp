@@ -77,4 +77,30 @@ TEST(FuzzRegressions, TheExponentialRefusesWhatOverflows) {
   EXPECT_DOUBLE_EQ(q.w, std::exp(709.0));
 }
 
+// Found by fuzz_api: a rank-1 matrix (all nine entries about −7.56) was accepted by nearestRotation, which
+// returned a matrix off orthonormal by more than 1e-9. Past the condition number kMaxConditionNumber = 1e6 it
+// is refused; a matrix at 1e5 (diag(1, 1, 1e-5) turned) is accepted and gives an orthonormal, proper result.
+TEST(FuzzRegressions, NearlySingularMatricesHaveNoNearestRotation) {
+  using rot::Mat3;
+  Mat3 rank1;  // every entry −7.56 (GLM's Mat3(x) would be x·I)
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) rank1[c][row] = -7.56;
+  EXPECT_THROW(rot::nearestRotation(rank1), rot::InvalidInput);
+  EXPECT_THROW(rot::slideNormalization(rank1), rot::InvalidInput);
+  const Mat3 turn = rot::rotationZ(0.7) * rot::rotationX(-1.1);
+  Mat3 squashed(1.0);
+  squashed[2][2] = 1e-7;  // condition number 1e7
+  EXPECT_THROW(rot::nearestRotation(turn * squashed), rot::InvalidInput);
+  squashed[2][2] = 1e-5;  // condition number 1e5
+  const Mat3 r = rot::nearestRotation(turn * squashed);
+  const Mat3 e = glm::transpose(r) * r - Mat3(1.0);
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) EXPECT_NEAR(e[c][row], 0.0, 1e-12);
+  EXPECT_NEAR(glm::determinant(r), 1.0, 1e-12);
+  // the nearest rotation of turn · diag(1, 1, ε) is the turn itself (its polar factor)
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) EXPECT_NEAR(r[c][row], turn[c][row], 1e-12);
+  EXPECT_NO_THROW(rot::slideNormalization(turn * squashed));
+}
+
 }  // namespace

@@ -42,4 +42,10 @@ inline constexpr double kUnitTolerance = 1e-6;
 /// ±∞ or NaN out; beyond it the input is refused by name (wasm/fuzz/ found 1e308 · 1e308 = ∞ everywhere).
 inline constexpr double kMaxMagnitude = 1e100;
 
+/// The largest condition number σ_max/σ_min of a matrix that nearestRotation and slideNormalization take.
+/// Their polar factor is computed from the eigenvalues σ² of MᵀM, known to about 1e-16·σ_max²; past this
+/// ratio the smallest one is mostly rounding and the "nearest rotation" is not orthonormal to 1e-9
+/// (wasm/fuzz/ found rank-1 matrices accepted), so such a matrix is refused as too close to singular.
+inline constexpr double kMaxConditionNumber = 1e6;
+
 }  // namespace rot
