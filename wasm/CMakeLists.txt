@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(ROT_SOURCES
   src/axis_angle.cpp
   src/batch.cpp
+  src/batch_matrix.cpp
   src/checks.cpp
   src/dual_quaternion.cpp
   src/euler.cpp
@@ -15,7 +16,9 @@ set(ROT_SOURCES
   src/matrix.cpp
   src/normalization.cpp
   src/number_reader.cpp
+  src/operation_costs.cpp
   src/quaternion.cpp
+  src/quaternion_readings.cpp
   src/rotation_space.cpp
   # The exercises' PRNG, shared with the core's seeded samplers (rot/rotation_space.hpp).
   src/exercise/random.cpp)
@@ -63,11 +66,12 @@ if(EMSCRIPTEN)
   # kernels and their bindings, an object library of their own compiled for speed (-O3): a file given -Oz and then
   # -O3 is not the same as -O3 alone with emcc 3.1.6 (measured: twice the code, 2-5x slower batches). The link stays
   # at -O3: binaryen's -Oz pass over the whole module made the batches 3-18x slower. docs/benchmarks.md measures it.
-  add_library(rotcore_batch_objects OBJECT src/batch.cpp bindings/batch.cpp bindings/batch_raw.cpp)
+  add_library(rotcore_batch_objects OBJECT src/batch.cpp src/batch_matrix.cpp bindings/batch.cpp
+    bindings/batch_raw.cpp)
   target_include_directories(rotcore_batch_objects PRIVATE include bindings ${GLM_LINK_DIR})
   target_compile_options(rotcore_batch_objects PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
-  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp)
+  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp)
   add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
     bindings/glue.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})

@@ -99,8 +99,7 @@ function hasType(value, type) {
   if (type === 'number' || type === 'boolean' || type === 'string') return typeof value === type;
   if (type === 'number[]') return Array.isArray(value) && value.every((x) => typeof x === 'number');
   if (type === 'EulerSequence') return EULER_SEQUENCES.includes(value);
-  if (type === 'EulerSequence[]')
-    return Array.isArray(value) && value.every((x) => hasType(x, 'EulerSequence'));
+  if (type.endsWith('[]')) return Array.isArray(value) && value.every((x) => hasType(x, type.slice(0, -2)));
   if (type === 'EulerKind') return value === 'intrinsic' || value === 'extrinsic';
   if (type.includes("'")) return type.split(' | ').includes(JSON.stringify(value).replaceAll('"', "'"));
   const fields = TYPE_FIELDS[type];

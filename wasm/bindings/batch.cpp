@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rot/batch.hpp"
+#include "rot/batch_matrix.hpp"
 #include "rot/rot.hpp"
 
 namespace batch {
@@ -36,6 +37,12 @@ void slerp(Address q0, Address q1, Address t, Address out, int n, bool checked) 
 }
 void quatRotate(Address q, Address v, Address out, int n, bool checked) {
   (checked ? rot::batch::quatRotate : rot::batch::unchecked::quatRotate)(in(q), in(v), outAt(out), n);
+}
+void matMul(Address a, Address b, Address out, int n, bool checked) {
+  (checked ? rot::batch::matMul : rot::batch::unchecked::matMul)(in(a), in(b), outAt(out), n);
+}
+void matApply(Address m, Address v, Address out, int n, bool checked) {
+  (checked ? rot::batch::matApply : rot::batch::unchecked::matApply)(in(m), in(v), outAt(out), n);
 }
 void stereographicFromQuats(Address q, Address out, int n, bool checked) {
   (checked ? rot::batch::stereographicFromQuats : rot::batch::unchecked::stereographicFromQuats)(
@@ -94,6 +101,21 @@ val dualQuatBlend(const val& dqsJs, const val& weightsJs) {
   put(small.data(), 0, r.real);
   put(small.data(), 1, r.dual);
   return val(emscripten::typed_memory_view(8, small.data()));
+}
+
+val compositionDriftFloat(const val& qJs, int steps, int renormaliseEvery) {
+  const auto q = numbers(qJs, "q", 4);
+  if (q.size() != 4) throw InvalidInput("q must be one quaternion");
+  const FloatDrift d = rot::compositionDriftFloat(quatAt(q.data(), 0), steps, renormaliseEvery);
+  // k samples: k step numbers, k norm errors, k defects, then the last quaternion (4) and matrix (9,
+  // row-major).
+  small.assign(d.steps.begin(), d.steps.end());
+  small.insert(small.end(), d.quatNormError.begin(), d.quatNormError.end());
+  small.insert(small.end(), d.matrixDefect.begin(), d.matrixDefect.end());
+  small.insert(small.end(), {d.quat.w, d.quat.x, d.quat.y, d.quat.z});
+  const Array9 m = toRowMajor(d.matrix);
+  small.insert(small.end(), m.begin(), m.end());
+  return val(emscripten::typed_memory_view(small.size(), small.data()));
 }
 
 }  // namespace batch

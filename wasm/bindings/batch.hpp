@@ -29,6 +29,12 @@ void stereographicFromQuats(Address q, Address out, int n, bool checked);
 void randomQuatsUniform(Address out, int n, double seed);
 void randomQuatsEulerUniform(const std::string& seq, Address out, int n, double seed);
 
+void matMul(Address a, Address b, Address out, int n, bool checked);
+void matApply(Address m, Address v, Address out, int n, bool checked);
+/// Lesson 5's float drift (rot/operation_costs.hpp): 3k + 13 numbers for k samples: the steps, |q_n| − 1,
+/// ‖R_nᵀR_n − I‖, then the last quaternion and matrix (row-major).
+val compositionDriftFloat(const val& q, int steps, int renormaliseEvery);
+
 val angularSpeedAlong(const std::string& method, const val& q0, const val& q1, int samples);
 /// dqs: n·8 numbers (real w x y z, dual w x y z); weights: n numbers. Returns 8 numbers.
 val dualQuatBlend(const val& dqs, const val& weights);

@@ -41,6 +41,14 @@ EMSCRIPTEN_KEEPALIVE int rot_batch_slerp(batch::Address q0, batch::Address q1, b
                                          batch::Address out, int n, int checked) {
   return guarded([&] { batch::slerp(q0, q1, t, out, n, checked != 0); });
 }
+EMSCRIPTEN_KEEPALIVE int rot_batch_matMul(batch::Address a, batch::Address b, batch::Address out, int n,
+                                          int checked) {
+  return guarded([&] { batch::matMul(a, b, out, n, checked != 0); });
+}
+EMSCRIPTEN_KEEPALIVE int rot_batch_matApply(batch::Address m, batch::Address v, batch::Address out, int n,
+                                            int checked) {
+  return guarded([&] { batch::matApply(m, v, out, n, checked != 0); });
+}
 EMSCRIPTEN_KEEPALIVE int rot_batch_quatRotate(batch::Address q, batch::Address v, batch::Address out, int n,
                                               int checked) {
   return guarded([&] { batch::quatRotate(q, v, out, n, checked != 0); });

@@ -102,6 +102,21 @@ EMSCRIPTEN_BINDINGS(rotcore) {
       .field("code", &glue::NumberReadingJS::code)
       .field("fragment", &glue::NumberReadingJS::fragment)
       .field("at", &glue::NumberReadingJS::at);
+  value_object<glue::QuatProductPartsJS>("QuatProductParts")
+      .field("scalar", &glue::QuatProductPartsJS::scalar)
+      .field("sym", &glue::QuatProductPartsJS::sym)
+      .field("cross", &glue::QuatProductPartsJS::cross);
+  value_object<glue::OperationCountRowJS>("OperationCountRow")
+      .field("operation", &glue::OperationCountRowJS::operation)
+      .field("form", &glue::OperationCountRowJS::form)
+      .field("batch", &glue::OperationCountRowJS::batch)
+      .field("multiplications", &glue::OperationCountRowJS::multiplications)
+      .field("additions", &glue::OperationCountRowJS::additions);
+  {
+    auto rows = value_array<glue::OperationCountRows>("OperationCountRows");
+    rows.element(emscripten::index<0>()).element(emscripten::index<1>()).element(emscripten::index<2>());
+    rows.element(emscripten::index<3>()).element(emscripten::index<4>());
+  }
   value_object<glue::DriftJS>("DriftReport")
       .field("floatMatrixDefect", &glue::DriftJS::floatMatrixDefect)
       .field("doubleMatrixDefect", &glue::DriftJS::doubleMatrixDefect)
@@ -173,6 +188,14 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND(quatFromStereographic);
   BIND(angleFromQuatByAcos);
   BIND(angleFromQuatByAtan2);
+  // Lesson 5
+  BIND(quatFromMatrixBySlide);
+  BIND(quatFromMatrixByTrace);
+  BIND(quatFromMatrixBranch);
+  BIND(angleFromQuatBySlide);
+  BIND(quatProductParts);
+  BIND(quatCommutatorAngle);
+  BIND(operationCounts);
   BIND(lerp);
   BIND(nlerp);
   BIND(slerp);
@@ -197,4 +220,7 @@ EMSCRIPTEN_BINDINGS(rotcore) {
   BIND_BATCH(randomQuatsEulerUniform);
   BIND_BATCH(angularSpeedAlong);
   BIND_BATCH(dualQuatBlend);
+  BIND_BATCH(matMul);
+  BIND_BATCH(matApply);
+  BIND_BATCH(compositionDriftFloat);
 }

@@ -154,6 +154,25 @@ Array4 quatFromStereographic(const Array3& p) { return toArray(rot::quatFromSter
 double angleFromQuatByAcos(const Array4& q) { return rot::angleFromQuatByAcos(Q(q)); }
 double angleFromQuatByAtan2(const Array4& q) { return rot::angleFromQuatByAtan2(Q(q)); }
 
+Array4 quatFromMatrixBySlide(const Array9& m) { return toArray(rot::quatFromMatrixBySlide(M(m))); }
+Array4 quatFromMatrixByTrace(const Array9& m) { return toArray(rot::quatFromMatrixByTrace(M(m))); }
+std::string quatFromMatrixBranch(const Array9& m) { return rot::quatFromMatrixBranch(M(m)); }
+double angleFromQuatBySlide(const Array4& q) { return rot::angleFromQuatBySlide(Q(q)); }
+QuatProductPartsJS quatProductParts(const Array4& a, const Array4& b) {
+  const rot::QuatProductParts p = rot::quatProductParts(Q(a), Q(b));
+  return {p.scalar, toArray(p.sym), toArray(p.cross)};
+}
+double quatCommutatorAngle(const Array4& a, const Array4& b) { return rot::quatCommutatorAngle(Q(a), Q(b)); }
+OperationCountRows operationCounts() {
+  OperationCountRows rows;
+  const auto counted = rot::operationCounts();
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const rot::OperationCountRow& r = counted[i];
+    rows[i] = {r.operation, r.form, r.batch, r.count.multiplications, r.count.additions};
+  }
+  return rows;
+}
+
 Array4 lerp(const Array4& q0, const Array4& q1, double t) { return toArray(rot::lerp(Q(q0), Q(q1), t)); }
 Array4 nlerp(const Array4& q0, const Array4& q1, double t) { return toArray(rot::nlerp(Q(q0), Q(q1), t)); }
 Array4 slerp(const Array4& q0, const Array4& q1, double t, bool longWay) {

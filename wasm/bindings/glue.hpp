@@ -61,6 +61,15 @@ struct DualQuatJS {
   Array4 real;
   Array4 dual;
 };
+struct QuatProductPartsJS {
+  double scalar;
+  Array3 sym, cross;
+};
+struct OperationCountRowJS {
+  std::string operation, form, batch;
+  int multiplications, additions;
+};
+using OperationCountRows = std::array<OperationCountRowJS, 5>;
 struct DriftJS {
   double floatMatrixDefect, doubleMatrixDefect;
   double floatQuatNormError, doubleQuatNormError;
@@ -141,6 +150,16 @@ Array3 stereographicFromQuat(const Array4& q);
 Array4 quatFromStereographic(const Array3& p);
 double angleFromQuatByAcos(const Array4& q);
 double angleFromQuatByAtan2(const Array4& q);
+
+// Lesson 5: the slides' readings of a quaternion, right and wrong (rot/quaternion_readings.hpp), and the
+// cost table's counts (rot/operation_costs.hpp)
+Array4 quatFromMatrixBySlide(const Array9& m);
+Array4 quatFromMatrixByTrace(const Array9& m);
+std::string quatFromMatrixBranch(const Array9& m);
+double angleFromQuatBySlide(const Array4& q);
+QuatProductPartsJS quatProductParts(const Array4& a, const Array4& b);
+double quatCommutatorAngle(const Array4& a, const Array4& b);
+OperationCountRows operationCounts();
 
 // Interpolation
 Array4 lerp(const Array4& q0, const Array4& q1, double t);

@@ -56,6 +56,21 @@ export const TYPE_FIELDS = Object.freeze({
   AxisAngleByTrace: { angle: 'number', axis: 'Vec3', axisDefined: 'boolean' },
   DualQuat: { real: 'Quat', dual: 'Quat' },
   NumberReading: { ok: 'boolean', value: 'number', code: 'string', fragment: 'string', at: 'number' },
+  QuatProductParts: { scalar: 'number', sym: 'Vec3', cross: 'Vec3' },
+  OperationCountRow: {
+    operation: "'compose' | 'rotate'",
+    form: "'matrix' | 'quaternion' | 'cross-form' | 'hamilton-products'",
+    batch: 'string',
+    multiplications: 'number',
+    additions: 'number',
+  },
+  FloatDrift: {
+    steps: 'number[]',
+    quatNormError: 'number[]',
+    matrixDefect: 'number[]',
+    quat: 'Quat',
+    matrix: 'Mat3',
+  },
   DriftReport: {
     floatMatrixDefect: 'number',
     doubleMatrixDefect: 'number',
@@ -487,6 +502,70 @@ export const CORE_API = [
     ],
   },
   {
+    title: 'Quaternions: the slides, right and wrong, and what they cost (lesson 5)',
+    functions: [
+      {
+        name: 'quatFromMatrixBySlide',
+        args: [['m', 'm']],
+        returns: 'Quat',
+        doc: "the slide's formula as written, **wrong**: $w = \\sqrt{(1 + m_{11}^2 + m_{22}^2 + m_{33}^2)/4}$, then $x = (m_{32} - m_{23})/4w$, $y = (m_{13} - m_{31})/4w$, $z = (m_{21} - m_{12})/4w$; not normalized",
+      },
+      {
+        name: 'quatFromMatrixByTrace',
+        args: [['m', 'm']],
+        returns: 'Quat',
+        doc: 'the right trace formula $w = \\sqrt{1 + \\operatorname{tr} m}/2$, the same divisions by $4w$; not normalized; unstable as $\\operatorname{tr} m \\to -1$ (near 180°), throws at $\\operatorname{tr} m = -1$',
+      },
+      {
+        name: 'quatFromMatrixBranch',
+        args: [['m', 'm']],
+        returns: "'w' | 'x' | 'y' | 'z'",
+        doc: 'the component `quatFromMatrix` (Shepperd) computes first and divides by: the one with the largest square ($4w^2 = 1 + \\operatorname{tr} m$, $4x^2 = 1 + 2m_{11} - \\operatorname{tr} m$, …)',
+      },
+      {
+        name: 'angleFromQuatBySlide',
+        args: [['q', 'q']],
+        returns: 'number',
+        doc: "the slide's $\\theta = \\cos^{-1}(w^2 - \\lVert v\\rVert^2)$ in $[0, \\pi]$, **wrong** for $w < 0$: 270° reads 90° (use `angleFromQuatByAtan2`)",
+      },
+      {
+        name: 'quatProductParts',
+        args: [
+          ['a', 'q'],
+          ['b', 'q'],
+        ],
+        returns: 'QuatProductParts',
+        doc: '$ab = [$`scalar`$, $`sym`$ + $`cross`$]$: `scalar` $= w_1w_2 - v_1\\cdot v_2$, `sym` $= w_1v_2 + w_2v_1$, `cross` $= v_1\\times v_2$ (the part that changes sign in $ba$)',
+      },
+      {
+        name: 'quatCommutatorAngle',
+        args: [
+          ['a', 'q'],
+          ['b', 'q'],
+        ],
+        returns: 'number',
+        doc: 'the angle in $[0, \\pi]$ between the rotations $ab$ and $ba$ (unit `a`, `b`): 0 when they commute',
+      },
+      {
+        name: 'operationCounts',
+        args: [],
+        returns: 'OperationCountRow[]',
+        doc: "the cost table, counted by running the core's own kernels over a number type that counts its operations: compose `matrix` (`batch.matMul`) 27M 18A, compose `quaternion` (`batch.quatMultiply`) 16M 12A, rotate `matrix` (`batch.matApply`) 9M 6A, rotate `cross-form` ($t = 2v\\times p$, `batch.quatRotate`) 15M 15A, rotate `hamilton-products` ($qpq^*$ as two products) 32M 24A",
+      },
+      {
+        name: 'compositionDriftFloat',
+        args: [
+          ['q', 'q'],
+          ['steps', 'int'],
+          ['renormaliseEvery', 'int'],
+        ],
+        returns: 'FloatDrift',
+        doc: 'composes unit `q` with itself `steps` times (1 to $10^6$) in **float**, as a quaternion and as its matrix; every `renormaliseEvery` steps (0: never) divides $q$ by its norm and replaces $R$ by $R(R^TR)^{-1/2}$; sampled at the `steps` that are multiples of $\\lceil$`steps`/100$\\rceil$ and the last: `quatNormError` $\\lVert q_n\\rVert - 1$, `matrixDefect` $\\lVert R_n^TR_n - I\\rVert_F$; `quat`, `matrix`: the last float values',
+        custom: true,
+      },
+    ],
+  },
+  {
     title: 'Interpolation',
     functions: [
       {
@@ -670,6 +749,24 @@ export const BATCH_API = [
     out: 3,
   },
   { name: 'stereographicFromQuats', leading: [], inputs: [['q', 4]], out: 3 },
+  {
+    name: 'matMul',
+    leading: [],
+    inputs: [
+      ['a', 9],
+      ['b', 9],
+    ],
+    out: 9,
+  },
+  {
+    name: 'matApply',
+    leading: [],
+    inputs: [
+      ['m', 9],
+      ['v', 3],
+    ],
+    out: 3,
+  },
 ];
 
 /**

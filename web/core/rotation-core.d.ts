@@ -67,6 +67,25 @@ export interface NumberReading {
   fragment: string;
   at: number;
 }
+export interface QuatProductParts {
+  scalar: number;
+  sym: Vec3;
+  cross: Vec3;
+}
+export interface OperationCountRow {
+  operation: 'compose' | 'rotate';
+  form: 'matrix' | 'quaternion' | 'cross-form' | 'hamilton-products';
+  batch: string;
+  multiplications: number;
+  additions: number;
+}
+export interface FloatDrift {
+  steps: number[];
+  quatNormError: number[];
+  matrixDefect: number[];
+  quat: Quat;
+  matrix: Mat3;
+}
 export interface DriftReport {
   floatMatrixDefect: number;
   doubleMatrixDefect: number;
@@ -94,6 +113,10 @@ export interface RotationBatch {
   quatRotate(q: Float64Array, v: Float64Array, out?: Float64Array): Float64Array;
   /** q 4 numbers per item → 3 */
   stereographicFromQuats(q: Float64Array, out?: Float64Array): Float64Array;
+  /** a 9, b 9 numbers per item → 9 */
+  matMul(a: Float64Array, b: Float64Array, out?: Float64Array): Float64Array;
+  /** m 9, v 3 numbers per item → 3 */
+  matApply(m: Float64Array, v: Float64Array, out?: Float64Array): Float64Array;
   /** uniform over rotations (Haar), Shoemake's method; sign as drawn ($w \ge 0$ not forced): n items of 4 numbers */
   randomQuatsUniform(n: number, seed: number, out?: Float64Array): Float64Array;
   /** intrinsic Euler angles of `seq` each uniform in its range (outer $[-\pi, \pi)$, middle $[0, \pi]$ or $[-\frac\pi2, \frac\pi2]$): the naive way, NOT uniform: n items of 4 numbers */
@@ -106,6 +129,8 @@ export interface RotationBatch {
   workspace(name: 'slerp', capacity: number): BatchWorkspace<'q0' | 'q1' | 't'>;
   workspace(name: 'quatRotate', capacity: number): BatchWorkspace<'q' | 'v'>;
   workspace(name: 'stereographicFromQuats', capacity: number): BatchWorkspace<'q'>;
+  workspace(name: 'matMul', capacity: number): BatchWorkspace<'a' | 'b'>;
+  workspace(name: 'matApply', capacity: number): BatchWorkspace<'m' | 'v'>;
 }
 
 /**
@@ -253,6 +278,23 @@ export interface RotationCore {
   angleFromQuatByAcos(q: Quat): number;
   /** $\theta = 2\,\mathrm{atan2}(\lVert v\rVert, w)$ in $[0, 2\pi]$: the same angle, precise everywhere */
   angleFromQuatByAtan2(q: Quat): number;
+  // Quaternions: the slides, right and wrong, and what they cost (lesson 5)
+  /** the slide's formula as written, **wrong**: $w = \sqrt{(1 + m_{11}^2 + m_{22}^2 + m_{33}^2)/4}$, then $x = (m_{32} - m_{23})/4w$, $y = (m_{13} - m_{31})/4w$, $z = (m_{21} - m_{12})/4w$; not normalized */
+  quatFromMatrixBySlide(m: Mat3): Quat;
+  /** the right trace formula $w = \sqrt{1 + \operatorname{tr} m}/2$, the same divisions by $4w$; not normalized; unstable as $\operatorname{tr} m \to -1$ (near 180°), throws at $\operatorname{tr} m = -1$ */
+  quatFromMatrixByTrace(m: Mat3): Quat;
+  /** the component `quatFromMatrix` (Shepperd) computes first and divides by: the one with the largest square ($4w^2 = 1 + \operatorname{tr} m$, $4x^2 = 1 + 2m_{11} - \operatorname{tr} m$, …) */
+  quatFromMatrixBranch(m: Mat3): 'w' | 'x' | 'y' | 'z';
+  /** the slide's $\theta = \cos^{-1}(w^2 - \lVert v\rVert^2)$ in $[0, \pi]$, **wrong** for $w < 0$: 270° reads 90° (use `angleFromQuatByAtan2`) */
+  angleFromQuatBySlide(q: Quat): number;
+  /** $ab = [$`scalar`$, $`sym`$ + $`cross`$]$: `scalar` $= w_1w_2 - v_1\cdot v_2$, `sym` $= w_1v_2 + w_2v_1$, `cross` $= v_1\times v_2$ (the part that changes sign in $ba$) */
+  quatProductParts(a: Quat, b: Quat): QuatProductParts;
+  /** the angle in $[0, \pi]$ between the rotations $ab$ and $ba$ (unit `a`, `b`): 0 when they commute */
+  quatCommutatorAngle(a: Quat, b: Quat): number;
+  /** the cost table, counted by running the core's own kernels over a number type that counts its operations: compose `matrix` (`batch.matMul`) 27M 18A, compose `quaternion` (`batch.quatMultiply`) 16M 12A, rotate `matrix` (`batch.matApply`) 9M 6A, rotate `cross-form` ($t = 2v\times p$, `batch.quatRotate`) 15M 15A, rotate `hamilton-products` ($qpq^*$ as two products) 32M 24A */
+  operationCounts(): OperationCountRow[];
+  /** composes unit `q` with itself `steps` times (1 to $10^6$) in **float**, as a quaternion and as its matrix; every `renormaliseEvery` steps (0: never) divides $q$ by its norm and replaces $R$ by $R(R^TR)^{-1/2}$; sampled at the `steps` that are multiples of $\lceil$`steps`/100$\rceil$ and the last: `quatNormError` $\lVert q_n\rVert - 1$, `matrixDefect` $\lVert R_n^TR_n - I\rVert_F$; `quat`, `matrix`: the last float values */
+  compositionDriftFloat(q: Quat, steps: number, renormaliseEvery: number): FloatDrift;
   // Interpolation
   /** $(1-t)q_0 + tq_1$, **not** normalized */
   lerp(q0: Quat, q1: Quat, t: number): Quat;

@@ -413,5 +413,30 @@ export async function loadRotationCore(options = {}) {
     }
   };
 
+  /** Lesson 5's float drift: per step |q_n| − 1 and ‖R_nᵀR_n − I‖ of `q` composed `steps` times in float. */
+  core.compositionDriftFloat = (...args) => {
+    const fn = 'compositionDriftFloat';
+    if (args.length !== 3) throw new Error(`${fn} takes 3 arguments, got ${args.length}`);
+    const [q, steps, renormaliseEvery] = args;
+    const flat = new Float64Array(checkArg(fn, 'q', 'q', q));
+    checkArg(fn, 'steps', 'int', steps);
+    checkArg(fn, 'renormaliseEvery', 'int', renormaliseEvery);
+    let r;
+    try {
+      r = Array.from(module.batch_compositionDriftFloat(flat, steps, renormaliseEvery));
+    } catch (err) {
+      return rethrow(fn, err);
+    }
+    // k samples: k steps, k norm errors, k defects, then the last quaternion (4) and matrix (9).
+    const k = (r.length - 13) / 3;
+    return {
+      steps: r.slice(0, k),
+      quatNormError: r.slice(k, 2 * k),
+      matrixDefect: r.slice(2 * k, 3 * k),
+      quat: r.slice(3 * k, 3 * k + 4),
+      matrix: r.slice(3 * k + 4),
+    };
+  };
+
   return Object.freeze(core);
 }

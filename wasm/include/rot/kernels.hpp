@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "rot/generic_kernels.hpp"
 #include "rot/types.hpp"
 
 namespace rot::kernel {
@@ -20,13 +21,15 @@ inline double norm(const Quat& q) { return std::sqrt(norm2(q)); }
 /// s q, componentwise.
 inline Quat scaled(const Quat& q, double s) { return quat(s * q.w, s * q.x, s * q.y, s * q.z); }
 
-/// Hamilton product a b (slide "Opérations sur Quaternions"), written out so the order is visible.
-/// A template so that the drift demonstration (normalization.cpp) runs the same formula in float.
+/// Hamilton product a b (slide "Opérations sur Quaternions"), written out so the order is visible
+/// (generic_kernels.hpp: the same code the cost step counts). A template so that the drift
+/// demonstration (normalization.cpp) runs the same formula in float.
 template <typename T>
 inline glm::qua<T> multiply(const glm::qua<T>& a, const glm::qua<T>& b) {
-  return glm::qua<T>(
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
+  const T a4[4] = {a.w, a.x, a.y, a.z}, b4[4] = {b.w, b.x, b.y, b.z};
+  T o[4];
+  generic::hamiltonProduct(a4, b4, o);
+  return glm::qua<T>(o[0], o[1], o[2], o[3]);
 }
 
 /// The rotation matrix of a unit quaternion.
@@ -39,19 +42,29 @@ inline Mat3 matrixFromUnitQuat(const Quat& q) {
   return m;
 }
 
+/// Which of 4w², 4x², 4y², 4z² is the largest for the rotation matrix mm (0 = w, 1 = x, 2 = y,
+/// 3 = z), the branch Shepperd's method takes; `largest` receives its value (1 + tr for w).
+inline int shepperdBranch(const Mat3& mm, double& largest) {
+  const double m00 = mm[0][0], m11 = mm[1][1], m22 = mm[2][2];
+  const double t = m00 + m11 + m22;
+  // The largest of the four, in scalars (an array here lives in memory in WebAssembly).
+  int k = 0;
+  double dk = 1 + t;
+  const double d1 = 1 + 2 * m00 - t, d2 = 1 + 2 * m11 - t, d3 = 1 + 2 * m22 - t;
+  if (d1 > dk) k = 1, dk = d1;
+  if (d2 > dk) k = 2, dk = d2;
+  if (d3 > dk) k = 3, dk = d3;
+  largest = dk;
+  return k;
+}
+
 /// The unit quaternion (w ≥ 0, up to the 180° tie) of a rotation matrix, by Shepperd's method:
 /// divide by the largest of 4w², 4x², 4y², 4z², so no trace is a problem (unlike the slide's 4w).
 /// Returns false if the matrix has no positive diagonal term (not a rotation).
 inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
   auto m = [&](int r, int c) { return mm[c][r]; };
-  const double t = m(0, 0) + m(1, 1) + m(2, 2);
-  // The largest of the four, in scalars (an array here lives in memory in WebAssembly).
-  int k = 0;
-  double dk = 1 + t;
-  const double d1 = 1 + 2 * m(0, 0) - t, d2 = 1 + 2 * m(1, 1) - t, d3 = 1 + 2 * m(2, 2) - t;
-  if (d1 > dk) k = 1, dk = d1;
-  if (d2 > dk) k = 2, dk = d2;
-  if (d3 > dk) k = 3, dk = d3;
+  double dk;
+  const int k = shepperdBranch(mm, dk);
   if (!(dk > 0)) return false;
   const double s = std::sqrt(dk);  // = 2 |component k|
   const double f = 0.5 / s;
@@ -75,11 +88,12 @@ inline bool quatFromRotationMatrix(const Mat3& mm, Quat& q) {
   return true;
 }
 
-/// p' = q p q* for a unit q, as t = 2 v × p, p' = p + w t + v × t (15M 15A: NOTES.md).
+/// p' = q p q* for a unit q, as t = 2 v × p, p' = p + w t + v × t (15M 15A: generic_kernels.hpp).
 inline Vec3 rotate(const Quat& q, const Vec3& p) {
-  const Vec3 v(q.x, q.y, q.z);
-  const Vec3 t = 2.0 * glm::cross(v, p);
-  return p + q.w * t + glm::cross(v, t);
+  const double q4[4] = {q.w, q.x, q.y, q.z}, p3[3] = {p.x, p.y, p.z};
+  double o[3];
+  generic::rotateByCrossForm(q4, p3, o);
+  return Vec3(o[0], o[1], o[2]);
 }
 
 /// The elementary rotation about principal axis 0, 1 or 2 (x, y, z) by an angle with the given

@@ -9,7 +9,9 @@
 #include "rot/interpolation.hpp"
 #include "rot/matrix.hpp"
 #include "rot/normalization.hpp"
+#include "rot/operation_costs.hpp"
 #include "rot/quaternion.hpp"
+#include "rot/quaternion_readings.hpp"
 #include "rot/rotation_space.hpp"
 #include "rot/types.hpp"
 
