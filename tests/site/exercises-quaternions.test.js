@@ -154,6 +154,7 @@ describe('npm run grade on the course as configured', () => {
   let dir;
   afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
 
+  // The grader runs as a child process: on a loaded machine it takes seconds.
   it('grades submissions of lesson 5: right answers score the points, a misconception is named', () => {
     const root = new URL('../../', import.meta.url);
     const config = JSON.parse(readFileSync(new URL('course.json', root), 'utf8'));
@@ -201,5 +202,5 @@ describe('npm run grade on the course as configured', () => {
     expect(row('e301')).toBe(`e301,Bob,${total - points('quat-inverse')}`);
     const details = readFileSync(join(out, 'details.csv'), 'utf8');
     expect(details).toMatch(/e301,.*,quaternions\/quat-inverse,.*conjugate-for-inverse/);
-  });
+  }, 60_000);
 });

@@ -183,9 +183,9 @@ TEST(OperationCounts, AreTheCountsOfTheCorrectedTable) {
                        {"rotate", "hamilton-products", "", 32, 24}};
   const auto rows = rot::operationCounts();
   for (size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i].operation, want[i].operation);
-    EXPECT_EQ(rows[i].form, want[i].form);
-    EXPECT_EQ(rows[i].batch, want[i].batch);
+    EXPECT_STREQ(rows[i].operation, want[i].operation);
+    EXPECT_STREQ(rows[i].form, want[i].form);
+    EXPECT_STREQ(rows[i].batch, want[i].batch);
     EXPECT_EQ(rows[i].count.multiplications, want[i].multiplications) << rows[i].form;
     EXPECT_EQ(rows[i].count.additions, want[i].additions) << rows[i].form;
   }
@@ -241,7 +241,10 @@ TEST(GenericKernels, AreTheOnesTheBatchesRun) {
     rot::generic::matMultiply(&m[9 * i], &m2[9 * i], c);
     rot::generic::matApply(&m[9 * i], &p[3 * i], d);
     for (int k = 0; k < 4; ++k) EXPECT_EQ(prod[4 * i + k], a[k]);
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(rotated[3 * i + k], b[k]), EXPECT_EQ(mv[3 * i + k], d[k]);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(rotated[3 * i + k], b[k]);
+      EXPECT_EQ(mv[3 * i + k], d[k]);
+    }
     for (int k = 0; k < 9; ++k) EXPECT_EQ(mm[9 * i + k], c[k]);
   }
   // The single call runs the same kernel as the batch: the same bits.

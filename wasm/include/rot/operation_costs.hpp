@@ -8,7 +8,6 @@
 #pragma once
 
 #include <array>
-#include <string>
 #include <vector>
 
 #include "rot/types.hpp"
@@ -22,10 +21,12 @@ struct OperationCount {
 };
 
 /// One row of the cost table: what is done, in which form, by which batch entry point, at what cost.
+/// Names are string literals (no std::string here: this module is the one every page loads, and each
+/// string built costs code).
 struct OperationCountRow {
-  std::string operation;  ///< "compose" or "rotate"
-  std::string form;       ///< "matrix", "quaternion", "cross-form" (t = 2 v × p), "hamilton-products"
-  std::string batch;      ///< the batch function that runs this kernel ("" for none)
+  const char* operation;  ///< "compose" or "rotate"
+  const char* form;       ///< "matrix", "quaternion", "cross-form" (t = 2 v × p), "hamilton-products"
+  const char* batch;      ///< the batch function that runs this kernel ("" for none)
   OperationCount count;
 };
 

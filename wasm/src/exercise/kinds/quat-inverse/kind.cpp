@@ -23,7 +23,18 @@ class QuatInverse : public Kind {
   }
   Value defaults() const override { return {{"tolerance", 0.005}}; }
   Variant generate(const Value&, Rng& rng) const override {
-    const Quat q = niceIntegerQuat(rng);
+    Quat q;
+    generateDistinct<int>(
+        [&] {
+          q = niceIntegerQuat(rng);
+          return 0;
+        },
+        [&](const int&) {
+          // [x, y, z, w] of the inverse may be the inverse itself ((1, −1, −1, −1) gives (1, 1, 1, 1)/4).
+          std::vector<Quat> all;
+          for (const auto& c : candidates(q)) all.push_back(c.second);
+          return pairwiseApart(all, maxDiff4, 0.05);
+        });
     const double n = quatNorm(q);
     return {{{"q", quaternionValue(q)},
              {"conjugate", quaternionValue(quatConjugate(q))},
@@ -35,16 +46,22 @@ class QuatInverse : public Kind {
   }
   Judgement judge(const Value& p, const Variant& v, const Answer& a) const override {
     const Value& j = v.hidden["q"];
-    const Quat q = quat(j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>());
+    const auto all =
+        candidates(quat(j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>()));
+    const Quat A = answerQuat(a);
+    return judgeAgainst<Quat>(all[0].second, {all.begin() + 1, all.end()},
+                              [&](const Quat& x) { return maxDiff4(A, x) <= numberParam(p, "tolerance"); });
+  }
+
+ private:
+  // The inverse first, then each mistake with its code.
+  static std::vector<std::pair<std::string, Quat>> candidates(const Quat& q) {
     const Quat inv = quatInverse(q), conj = quatConjugate(q);
     const double n = quatNorm(q);
-    const Quat A = answerQuat(a);
-    // The norm is at least 2, so each mistake is at least 1/4 away from the inverse in a component.
-    return judgeAgainst<Quat>(inv,
-                              {{"conjugate-for-inverse", conj},
-                               {"norm-not-squared", quat(conj.w / n, conj.x / n, conj.y / n, conj.z / n)},
-                               {"scalar-last", quat(inv.x, inv.y, inv.z, inv.w)}},
-                              [&](const Quat& x) { return maxDiff4(A, x) <= numberParam(p, "tolerance"); });
+    return {{"", inv},
+            {"conjugate-for-inverse", conj},
+            {"norm-not-squared", quat(conj.w / n, conj.x / n, conj.y / n, conj.z / n)},
+            {"scalar-last", quat(inv.x, inv.y, inv.z, inv.w)}};
   }
 };
 }  // namespace
