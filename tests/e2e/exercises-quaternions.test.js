@@ -19,7 +19,7 @@ const PLAN = {
   'quaternions-compose': first('compose-quaternions', 'reversed-order'),
   'matrix-from-quat': first('matrix-from-quat', 'unnormalized'),
   'quat-from-matrix': first('quat-from-matrix', 'slide-w-formula'),
-  'axis-angle-from-quat': first('axis-angle-from-quat', 'acos-w2-minus-v2'),
+  'axis-angle-from-quat': first('axis-angle-from-quat', 'slide-angle-formula'),
 };
 const rightAnswer = (id, v) =>
   // −q is the same rotation: accepted

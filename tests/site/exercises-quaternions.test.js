@@ -44,7 +44,7 @@ it('covers the misconceptions issue 16 names', () => {
     'unnormalized',
     'conjugate-for-inverse',
     'slide-w-formula',
-    'acos-w2-minus-v2',
+    'slide-angle-formula',
   ])
     expect(codes.has(code), code).toBe(true);
 });

@@ -86,7 +86,7 @@ export const MISTAKES = {
       vn = norm(v),
       u = v.map((x) => x / vn);
     return {
-      'acos-w2-minus-v2': fields([...u, Math.acos(w * w - vn * vn) / DEG]),
+      'slide-angle-formula': fields([...u, Math.acos(w * w - vn * vn) / DEG]),
       'half-angle': fields([...u, Math.acos(w) / DEG]),
       unnormalized: fields([...v, (2 * Math.atan2(vn, w)) / DEG]),
     };

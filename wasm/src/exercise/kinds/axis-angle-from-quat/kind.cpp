@@ -14,7 +14,7 @@ class AxisAngleFromQuat : public Kind {
  public:
   std::string name() const override { return "axis-angle-from-quat"; }
   std::vector<std::string> misconceptions() const override {
-    return {"acos-w2-minus-v2", "half-angle", "unnormalized"};
+    return {"slide-angle-formula", "half-angle", "unnormalized"};
   }
   Value defaults() const override { return {{"angleStepDeg", 30}, {"tolerance", 0.01}}; }
   Variant generate(const Value& p, Rng& rng) const override {
@@ -62,7 +62,7 @@ class AxisAngleFromQuat : public Kind {
   static std::vector<std::pair<std::string, Quat>> mistakes(const Quat& q) {
     const Vec3 v3(q.x, q.y, q.z);
     const Vec3 u = v3 / glm::length(v3);
-    return {{"acos-w2-minus-v2", quatFromAxisAngle(u, angleFromQuatBySlide(q))},
+    return {{"slide-angle-formula", quatFromAxisAngle(u, angleFromQuatBySlide(q))},
             {"half-angle", quatFromAxisAngle(u, std::acos(q.w))}};
   }
 };

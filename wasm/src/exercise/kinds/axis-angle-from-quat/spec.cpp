@@ -17,7 +17,7 @@ KindSpec specAxisAngleFromQuat() {
             const double half = std::acos(q[0]) / kDegToRad;
             const double theta = 2 * std::atan2(vn, q[0]) / kDegToRad;
             return std::map<std::string, Json>{
-                {"acos-w2-minus-v2", submit({q[1] / vn, q[2] / vn, q[3] / vn, slide})},
+                {"slide-angle-formula", submit({q[1] / vn, q[2] / vn, q[3] / vn, slide})},
                 {"half-angle", submit({q[1] / vn, q[2] / vn, q[3] / vn, half})},
                 {"unnormalized", submit({q[1], q[2], q[3], theta})}};
           }};
