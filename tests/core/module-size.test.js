@@ -17,8 +17,12 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // range checks that refuse numbers past 1e100, 1,164 B of plain exports for the per-frame batches: embind's
 // eval-free invoker, which the CSP needs, allocates per call). Issue 11 then compiled everything but the batch
 // kernels for size (-Oz) and linked emmalloc: 147,305 B measured with all of the above. The budget is that, with
-// the same 5,159 B of room the budget had before (a new function must still say what it costs).
-const CORE_BUDGET = 152_464;
+// the same 5,159 B of room the budget had before (a new function must still say what it costs). Raised by 17,920 B for
+// lesson 5 (issue 16), measured (165,225 B against 147,305 B): the slides' two wrong formulas and the right trace
+// formula, Shepperd's branch, the product's parts, the commutator angle, the operation counts taken at run time over a
+// counting number type, the float drift series, batch.matMul and batch.matApply with their plain exports, and their
+// eleven bindings.
+const CORE_BUDGET = 170_384;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {
