@@ -5,7 +5,7 @@ const angle = { type: 'number', minimum: -180, maximum: 180 };
 export const props = {
   type: 'object',
   description:
-    'two rotations q₁, q₂ (axis and angle, `core.quatFromAxisAngle`) applied to a body in both orders, q₁q₂ and q₂q₁ (`core.quatMultiply`); each product split into its scalar part w₁w₂ − v₁·v₂, its symmetric part w₁v₂ + w₂v₁ and its cross part ±v₁ × v₂, and the angle between the two results (`core.geodesicAngle`); presets: perpendicular quarter turns, one axis (they commute), half turns (ij = k, ji = −k, one rotation); asks first whether both orders give one orientation',
+    'two rotations q₁, q₂ (axis and angle, `core.quatFromAxisAngle`) applied to a body in both orders, q₁q₂ and q₂q₁ (`core.quatMultiply`); each product split into its scalar part w₁w₂ − v₁·v₂, its symmetric part w₁v₂ + w₂v₁ and its cross part ±v₁ × v₂ (`core.quatProductParts`), and the angle between the two results (`core.quatCommutatorAngle`); presets: perpendicular quarter turns, one axis (they commute), half turns (ij = k, ji = −k, one rotation); asks first whether both orders give one orientation',
   additionalProperties: false,
   properties: {
     /** θ₁, θ₂, degrees */

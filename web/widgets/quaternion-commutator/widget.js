@@ -42,14 +42,12 @@ const PRESETS = {
 };
 
 const degrees = (value, lang) => `${formatNumber(value, lang, 2)}°`;
-const vectorPart = (q) => q.slice(1);
 
 /**
  * Non-commutativity: two rotations q₁, q₂ (`core.quatFromAxisAngle`), a body turned by q₁q₂ (q₂ first) and one by
  * q₂q₁ (q₁ first), both products the core's (`core.quatMultiply`). The product splits into three parts: the scalar
- * w₁w₂ − v₁·v₂ and the symmetric w₁v₂ + w₂v₁ are the same in both orders, the cross product changes sign; they are
- * read off the two core products, as half their sum and half their difference (`core.quatAdd`). The angle between the
- * two orientations is `core.geodesicAngle`. The student first says whether both orders give one orientation; the
+ * w₁w₂ − v₁·v₂ and the symmetric w₁v₂ + w₂v₁ are the same in both orders, the cross product changes sign
+ * (`core.quatProductParts`). The angle between the two orientations is `core.quatCommutatorAngle`. The student first says whether both orders give one orientation; the
  * second body and the numbers stay hidden until then.
  * Props and their defaults: props.js. Saved: { angle1, angle2, axis1, axis2, done }.
  */
@@ -158,16 +156,14 @@ export function mount(host, { core, props, lang, saved, save }) {
     const [q1, q2] = [0, 1].map((i) => core.quatFromAxisAngle(axes[i], degToRad(angles[i])));
     const q12 = core.quatMultiply(q1, q2);
     const q21 = core.quatMultiply(q2, q1);
-    // half the sum: the part the order does not touch; half the difference: the cross product, q₁q₂ − q₂q₁ = [0, 2 v₁ × v₂]
-    const sum = core.quatAdd(q12, q21);
+    // the three parts of q₁q₂: q₂q₁ has the same scalar and symmetric parts and the opposite cross product
+    const { scalar, sym: symmetric, cross } = core.quatProductParts(q1, q2);
+    const angle = core.quatCommutatorAngle(q1, q2);
     const difference = core.quatAdd(
       q12,
       q21.map((c) => -c),
-    );
-    const scalar = sum[0] / 2;
-    const symmetric = vectorPart(sum).map((c) => c / 2);
-    const cross = vectorPart(difference).map((c) => c / 2);
-    const angle = core.geodesicAngle(q12, q21);
+    ); // [0, 2 v₁ × v₂]
+    const sum = core.quatAdd(q12, q21);
     const quatGap = Math.hypot(...difference);
     const opposite = Math.hypot(...sum) < SAME;
 
