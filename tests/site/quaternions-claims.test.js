@@ -38,6 +38,8 @@ const axisAngleOfMatrix = (m) => {
   const a = [m[7] - m[5], m[2] - m[6], m[3] - m[1]];
   return { angle: Math.atan2(Math.hypot(...a) / 2, (trace(m) - 1) / 2), axis: unit(a) };
 };
+/** equal up to rounding (and to the sign of zero) */
+const expectSame = (a, b) => expect(maxDiff(a, b)).toBeLessThan(1e-15);
 const sameRotation = (p, q) => maxDiff(matrixOfQuat(p), matrixOfQuat(q)) < 1e-12;
 /** the same claim in both texts: 0{,}7071 in French, 0.7071 in English */
 const both = (frText, enText = frText.replaceAll('{,}', '.').replaceAll('\\ ;\\ ', ', ')) => {
@@ -150,18 +152,18 @@ describe('step complex-to-quaternions', () => {
       [0, 0, 1, 0],
       [0, 0, 0, 1],
     ];
-    for (const u of [i, j, k]) expect(qmul(u, u)).toEqual(neg(one));
-    expect(qmul(qmul(i, j), k)).toEqual(neg(one));
-    expect(qmul(i, j)).toEqual(k);
-    expect(qmul(j, k)).toEqual(i);
-    expect(qmul(k, i)).toEqual(j);
-    expect(qmul(j, i)).toEqual(neg(k));
-    expect(qmul(k, j)).toEqual(neg(i));
-    expect(qmul(i, k)).toEqual(neg(j));
-    expect(qmul(one, i)).toEqual(i);
-    expect(qmul(i, one)).toEqual(i);
+    for (const u of [i, j, k]) expectSame(qmul(u, u), neg(one));
+    expectSame(qmul(qmul(i, j), k), neg(one));
+    expectSame(qmul(i, j), k);
+    expectSame(qmul(j, k), i);
+    expectSame(qmul(k, i), j);
+    expectSame(qmul(j, i), neg(k));
+    expectSame(qmul(k, j), neg(i));
+    expectSame(qmul(i, k), neg(j));
+    expectSame(qmul(one, i), i);
+    expectSame(qmul(i, one), i);
     // the derivation: from ijk = −1, ij k² = −k, so ij = k
-    expect(qmul(qmul(i, j), qmul(k, k))).toEqual(neg(k));
+    expectSame(qmul(qmul(i, j), qmul(k, k)), neg(k));
     both('$i^2 = j^2 = k^2 = ijk = -1.$');
     both('$ji = -k$, $kj = -i$, $ik = -j$');
   });
@@ -235,7 +237,7 @@ describe('step non-commutative', () => {
   it('ij = k and ji = −k are opposite quaternions but one rotation: half turns about x and y commute as rotations', () => {
     const i = [0, 1, 0, 0];
     const j = [0, 0, 1, 0];
-    expect(qmul(i, j)).toEqual(neg(qmul(j, i)));
+    expectSame(qmul(i, j), neg(qmul(j, i)));
     expect(sameRotation(qmul(i, j), qmul(j, i))).toBe(true);
     expect(
       maxDiff(mul(rodriguesMatrix(Y, Math.PI), rodriguesMatrix(X, Math.PI)), rodriguesMatrix(Z, Math.PI)),
