@@ -32,7 +32,6 @@ export const STRINGS = {
   'quatCompose.product': { fr: 'Produit', en: 'Product' },
   'quatCompose.value': { fr: 'Quaternion', en: 'Quaternion' },
   'quatCompose.gap': { fr: 'écart de sa matrice à R₂R₁', en: 'its matrix off R₂R₁ by' },
-  'quatCompose.angle': { fr: 'angle entre les deux', en: 'angle between them' },
   'quatCompose.commute': {
     fr: 'Ici q₁q₂ = q₂q₁ : les deux axes sont parallèles (ou un angle est nul), et le produit vectoriel v₁ × v₂ qui fait la différence est nul.',
     en: 'Here q₁q₂ = q₂q₁: the two axes are parallel (or an angle is zero), and the cross product v₁ × v₂ that makes the difference is zero.',

@@ -218,12 +218,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     for (const option of stepsSelect.options) option.textContent = count(Number(option.value), next);
     for (const option of everySelect.options) {
       const n = Number(option.value);
-      option.textContent =
-        n === 0
-          ? t('drift.never', next)
-          : n === 1
-            ? t('drift.everyOne', next)
-            : t('drift.everyN', next, { n });
+      option.textContent = n === 0 ? t('drift.never', next) : t('drift.everyN', next, { n: count(n, next) });
     }
     for (const f of FIXES) shell.$(`[data-fix="${f}"] th`).textContent = t(FIX_LABELS[f], next);
     stepInput.setLanguage(next);

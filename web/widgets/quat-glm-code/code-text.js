@@ -24,7 +24,8 @@ const double = (x) => {
  * @param {{ axis: number[], angleDeg: number, unitAxis: number[], q: number[], matrix: number[],
  *   slideNorm: number }} n the core's numbers: the axis as typed, the unit axis, q = [w, x, y, z], the
  *   row-major matrix of q, and the norm of the slide's quaternion
- * @param {(key: string, params?: object) => string} say a comment's words in the reader's language
+ * @param {(comment: string, params?: object) => string} say a comment's words in the reader's language, by the
+ *   comment's name (slideAxis, radians…: the widget's COMMENTS)
  * @returns {{ slide: string, glm: string, three: string }}
  */
 export function codeText(n, say) {
@@ -36,42 +37,42 @@ export function codeText(n, say) {
   const columns = [0, 1, 2].map((j) => `${float(m[j])}, ${float(m[3 + j])}, ${float(m[6 + j])}, 0.f`);
   const slide = [
     `q0 = angleAxis((float)radians(${double(n.angleDeg)}), vec3(${a.map(double).join(', ')}));`,
-    `//   ${say('glmCode.c.slideAxis', { norm: literal(n.slideNorm) })}`,
+    `//   ${say('slideAxis', { norm: literal(n.slideNorm) })}`,
     `quad q = q0 * q1;`,
     `mat4 myMatriceRotation = mat4_cast(q0);`,
     `glmMultMatrixf(&myMatriceRotation[0][0]);`,
-    `//   ${say('glmCode.c.slideTypos')}`,
+    `//   ${say('slideTypos')}`,
   ];
   const glm = [
     '#include <glm/gtc/quaternion.hpp>',
     '#include <glm/gtc/type_ptr.hpp>',
     'using namespace glm;',
     '',
-    `// ${say('glmCode.c.unit')}`,
+    `// ${say('unit')}`,
     `vec3 u = normalize(vec3(${a.map(float).join(', ')}));  // (${u.map(literal).join(', ')})`,
-    `// ${say('glmCode.c.radians')}`,
+    `// ${say('radians')}`,
     `quat q0 = angleAxis(radians(${float(n.angleDeg)}), u);`,
-    `// ${say('glmCode.c.constructor')}`,
+    `// ${say('constructor')}`,
     `//   q0 ≈ quat(${[w, x, y, z].map(float).join(', ')})`,
-    `// ${say('glmCode.c.memory')}`,
+    `// ${say('memory')}`,
     `//   q0[0], q0[1], q0[2], q0[3] ≈ ${[x, y, z, w].map(float).join(', ')}`,
-    `quat q = q0 * q1;  // ${say('glmCode.c.order')}`,
+    `quat q = q0 * q1;  // ${say('order')}`,
     '',
     'mat4 R = mat4_cast(q0);',
-    `// ${say('glmCode.c.columns')}`,
+    `// ${say('columns')}`,
     ...columns.map((c, j) => `//   ${j === 0 ? '{ ' : '  '}${c},`),
     '//     0.f, 0.f, 0.f, 1.f }',
     'glMultMatrixf(value_ptr(R));',
-    `// ${say('glmCode.c.glRotate')}`,
+    `// ${say('glRotate')}`,
     `glRotatef(${float(n.angleDeg)}, ${a.map(float).join(', ')});`,
   ];
   const three = [
     "import { MathUtils, Quaternion, Vector3 } from 'three';",
     '',
-    `// ${say('glmCode.c.threeRadians')}`,
+    `// ${say('threeRadians')}`,
     `const u = new Vector3(${a.map(literal).join(', ')}).normalize();`,
     `const q0 = new Quaternion().setFromAxisAngle(u, MathUtils.degToRad(${literal(n.angleDeg)}));`,
-    `// ${say('glmCode.c.threeOrder')}`,
+    `// ${say('threeOrder')}`,
     `//   q0 ≈ new Quaternion(${[x, y, z, w].map(literal).join(', ')})`,
     'mesh.quaternion.copy(q0);',
   ];

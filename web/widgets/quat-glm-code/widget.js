@@ -15,6 +15,20 @@ import './quat-glm-code.css';
 
 /** below this, two norms are equal up to rounding */
 const SAME = 1e-9;
+/** the comments in the code, by the name code-text.js gives them */
+const COMMENTS = {
+  columns: 'glmCode.c.columns',
+  constructor: 'glmCode.c.constructor',
+  glRotate: 'glmCode.c.glRotate',
+  memory: 'glmCode.c.memory',
+  order: 'glmCode.c.order',
+  radians: 'glmCode.c.radians',
+  slideAxis: 'glmCode.c.slideAxis',
+  slideTypos: 'glmCode.c.slideTypos',
+  threeOrder: 'glmCode.c.threeOrder',
+  threeRadians: 'glmCode.c.threeRadians',
+  unit: 'glmCode.c.unit',
+};
 const LABELS = {
   slideHeading: 'glmCode.slideHeading',
   fixedHeading: 'glmCode.fixedHeading',
@@ -113,8 +127,8 @@ export function mount(host, { core, props, lang, save }) {
     const expected =
       Math.abs(slideNorm - 1) < SAME ? 'one' : Math.abs(slideNorm - axisNorm) < SAME ? 'axis' : 'between';
 
-    const code = codeText({ axis, angleDeg, unitAxis, q, matrix, slideNorm }, (key, params) =>
-      t(key, language, params),
+    const code = codeText({ axis, angleDeg, unitAxis, q, matrix, slideNorm }, (comment, params) =>
+      t(COMMENTS[comment], language, params),
     );
     for (const name of ['slide', 'glm', 'three'])
       shell.$(`[data-code="${name}"] code`).textContent = code[name];
