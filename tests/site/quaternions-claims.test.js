@@ -375,6 +375,22 @@ describe('step composition', () => {
     both('$q_2 q_1 = [\\frac12, (\\frac12, \\frac12, -\\frac12)]$');
     both('$(1, 1, -1)/\\sqrt3$');
   });
+  it('the step’s quick check: the quarter turn about x then about y, Ry(90°) Rx(90°), sends x to −z, as q₂q₁ does', () => {
+    const check = readLesson('quaternions')
+      .steps.find((s) => s.id === 'composition')
+      .widgets.find((w) => w.widget === 'quick-check').props;
+    expect(check.factors).toEqual([
+      { axis: 'y', angleDeg: 90 },
+      { axis: 'x', angleDeg: 90 },
+    ]);
+    const R = mul(rodriguesMatrix(Y, 90 * deg), rodriguesMatrix(X, 90 * deg));
+    const image = [R[0], R[3], R[6]];
+    expect(maxDiff(image, [0, 0, -1])).toBeLessThan(1e-15);
+    const r = qmul(qaxis(Y, 90 * deg), qaxis(X, 90 * deg));
+    expect(maxDiff(qmul(qmul(r, [0, ...X]), qconj(r)).slice(1), image)).toBeLessThan(1e-15);
+    const C = core.matMul(core.rotationY(90 * deg), core.rotationX(90 * deg));
+    expect(maxDiff(core.matApply(C, X), image)).toBeLessThan(1e-15);
+  });
 });
 
 describe('step conversions', () => {
