@@ -5,7 +5,7 @@
 
 const W = 600;
 const H = 190;
-const LEFT = 50;
+const LEFT = 64;
 const RIGHT = 12;
 const TOP = 10;
 const BOTTOM = 26;
@@ -47,7 +47,7 @@ export function driftPlot(steps, series, formatCount) {
     (s, i) => `<polyline class="series-${s.name}" points="${steps
       .map((n, k) => `${x(n).toFixed(1)},${y(Math.abs(s.values[k])).toFixed(1)}`)
       .join(' ')}"/>
-      <text class="label-${s.name}" x="${LEFT + 10}" y="${TOP + 14 + 15 * i}">${s.label}</text>`,
+      <text class="label-${s.name}" x="${LEFT + 10}" y="${TOP + 20 + 24 * i}">${s.label}</text>`,
   );
   return `
     <line class="grid" x1="${LEFT}" x2="${LEFT}" y1="${TOP}" y2="${H - BOTTOM}"/>
