@@ -7,17 +7,18 @@
  */
 
 /** the longest a slice keeps the main thread, milliseconds (a frame at 60 Hz is 16 ms) */
-const SLICE_MS = 12;
+export const SLICE_MS = 12;
 /**
  * the least time counted per kernel, milliseconds: the browser's clock may tick by 0.1 ms, so a small n is run
  * again in further passes until its time reads to about 1 %
  */
-const MIN_MS = 40;
+export const MIN_MS = 40;
 /** items per call: enough that a call's fixed cost (~0.3 µs) does not count, few enough for short slices */
-const CHUNK = 20_000;
+export const CHUNK = 20_000;
 
 /** gives the hand back to the page: a new task, after any pending input and painting */
 const yieldToPage = () => new Promise((resolve) => setTimeout(resolve, 0));
+const clock = () => performance.now();
 
 /**
  * The kernels timed, each with how its inputs are filled from `source`, unit quaternions the core drew
@@ -74,12 +75,17 @@ function makeSource(core, seed) {
  * Runs every kernel over at least `n` items and at least MIN_MS, in slices.
  * @param {any} core
  * @param {{ n: number, seed?: number, onProgress: (fraction: number) => void,
- *   cancelled?: () => boolean }} options
+ *   cancelled?: () => boolean, now?: () => number, pause?: () => Promise<void> }} options now and pause: the
+ *   clock (milliseconds) and the hand given back to the page, performance.now and a new task unless a test gives
+ *   its own
  * @returns {Promise<{ n: number, results: Record<string, { ms: number, items: number, nsPerItem: number }>, slices: number,
  *   longestSliceMs: number } | null>} the time in each kernel, how many slices the run took and the longest one
  *   (the longest the page waited); null when cancelled (the widget was destroyed or started again)
  */
-export async function timeKernels(core, { n, seed = 1, onProgress, cancelled = () => false }) {
+export async function timeKernels(
+  core,
+  { n, seed = 1, onProgress, cancelled = () => false, now: readClock = clock, pause = yieldToPage },
+) {
   const source = makeSource(core, seed);
   const results = {};
   let slices = 0;
@@ -95,19 +101,19 @@ export async function timeKernels(core, { n, seed = 1, onProgress, cancelled = (
       const share = () => Math.min(1, items / n, ms / MIN_MS);
       while (items < n || ms < MIN_MS) {
         if (cancelled()) return null;
-        const sliceStart = performance.now();
+        const sliceStart = readClock();
         let now = sliceStart;
         while ((items < n || ms + (now - sliceStart) < MIN_MS) && now - sliceStart < SLICE_MS) {
           const count = Math.min(CHUNK, n);
           ws.runUnchecked(count);
           items += count;
-          now = performance.now();
+          now = readClock();
         }
         ms += now - sliceStart;
         slices += 1;
         longestSliceMs = Math.max(longestSliceMs, now - sliceStart);
         onProgress((k + share()) / KERNELS.length);
-        await yieldToPage();
+        await pause();
       }
       results[kernel.id] = { ms, items, nsPerItem: (1e6 * ms) / items };
     } finally {
