@@ -568,6 +568,14 @@ describe('step glm-code', () => {
     const q = [Math.cos(theta / 2), ...[1, 1, 0].map((c) => c * Math.sin(theta / 2))];
     expect(Math.hypot(...q)).toBeCloseTo(Math.sqrt(1.5), 15);
     expect(fixed(Math.sqrt(1.5), 4)).toBe('1.2247');
+    // and q p q* scales every length by ‖q‖² = 1.5
+    const rng = random(9);
+    for (let n = 0; n < 20; n++) {
+      const p = [rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)];
+      const image = qmul(qmul(q, [0, ...p]), qconj(q));
+      expect(Math.hypot(...image)).toBeCloseTo(1.5 * Math.hypot(...p), 13);
+    }
+    both('$\\lVert q \\rVert^2 = 1{,}5$');
     both('$\\sqrt{1{,}5} \\approx 1{,}2247$');
   });
 
