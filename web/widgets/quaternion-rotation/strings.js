@@ -13,8 +13,8 @@ export const STRINGS = {
     en: 'the point p, its image p′, the path from p to p′ and the axis u',
   },
   'quaternionRotation.hint': {
-    fr: 'Orange : l’axe u ; noir : p ; bleu : p′ et son chemin. Glisser : tourner la vue.',
-    en: 'Orange: the axis u; black: p; blue: p′ and its path. Drag: turn the view.',
+    fr: 'Orange : l’axe u ; noir : p ; gris : la partie vectorielle de q p ; bleu : p′ et son chemin. Glisser : tourner la vue.',
+    en: 'Orange: the axis u; black: p; grey: the vector part of q p; blue: p′ and its path. Drag: turn the view.',
   },
   'quaternionRotation.point': { fr: 'Le point p', en: 'The point p' },
   'quaternionRotation.center': { fr: 'Le centre c', en: 'The centre c' },

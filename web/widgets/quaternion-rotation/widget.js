@@ -85,8 +85,10 @@ export function mount(host, { core, props, lang, saved, save }) {
   const pMarker = makePoint({ color: 0x2b2b33, label: 'p' });
   const imageMarker = makePoint({ color: 0x1f6fd1, label: 'p′', labelColor: '#1f6fd1' });
   const centerMarker = makePoint({ radius: 0.05, color: 0xe08a00, label: 'c', labelColor: '#8a5a00' });
+  // the vector part of q p alone: for p across the axis, p turned by θ/2 only, half way to p′
+  const halfMarker = makePoint({ radius: 0.045, color: 0x8a8d96, label: 'q p', labelColor: '#5b5d66' });
   let path = null;
-  view.scene.add(frame, axisArrow, pMarker, imageMarker, centerMarker);
+  view.scene.add(frame, axisArrow, pMarker, imageMarker, centerMarker, halfMarker);
 
   const angleInput = new AngleInput({
     labelHtml: renderTex('\\theta'),
@@ -195,6 +197,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const shown = negated ? minusImage : image;
 
     pMarker.position.set(...point);
+    halfMarker.position.set(...qp.slice(1).map((c, i) => c + origin[i]));
     imageMarker.position.set(...shown);
     centerMarker.visible = aboutCenter;
     shell.$('.qrot-center').hidden = !aboutCenter; // its fields only when they count
