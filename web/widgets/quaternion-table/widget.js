@@ -60,49 +60,45 @@ export function mount(host, { core, props, lang, saved, save }) {
     sceneLabel: 'quaternionTable.scene',
     layout: `
     <div class="goal-box"></div>
-    <p class="qtable-heading" data-label="planeHeading"></p>
-    <div class="qtable-plane">
-      <svg class="qtable-svg" viewBox="${-PLANE_SIZE / 2} ${-PLANE_SIZE / 2} ${PLANE_SIZE} ${PLANE_SIZE}" role="img">
-        <title data-label="plane"></title>
-        <line class="qtable-axis" x1="${-PLANE_SIZE / 2}" y1="0" x2="${PLANE_SIZE / 2}" y2="0"></line>
-        <line class="qtable-axis" x1="0" y1="${-PLANE_SIZE / 2}" x2="0" y2="${PLANE_SIZE / 2}"></line>
-        <text class="qtable-axis-label" x="${PLANE_SIZE / 2 - 14}" y="-6">1</text>
-        <text class="qtable-axis-label" x="6" y="${-PLANE_SIZE / 2 + 14}">i</text>
-        <polyline class="qtable-arc" points=""></polyline>
-        <line class="qtable-z" x1="0" y1="0" x2="0" y2="0"></line>
-        <line class="qtable-image" x1="0" y1="0" x2="0" y2="0"></line>
-        <circle class="qtable-z-point" r="4"></circle>
-        <circle class="qtable-image-point" r="4"></circle>
-      </svg>
-      <div class="qtable-plane-controls">
-        <div class="qtable-angle"></div>
-        <p class="readout-formula" data-readout="complex"></p>
-      </div>
+    <div class="qtable-views">
+      <figure class="qtable-plane">
+        <svg class="qtable-svg" viewBox="${-PLANE_SIZE / 2} ${-PLANE_SIZE / 2} ${PLANE_SIZE} ${PLANE_SIZE}" role="img">
+          <title data-label="plane"></title>
+          <line class="qtable-axis" x1="${-PLANE_SIZE / 2}" y1="0" x2="${PLANE_SIZE / 2}" y2="0"></line>
+          <line class="qtable-axis" x1="0" y1="${-PLANE_SIZE / 2}" x2="0" y2="${PLANE_SIZE / 2}"></line>
+          <text class="qtable-axis-label" x="${PLANE_SIZE / 2 - 14}" y="-6">1</text>
+          <text class="qtable-axis-label" x="6" y="${-PLANE_SIZE / 2 + 14}">i</text>
+          <polyline class="qtable-arc" points=""></polyline>
+          <line class="qtable-z" x1="0" y1="0" x2="0" y2="0"></line>
+          <line class="qtable-image" x1="0" y1="0" x2="0" y2="0"></line>
+          <circle class="qtable-z-point" r="4"></circle>
+          <circle class="qtable-image-point" r="4"></circle>
+        </svg>
+        <figcaption data-label="planeHeading"></figcaption>
+      </figure>
+      <div class="qtable-body"><div class="scene-box"></div></div>
     </div>
+    <p class="scene-hint"></p>
+    <div class="qtable-angle"></div>
+    <p class="readout-formula" data-readout="complex"></p>
+    <p class="qtable-show"><span data-label="show"></span>${NAMES.map(
+      (name) => `<button type="button" data-show="${name}">${name}</button>`,
+    ).join('')}</p>
+    <p class="readout-line" data-readout="rotation"></p>
     <p class="qtable-heading" data-label="tableHeading"></p>
-    <div class="qtable-grid">
-      <table class="qtable-table">
-        <thead><tr><th scope="col">a \\ b</th>${NAMES.map(header).join('')}</tr></thead>
-        <tbody>${NAMES.map(
-          (a) =>
-            `<tr><th scope="row">${a}</th>${NAMES.map(
-              (b) =>
-                `<td><select data-cell="${a}·${b}"><option value="">?</option>${ANSWERS.map(
-                  (answer) => `<option value="${answer}">${spoken(answer)}</option>`,
-                ).join('')}</select></td>`,
-            ).join('')}</tr>`,
-        ).join('')}</tbody>
-      </table>
-      <div class="qtable-side">
-        <p class="readout-line" data-readout="progress"></p>
-        <p class="qtable-show"><span data-label="show"></span>${NAMES.map(
-          (name) => `<button type="button" data-show="${name}">${name}</button>`,
-        ).join('')}</p>
-        <div class="scene-box"></div>
-        <p class="scene-hint"></p>
-        <p class="readout-line" data-readout="rotation"></p>
-      </div>
-    </div>
+    <table class="qtable-table">
+      <thead><tr><th scope="col">a \\ b</th>${NAMES.map(header).join('')}</tr></thead>
+      <tbody>${NAMES.map(
+        (a) =>
+          `<tr><th scope="row">${a}</th>${NAMES.map(
+            (b) =>
+              `<td><select data-cell="${a}·${b}"><option value="">?</option>${ANSWERS.map(
+                (answer) => `<option value="${answer}">${spoken(answer)}</option>`,
+              ).join('')}</select></td>`,
+          ).join('')}</tr>`,
+      ).join('')}</tbody>
+    </table>
+    <p class="readout-line" data-readout="progress"></p>
     <div class="prediction-box"></div>
     <div class="qtable-ji" data-reveal="hidden"><p class="readout-line" data-readout="ji"></p></div>`,
   });
