@@ -108,8 +108,7 @@ function hasType(value, type) {
   if (type === 'Float64Array') return value instanceof Float64Array;
   if (type === 'Quat[]') return Array.isArray(value) && value.every((x) => hasType(x, 'Quat'));
   if (type === 'EulerSequence') return EULER_SEQUENCES.includes(value);
-  if (type === 'EulerSequence[]')
-    return Array.isArray(value) && value.every((x) => hasType(x, 'EulerSequence'));
+  if (type.endsWith('[]')) return Array.isArray(value) && value.every((x) => hasType(x, type.slice(0, -2)));
   if (type === 'EulerKind') return value === 'intrinsic' || value === 'extrinsic';
   if (type.includes("'")) return type.split(' | ').includes(JSON.stringify(value).replaceAll('"', "'"));
   const fields = TYPE_FIELDS[type];

@@ -11,7 +11,9 @@
 #include "rot/keyframes.hpp"
 #include "rot/matrix.hpp"
 #include "rot/normalization.hpp"
+#include "rot/operation_costs.hpp"
 #include "rot/quaternion.hpp"
+#include "rot/quaternion_readings.hpp"
 #include "rot/rotation_space.hpp"
 #include "rot/types.hpp"
 
