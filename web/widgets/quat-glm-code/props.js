@@ -1,4 +1,4 @@
-import { vector3 } from '../prop-types.js';
+import { bilingual, vector3 } from '../prop-types.js';
 
 export const props = {
   type: 'object',
@@ -10,8 +10,10 @@ export const props = {
     axis: { ...vector3, default: [1, 1, 0] },
     /** the angle, degrees, as the code's glm::radians(…) takes it */
     angleDeg: { type: 'number', minimum: -180, maximum: 180, default: 90 },
+    /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */
+    goal: { ...bilingual, default: null },
   },
 };
 
-/** Saved: { axis, angleDeg }. */
+/** Saved: { axis, angleDeg, done } (done: the goal reached). */
 export const saved = ['axis', 'angleDeg'];

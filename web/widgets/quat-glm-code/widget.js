@@ -6,6 +6,7 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
+import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { degToRad } from '../../controls/format/units.js';
@@ -42,11 +43,13 @@ const LABELS = {
  * slide's GLM lines with their errata marked, the corrected GLM code (a unit axis, radians, the w-first constructor
  * and the x, y, z, w memory order, the column-major value_ptr for glMultMatrixf, glRotatef in degrees), and three.js
  * (Quaternion(x, y, z, w)). The student first guesses the norm of the slide's quaternion; the verdict is the core's.
- * Props and their defaults: props.js. Saved: { axis, angleDeg }.
+ * Props and their defaults: props.js. Saved: { axis, angleDeg, done } (done: the goal reached, once the corrected
+ * code has been shown).
  */
-export function mount(host, { core, props, lang, save }) {
+export function mount(host, { core, props, lang, save, saved }) {
   let axis = props.axis;
   let angleDeg = props.angleDeg;
+  let done = saved?.done === true;
   let language = lang;
 
   const shell = widgetShell(host, {
@@ -55,6 +58,7 @@ export function mount(host, { core, props, lang, save }) {
     hint: 'glmCode.hint',
     sceneLabel: 'glmCode.scene',
     layout: `
+    <div class="goal-box"></div>
     <div class="scene-box"></div>
     <p class="scene-hint"></p>
     <div class="controls-readout">
@@ -114,6 +118,8 @@ export function mount(host, { core, props, lang, save }) {
     onReset: () => update(),
   });
   shell.$('.prediction-box').append(prediction.element);
+  const stepGoal = props.goal ? new StepGoal({ lang, text: props.goal }) : null;
+  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
 
   function update() {
     const theta = degToRad(angleDeg);
@@ -154,7 +160,9 @@ export function mount(host, { core, props, lang, save }) {
       slideNorm,
       answer: expected,
     });
-    save({ axis: [...axis], angleDeg });
+    if (shown) done = true;
+    stepGoal?.setDone(done);
+    save({ axis: [...axis], angleDeg, done });
   }
 
   function setLanguage(next) {
@@ -165,6 +173,7 @@ export function mount(host, { core, props, lang, save }) {
     angleInput.setLanguage(next);
     axisInput.setLanguage(next);
     prediction.setLanguage(next);
+    stepGoal?.setLanguage(next);
     update();
   }
 
