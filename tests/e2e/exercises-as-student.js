@@ -101,6 +101,9 @@ export function describeExercisesAsStudent({
 
     it('takes the student id', async () => {
       await gotoLesson(page, `${baseUrl}lesson.html?id=${lessonId}#${landing}`);
+      // The engine opens when the reader comes within a screen of an exercise: a long step can put its first
+      // exercise further down than that, so come to it, as a student scrolling on would.
+      await page.locator('.step-exercises').first().scrollIntoViewIfNeeded();
       const identity = page.locator('.ex-identity').first();
       await identity.waitFor();
       await identity.locator('input[name="studentId"]').fill(student.id);

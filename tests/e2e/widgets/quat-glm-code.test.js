@@ -74,7 +74,8 @@ describe('the quat-glm-code widget', () => {
     expect(v.slideNorm).toBeCloseTo(1, 14);
     expect(v.answer).toBe('one');
     expect(await code(widget, 'three')).toContain(`new Quaternion(0, 0, ${lit(q[3])}, ${lit(q[0])})`);
-    expect(await lastSaved(page)).toEqual({ axis: [0, 0, 1], angleDeg: -60 });
+    // the guess was answered, so the goal (when the step gives one) is done, and saved as such
+    expect(await lastSaved(page)).toEqual({ axis: [0, 0, 1], angleDeg: -60, done: true });
     expect(errors).toEqual([]);
     await page.close();
   });
