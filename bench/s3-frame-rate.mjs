@@ -4,8 +4,9 @@
  * the frame rate of the screen). The built widget page (dist/widget.html) mounts `hypersphere-projection` with N
  * points, N = 1000, 5000 and 20000 (its largest), in headless Chromium; the mouse drags the body, one move per
  * animation frame, and the page records the time between frames. Chromium's CPU profiler (DevTools protocol) splits
- * the main thread's busy time of the same drag into the core (the WebAssembly code and its JS glue), three.js, and
- * the rest (the widget, the page, the browser's own work on the thread). Headless Chromium draws with SwiftShader,
+ * the main thread's busy time of the same drag into the core (the WebAssembly code and its JS glue), three.js, the
+ * site's other scripts (the widget, the page) and the browser's own work on that thread (style, layout, the WebGL
+ * command stream, garbage collection: the profiler's "(program)" and "(garbage collector)"). Headless Chromium draws with SwiftShader,
  * WebGL on the CPU: the frame times include the drawing a GPU would do, so they are an upper bound of a student's.
  * A benchmark, never a test: `npm run bench` prints it; docs/benchmarks.md keeps the figures with the machine.
  */
@@ -38,19 +39,19 @@ const quantile = (values, p) => {
 function partOf(url) {
   if (url.startsWith('wasm://') || /\/rotcore-[^/]*\.js$|\/core-[^/]*\.js$/.test(url)) return 'core';
   if (/\/three-[^/]*\.js$/.test(url)) return 'three';
-  return 'rest';
+  return 'site';
 }
 
 /** Self time by part, in ms, from a CDP CPU profile (samples × their time deltas). */
 function timeByPart(profile) {
   const partOfNode = new Map(profile.nodes.map((node) => [node.id, node]));
-  const totals = { core: 0, three: 0, rest: 0, idle: 0 };
+  const totals = { core: 0, three: 0, site: 0, browser: 0, idle: 0 };
   profile.samples.forEach((id, i) => {
     const node = partOfNode.get(id);
     const ms = (profile.timeDeltas[i] ?? 0) / 1000;
     const name = node.callFrame.functionName;
     if (name === '(idle)' || name === '(program)' || name === '(garbage collector)') {
-      totals[name === '(idle)' ? 'idle' : 'rest'] += ms;
+      totals[name === '(idle)' ? 'idle' : 'browser'] += ms;
       return;
     }
     totals[partOf(node.callFrame.url)] += ms;
@@ -101,14 +102,19 @@ async function measure(context, baseUrl, count) {
   await page.close();
   const gaps = frames.slice(1).map((t, i) => t - frames[i]);
   const parts = timeByPart(profile);
-  const busy = parts.core + parts.three + parts.rest;
+  const busy = parts.core + parts.three + parts.site + parts.browser;
   return {
     count,
     frames: gaps.length,
     medianMs: quantile(gaps, 0.5),
     p95Ms: quantile(gaps, 0.95),
     fps: (1000 * gaps.length) / (frames.at(-1) - frames[0]),
-    share: { core: parts.core / busy, three: parts.three / busy, rest: parts.rest / busy },
+    share: {
+      core: parts.core / busy,
+      three: parts.three / busy,
+      site: parts.site / busy,
+      browser: parts.browser / busy,
+    },
     busyPerMoveMs: busy / MOVES,
   };
 }
@@ -135,10 +141,13 @@ console.log(
   `\nS³ view dragged (hypersphere-projection, ${MOVES} mouse moves, one per frame; headless Chromium, SwiftShader; ` +
     `${cpus().length} × ${cpus()[0]?.model.trim()})`,
 );
-console.log('| points | frames | frame time median (ms) | p95 (ms) | fps | busy per move (ms) | core | three.js | rest |');
-console.log('| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+console.log(
+  '| points | frames | frame time median (ms) | p95 (ms) | fps | main thread busy per move (ms) | core | three.js | site | browser |',
+);
+console.log('| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
 for (const r of rows)
   console.log(
     `| ${r.count} | ${r.frames} | ${r.medianMs.toFixed(1)} | ${r.p95Ms.toFixed(1)} | ${r.fps.toFixed(1)} | ` +
-      `${r.busyPerMoveMs.toFixed(2)} | ${percent(r.share.core)} | ${percent(r.share.three)} | ${percent(r.share.rest)} |`,
+      `${r.busyPerMoveMs.toFixed(2)} | ${percent(r.share.core)} | ${percent(r.share.three)} | ` +
+      `${percent(r.share.site)} | ${percent(r.share.browser)} |`,
   );

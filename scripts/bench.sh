@@ -12,3 +12,5 @@ node bench/grader-bench.mjs
 # The built site's page loads in headless Chromium (bench/page-load.mjs).
 npx vite build --logLevel warn
 node bench/page-load.mjs
+# The S³ view dragged with 1000, 5000 and 20000 points: frame times and where the main thread's time goes.
+node bench/s3-frame-rate.mjs
