@@ -12,20 +12,16 @@ import { fileURLToPath } from 'node:url';
 import { engine as loadEngine } from '../core/load.js';
 import { MISTAKES } from './rodrigues-mistakes.js';
 import { readLesson } from './course-files.js';
-import { answerMarkdown, fillTemplate } from '../../web/exercises/values.js';
-import { attachFeedback } from '../../web/exercises/feedback.js';
+import { describeLessonExercises } from './lesson-exercises-kit.js';
 import { courseDefinition } from '../../web/grader/course.js';
 import { makeSubmission } from '../../web/grader/submission.js';
-import table from '../../lessons/misconceptions.json';
 
 const lesson = readLesson('rodrigues');
 const SEEDS = 60;
 
 let engine;
-let kinds;
 beforeAll(async () => {
   engine = await loadEngine();
-  kinds = new Map(engine.kinds().map((k) => [k.kind, k]));
 });
 
 it('has at least six exercises on six kinds, for the steps that teach them', () => {
@@ -35,60 +31,14 @@ it('has at least six exercises on six kinds, for the steps that teach them', () 
   expect(half?.kind).toBe('axis-angle-from-matrix');
 });
 
-describe.each(lesson.exercises.map((e) => [e.id, e]))('%s', (_id, exercise) => {
-  const paramsOf = () => ({ ...kinds.get(exercise.kind).params, ...(exercise.params ?? {}) });
-  const seedOf = (i) => engine.deriveSeed('rodrigues-test', `student-${i}`, exercise.id, 0);
-
-  it('states the tolerance it is graded with, in both languages', () => {
-    const p = paramsOf();
-    if ('tolerance' in p) {
-      expect(exercise.statement.en).toContain(`within ${p.tolerance}`);
-      expect(exercise.statement.fr).toContain(`à ${String(p.tolerance).replace('.', ',')} près`);
-    }
-    if ('toleranceDeg' in p) {
-      expect(exercise.statement.en).toContain(`within ${p.toleranceDeg}°`);
-      expect(exercise.statement.fr).toContain(`à ${String(p.toleranceDeg).replace('.', ',')}° près`);
-    }
-  });
-
-  it('renders its worked solution with the answer typeset, never as raw data', () => {
-    for (let i = 0; i < 12; i++) {
-      const v = engine.generate(exercise.kind, exercise.params ?? {}, seedOf(i));
-      for (const lang of ['fr', 'en']) {
-        const answer = answerMarkdown(v.answer, v.expected, lang, exercise.options);
-        const text = fillTemplate(exercise.solution[lang].replaceAll('{{answer}}', answer), v.values, lang);
-        expect(text).not.toMatch(/"fields"|\{\{|undefined|NaN/);
-      }
-    }
-  });
-
-  it(`names each mistake built from the statement, over ${SEEDS} variants, with words for it`, () => {
-    const fired = new Set();
-    for (let i = 0; i < SEEDS; i++) {
-      const seed = seedOf(i);
-      const v = engine.generate(exercise.kind, exercise.params ?? {}, seed);
-      for (const [code, submission] of Object.entries(MISTAKES[exercise.kind](v.values, v.expected))) {
-        const r = engine.grade(
-          exercise.kind,
-          exercise.params ?? {},
-          seed,
-          submission,
-          exercise.partialCredit ?? {},
-        );
-        // a constructed mistake may happen to build the right answer (radians that land on the same rotation)
-        if (r.correct) continue;
-        expect(r.misconception, `${code} ${JSON.stringify(v.values)}`).toBe(code);
-        expect(r.score).toBe(exercise.partialCredit?.[code] ?? 0);
-        const words = attachFeedback(table, r, exercise).explanation;
-        expect(words?.fr && words?.en, code).toBeTruthy();
-        if (exercise.feedback?.[code]) expect(words).toEqual(exercise.feedback[code]);
-        fired.add(code);
-      }
-    }
-    const possible = new Set(kinds.get(exercise.kind).misconceptions);
-    if (exercise.params?.halfTurn) possible.delete('acos-axis-sign'); // a half turn is its own inverse
-    expect([...fired].sort()).toEqual([...possible].sort());
-  });
+describeLessonExercises({
+  lesson,
+  engine: () => engine,
+  mistakes: MISTAKES,
+  seeds: SEEDS,
+  mistakeMayBeRight: true,
+  // a half turn is its own inverse: the axis's sign cannot be wrong
+  cannotFire: (exercise) => (exercise.params?.halfTurn ? ['acos-axis-sign'] : []),
 });
 
 describe('exact forms, as the statements invite', () => {

@@ -17,20 +17,15 @@ import {
   rotationOfPoint,
 } from './rotation-space-mistakes.js';
 import { readLesson } from './course-files.js';
-import { answerMarkdown, fillTemplate } from '../../web/exercises/values.js';
-import { attachFeedback } from '../../web/exercises/feedback.js';
+import { describeLessonExercises } from './lesson-exercises-kit.js';
 import { courseDefinition } from '../../web/grader/course.js';
 import { makeSubmission } from '../../web/grader/submission.js';
-import table from '../../lessons/misconceptions.json';
 
 const lesson = readLesson('rotation-space');
-const SEEDS = 80;
 
 let engine;
-let kinds;
 beforeAll(async () => {
   engine = await loadEngine();
-  kinds = new Map(engine.kinds().map((k) => [k.kind, k]));
 });
 
 it('has seven exercises on seven kinds, each in a step of the lesson', () => {
@@ -40,70 +35,10 @@ it('has seven exercises on seven kinds, each in a step of the lesson', () => {
   for (const e of lesson.exercises) expect(steps.has(e.step), `${e.id} in ${e.step}`).toBe(true);
 });
 
-describe.each(lesson.exercises.map((e) => [e.id, e]))('%s', (_id, exercise) => {
-  const paramsOf = () => ({ ...kinds.get(exercise.kind).params, ...(exercise.params ?? {}) });
-  const seedOf = (i) => engine.deriveSeed('rotation-space-test', `student-${i}`, exercise.id, 0);
-  const variant = (i) => engine.generate(exercise.kind, exercise.params ?? {}, seedOf(i));
-
-  it('states the tolerance it is graded with, in both languages', () => {
-    const p = paramsOf();
-    if ('tolerance' in p) {
-      expect(exercise.statement.en).toContain(`within ${p.tolerance}`);
-      expect(exercise.statement.fr).toContain(`à ${String(p.tolerance).replace('.', ',')} près`);
-    }
-    if ('toleranceDeg' in p) {
-      expect(exercise.statement.en).toContain(`within ${p.toleranceDeg}°`);
-      expect(exercise.statement.fr).toContain(`à ${String(p.toleranceDeg).replace('.', ',')}° près`);
-    }
-  });
-
-  it('renders its statement and worked solution with every value typeset, never as raw data', () => {
-    for (let i = 0; i < 12; i++) {
-      const v = variant(i);
-      for (const lang of ['fr', 'en']) {
-        const answer = answerMarkdown(v.answer, v.expected, lang, exercise.options);
-        const text = fillTemplate(exercise.solution[lang].replaceAll('{{answer}}', answer), v.values, lang);
-        expect(text).not.toMatch(/"fields"|\{\{|undefined|NaN/);
-        expect(fillTemplate(exercise.statement[lang], v.values, lang)).not.toMatch(/\{\{|undefined|NaN/);
-      }
-    }
-  });
-
-  it('has words for every choice it can offer', () => {
-    if (kinds.get(exercise.kind).answer !== 'choice') return;
-    for (let i = 0; i < 30; i++)
-      for (const option of variant(i).answer.options) {
-        expect(exercise.options?.[option]?.fr, option).toBeTruthy();
-        expect(exercise.options?.[option]?.en, option).toBeTruthy();
-      }
-  });
-
-  it(`names each mistake built from the statement, over ${SEEDS} variants, with words for it`, () => {
-    const fired = new Set();
-    for (let i = 0; i < SEEDS; i++) {
-      const seed = seedOf(i);
-      const v = engine.generate(exercise.kind, exercise.params ?? {}, seed);
-      const right = engine.grade(exercise.kind, exercise.params ?? {}, seed, v.expected, {});
-      expect(right).toMatchObject({ status: 'graded', correct: true, misconception: null });
-      for (const [code, submission] of Object.entries(MISTAKES[exercise.kind](v.values))) {
-        const r = engine.grade(
-          exercise.kind,
-          exercise.params ?? {},
-          seed,
-          submission,
-          exercise.partialCredit ?? {},
-        );
-        expect(r.correct, `${code} ${JSON.stringify(v.values)}`).toBe(false);
-        expect(r.misconception, `${code} ${JSON.stringify(v.values)}`).toBe(code);
-        expect(r.score).toBe(exercise.partialCredit?.[code] ?? 0);
-        const words = attachFeedback(table, r, exercise).explanation;
-        expect(words?.fr && words?.en, code).toBeTruthy();
-        if (exercise.feedback?.[code]) expect(words).toEqual(exercise.feedback[code]);
-        fired.add(code);
-      }
-    }
-    expect([...fired].sort()).toEqual([...kinds.get(exercise.kind).misconceptions].sort());
-  });
+describeLessonExercises({
+  lesson,
+  engine: () => engine,
+  mistakes: MISTAKES,
 });
 
 describe('what the variants are, checked independently', () => {
