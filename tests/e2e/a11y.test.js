@@ -7,7 +7,7 @@ import { createRequire } from 'node:module';
 import { readdirSync, readFileSync, existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { gotoLesson, launchBrowser, openPage } from './browser.js';
-import { lessonAddress, readyLessons } from './course.js';
+import { findWidget, lessonAddress, readyLessons } from './course.js';
 import { loadExerciseEngine } from '../../web/core/exercise-engine.js';
 import { detailsJson, gradeClass } from '../../web/grader/gradebook.js';
 import { course, studentSubmission } from '../grader/fixtures.js';
@@ -122,7 +122,13 @@ describe('axe-core finds no serious or critical violation', () => {
     await page.close();
   });
 
-  it.each(WIDGET_NAMES)('on the widget page of %s', async (name) => {
+  // A widget a ready lesson uses is checked on that lesson's page above, mounted with the lesson's props, in both
+  // languages: its own page is checked only when no lesson has it yet (CI's time goes to checks that can differ),
+  // and the widget page itself once, with the first widget.
+  const widgetPages = [
+    ...new Set([WIDGET_NAMES[0], ...WIDGET_NAMES.filter((name) => findWidget(name) === null)]),
+  ];
+  it.each(widgetPages)('on the widget page of %s', async (name) => {
     const { page } = await openPage(browser.context);
     await page.goto(`${baseUrl}widget.html?${new URLSearchParams({ name, props: '{}', lang: 'fr' })}`);
     await page.waitForSelector('main[data-ready="true"]', { timeout: 10_000 });
