@@ -11,7 +11,7 @@ import {
   rotationFromNumbers,
 } from '../../web/converter/rotation-input.js';
 import { orderInDoubt, quaternionInOrder } from '../../web/converter/quaternion-order.js';
-import { STRINGS } from '../../web/i18n/strings.js';
+import { STRINGS, loadPageStrings } from '../../web/i18n/strings.js';
 import { diffUpToSign } from '../core/reference.js';
 
 const quatClose = (a, b, tolerance) => diffUpToSign(a, b) < tolerance;
@@ -169,7 +169,8 @@ describe('hostile input gets a message, never a number', () => {
     expect(rotationFromAxisAngle(core, [0, 0, 0], 90, 'deg')).toMatchObject({ key: 'zeroAxis' });
     expect(rotationFromEuler(core, 'ZYX', 'intrinsic', [1, 2], 'rad')).toMatchObject({ key: 'count' });
   });
-  it('every message key the parser and the input can return has both languages', () => {
+  it('every message key the parser and the input can return has both languages', async () => {
+    await loadPageStrings('converter'); // the page's own table, which only the converter page loads
     for (const code of ['empty', 'tooLong', 'unclosedCall', 'noNumber', 'badNumber', 'ragged'])
       expect(STRINGS[`converter.paste.${code}`], code).toHaveProperty('en');
     for (const key of [

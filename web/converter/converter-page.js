@@ -2,6 +2,7 @@ import '../styles/site.css';
 import './converter.css';
 import { getStore } from '../state/store.js';
 import { t } from '../i18n/i18n.js';
+import { loadPageStrings } from '../i18n/strings.js';
 import { applyDocumentLanguage, currentLanguage } from '../app/language.js';
 import { mountSiteHeader, renderSiteFooter } from '../app/site-header.js';
 import { getCore } from '../app/core.js';
@@ -386,6 +387,8 @@ function refresh() {
   history.replaceState(null, '', encodeState(state));
 }
 
+// The page's words first (they come with it, not with every page), then the page, then the core's numbers.
+await loadPageStrings('converter');
 build();
 getCore().then((loaded) => {
   core = loaded;

@@ -31,7 +31,7 @@ const list = (values) => values.map(codeNumber).join(', ');
 
 /**
  * @typedef {{ library: string, language: string, noteKey: string, code: string }} Snippet
- *   noteKey: the convention spelled out, a key of web/i18n/strings/converter.js
+ *   noteKey: the convention spelled out, a key of web/converter/strings.js
  */
 
 /**

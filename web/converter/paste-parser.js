@@ -42,7 +42,7 @@ export const SOURCE_NAMES = Object.freeze({
  * @typedef {{ ok: true, numbers: number[], rows: number[][] | null, source: string, order: 'wxyz'|'xyzw'|null }}
  *   Parsed rows: the numbers grouped as the text grouped them (lines or inner brackets), when it did
  * @typedef {{ ok: false, code: string, params: Record<string, string|number>, refusal?: object }} ParseError
- *   code: a key under `converter.paste.` in web/i18n/strings/converter.js
+ *   code: a key under `converter.paste.` in web/converter/strings.js
  */
 
 /**

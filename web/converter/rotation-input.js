@@ -4,7 +4,7 @@ import { quaternionInOrder } from './quaternion-order.js';
 /**
  * Numbers read from a field (paste-parser.js), turned into the one rotation the page shows, by the core. Each field
  * says what its numbers are; the paste box at the top guesses from their count. Every refusal is a message key under
- * `converter.input.` (web/i18n/strings/converter.js) with its parameters, never a throw: the page shows it at the
+ * `converter.input.` (web/converter/strings.js) with its parameters, never a throw: the page shows it at the
  * field.
  */
 

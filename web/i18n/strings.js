@@ -75,6 +75,8 @@ const PART_TABLES = import.meta.glob(['./strings/*.js', '../controls/*/strings.j
 // A widget's words come with its code (web/widgets/registry.js loads both): a lesson page carries the words of the
 // widgets it mounts, not those of the whole course (issue 11).
 const WIDGET_TABLES = import.meta.glob('../widgets/*/strings.js', { import: 'STRINGS' });
+// A page's own words come with that page (the converter's: web/converter/strings.js), not with every page.
+const PAGE_TABLES = import.meta.glob('../converter/strings.js', { import: 'STRINGS' });
 
 /** @type {Record<string, {fr: string, en: string}>} */
 export const STRINGS = { ...SITE_STRINGS };
@@ -103,11 +105,31 @@ export function loadWidgetStrings(name) {
   return widgetLoads.get(name);
 }
 
-/** Adds every widget's strings (the strings test reads the whole table). @returns {Promise<void>} */
+const pageLoads = new Map();
+/**
+ * Adds a page's own strings to the table, once.
+ * @param {string} name the page's folder under web/ (`converter`)
+ * @returns {Promise<void>}
+ */
+export function loadPageStrings(name) {
+  const file = `../${name}/strings.js`;
+  if (!PAGE_TABLES[file]) return Promise.reject(new Error(`no strings for the page ${name}`));
+  if (!pageLoads.has(name))
+    pageLoads.set(
+      name,
+      PAGE_TABLES[file]().then((table) => merge(file, table)),
+    );
+  return pageLoads.get(name);
+}
+
+/** Adds every widget's and every page's strings (the strings test reads the whole table). @returns {Promise<void>} */
 export async function loadAllWidgetStrings() {
-  await Promise.all(
-    Object.keys(WIDGET_TABLES).map((file) =>
+  await Promise.all([
+    ...Object.keys(WIDGET_TABLES).map((file) =>
       loadWidgetStrings(file.slice('../widgets/'.length, -'/strings.js'.length)),
     ),
-  );
+    ...Object.keys(PAGE_TABLES).map((file) =>
+      loadPageStrings(file.slice('../'.length, -'/strings.js'.length)),
+    ),
+  ]);
 }

@@ -1,11 +1,10 @@
-/** The rotation converter's strings (web/converter.html, web/converter/). */
+/**
+ * The rotation converter's own strings (web/converter.html, web/converter/): loaded by its page only
+ * (web/i18n/strings.js, loadPageStrings), not carried by every page. The two that every page shows (the footer's
+ * link, the home page's) are in web/i18n/strings/converter-link.js.
+ */
 export const STRINGS = {
   'converter.title': { fr: 'Convertisseur de rotations', en: 'Rotation converter' },
-  'converter.link': { fr: 'Convertisseur de rotations', en: 'Rotation converter' },
-  'converter.homeLink': {
-    fr: 'Une rotation à convertir ? Le convertisseur lit toutes ses formes, dans toutes les conventions.',
-    en: 'A rotation to convert? The converter reads it in every form and every convention.',
-  },
   'converter.intro': {
     fr: 'Collez ou tapez une rotation sous n’importe quelle forme : toutes les autres se mettent à jour. Chaque nombre vient du cœur de calcul du cours (C++ compilé en WebAssembly).',
     en: 'Paste or type a rotation in any form: every other one updates. Every number comes from the course’s rotation core (C++ compiled to WebAssembly).',
