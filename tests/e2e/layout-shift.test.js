@@ -104,13 +104,19 @@ const settle = (page) =>
       }),
   );
 
-/** Opens a lesson in French with a fresh setting, at `viewport`. */
-async function openLesson(viewport, id, hash = '') {
+/**
+ * Opens a lesson in French with a fresh setting, at `viewport`, with every widget mounted (gotoLesson), or, with
+ * `asReader`, as a reader's browser does: the page ready, the widgets near the landing mounted, the others not yet.
+ */
+async function openLesson(viewport, id, hash = '', { asReader = false } = {}) {
   const { page, errors } = await openPage(browser.context);
   await page.setViewportSize(viewport);
   await page.addInitScript(recordShifts);
   await page.addInitScript(() => localStorage.clear());
-  await gotoLesson(page, `${lessonAddress(baseUrl, id)}${hash}`);
+  if (asReader) {
+    await page.goto(`${lessonAddress(baseUrl, id)}${hash}`);
+    await page.waitForSelector('main[data-ready="true"]', { timeout: 30_000 });
+  } else await gotoLesson(page, `${lessonAddress(baseUrl, id)}${hash}`);
   return { page, errors };
 }
 
@@ -194,7 +200,9 @@ describe.each(VIEWPORTS)('at the %s size', (size, viewport) => {
   it.each(LESSONS.map((l) => [l.id, l.lesson.steps.at(-1).id]))(
     '%s: a deep link (#%s) lands on its step',
     async (id, stepId) => {
-      const { page } = await openLesson(viewport, id, `#${stepId}`);
+      // as a reader follows the link: mounting every widget at once (as a printout does) is not what a reader's
+      // landing meets, and its burst of growth above the step is what scroll anchoring may follow a few px late
+      const { page } = await openLesson(viewport, id, `#${stepId}`, { asReader: true });
       // Panels near the step may be opening (the engine arrives when it arrives, later on a loaded machine): the
       // landing is judged once they have, and the page has stopped moving (their own test is the one above).
       await page.waitForFunction(() =>
