@@ -3,18 +3,11 @@
 // misconception the exercise can meet is fired by a mistake built here from the statement's values with the
 // reference maths of tests/core/reference.js (not the kinds' C++) and gets its words; the variants are what the
 // issue asks for (a trace near −1, w < 0, quaternions that are not unit); and `npm run grade` grades the lesson.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { engine as loadEngine } from '../core/load.js';
 import { MISTAKES } from './quaternions-mistakes.js';
 import { readLesson } from './course-files.js';
-import { describeLessonExercises } from './lesson-exercises-kit.js';
-import { courseDefinition } from '../../web/grader/course.js';
-import { makeSubmission } from '../../web/grader/submission.js';
+import { describeGradingByNpm, describeLessonExercises } from './lesson-exercises-kit.js';
 
 const lesson = readLesson('quaternions');
 
@@ -103,57 +96,9 @@ describe('what the variants are, checked independently', () => {
   });
 });
 
-describe('npm run grade on the course as configured', () => {
-  let dir;
-  afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
-
-  // The grader runs as a child process: on a loaded machine it takes seconds.
-  it('grades submissions of lesson 5: right answers score the points, a misconception is named', () => {
-    const root = new URL('../../', import.meta.url);
-    const config = JSON.parse(readFileSync(new URL('course.json', root), 'utf8'));
-    expect(config.lessons).toContain('quaternions');
-    const course = courseDefinition(
-      config,
-      Object.fromEntries(config.lessons.map((id) => [id, readLesson(id)])),
-    );
-    const ours = course.exercises.filter((e) => e.lessonId === 'quaternions');
-    expect(ours.length).toBe(lesson.exercises.length);
-    const submissionOf = (student, answer) =>
-      makeSubmission({
-        courseId: config.id,
-        student,
-        appVersion: 'test',
-        coreVersion: engine.version,
-        now: new Date('2026-12-15T10:00:00Z'),
-        exercises: ours.map((ex) => {
-          const seed = engine.deriveSeed(config.id, student.id, ex.key, 0);
-          const v = engine.generate(ex.kind, ex.params, seed);
-          return {
-            lessonId: ex.lessonId,
-            exerciseId: ex.exerciseId,
-            attempts: [{ submission: answer(ex, v), at: '2026-12-15T09:00:00Z' }],
-          };
-        }),
-      });
-    dir = mkdtempSync(join(tmpdir(), 'grade-quaternions-'));
-    const right = submissionOf({ id: 'e300', name: 'Ana' }, (_ex, v) => v.expected);
-    // Bob takes the conjugate for the inverse.
-    const bob = submissionOf({ id: 'e301', name: 'Bob' }, (ex, v) =>
-      ex.exerciseId === 'quat-inverse' ? MISTAKES[ex.kind](v.values)['conjugate-for-inverse'] : v.expected,
-    );
-    writeFileSync(join(dir, 'ana.json'), JSON.stringify(right));
-    writeFileSync(join(dir, 'bob.json'), JSON.stringify(bob));
-    const bin = fileURLToPath(new URL('bin/grade-submissions.js', root));
-    const out = join(dir, 'out');
-    const r = spawnSync(process.execPath, [bin, '--quiet', '--out', out, dir], { encoding: 'utf8' });
-    expect(r.status, r.stderr).toBe(0);
-    const points = (id) => ours.find((e) => e.exerciseId === id).points;
-    const gradebook = readFileSync(join(out, 'gradebook.csv'), 'utf8').split('\r\n');
-    const total = ours.reduce((s, e) => s + e.points, 0);
-    const row = (id) => gradebook.find((l) => l.startsWith(`${id},`));
-    expect(row('e300')).toBe(`e300,Ana,${total}`);
-    expect(row('e301')).toBe(`e301,Bob,${total - points('quat-inverse')}`);
-    const details = readFileSync(join(out, 'details.csv'), 'utf8');
-    expect(details).toMatch(/e301,.*,quaternions\/quat-inverse,.*conjugate-for-inverse/);
-  }, 60_000);
+describeGradingByNpm({
+  lesson,
+  engine: () => engine,
+  mistakes: MISTAKES,
+  mistaken: { exerciseId: 'quat-inverse', code: 'conjugate-for-inverse' },
 });

@@ -3,12 +3,7 @@
 // misconception the exercise can meet is fired by a mistake built here from the statement's values with the
 // reference maths of tests/core/reference.js (not the kinds' C++) and gets its words, every choice has its words;
 // and `npm run grade` (bin/grade-submissions.js, on the real course.json and lessons/) grades a class's submissions.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { engine as loadEngine } from '../core/load.js';
 import {
   MISTAKES,
@@ -17,9 +12,7 @@ import {
   rotationOfPoint,
 } from './rotation-space-mistakes.js';
 import { readLesson } from './course-files.js';
-import { describeLessonExercises } from './lesson-exercises-kit.js';
-import { courseDefinition } from '../../web/grader/course.js';
-import { makeSubmission } from '../../web/grader/submission.js';
+import { describeGradingByNpm, describeLessonExercises } from './lesson-exercises-kit.js';
 
 const lesson = readLesson('rotation-space');
 
@@ -121,59 +114,9 @@ describe('exact forms, as the statements invite', () => {
   });
 });
 
-describe('npm run grade on the course as configured', () => {
-  let dir;
-  afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
-
-  it('grades submissions of lesson 4: right answers score the points, a misconception is named', () => {
-    const root = new URL('../../', import.meta.url);
-    const config = JSON.parse(readFileSync(new URL('course.json', root), 'utf8'));
-    expect(config.lessons).toContain('rotation-space');
-    const course = courseDefinition(
-      config,
-      Object.fromEntries(config.lessons.map((id) => [id, readLesson(id)])),
-    );
-    const ours = course.exercises.filter((e) => e.lessonId === 'rotation-space');
-    expect(ours.length).toBe(lesson.exercises.length);
-    const submissionOf = (student, answer) =>
-      makeSubmission({
-        courseId: config.id,
-        student,
-        appVersion: 'test',
-        coreVersion: engine.version,
-        now: new Date('2026-12-15T10:00:00Z'),
-        exercises: ours.map((ex) => {
-          const seed = engine.deriveSeed(config.id, student.id, ex.key, 0);
-          const v = engine.generate(ex.kind, ex.params, seed);
-          return {
-            lessonId: ex.lessonId,
-            exerciseId: ex.exerciseId,
-            attempts: [{ submission: answer(ex, v), at: '2026-12-15T09:00:00Z' }],
-          };
-        }),
-      });
-    dir = mkdtempSync(join(tmpdir(), 'grade-rotation-space-'));
-    const right = submissionOf({ id: 'e200', name: 'Ana' }, (_ex, v) => v.expected);
-    // Bob measures the distance between rotations on their Euler triples.
-    const bob = submissionOf({ id: 'e201', name: 'Bob' }, (ex, v) =>
-      ex.exerciseId === 'rotation-distance' ? MISTAKES[ex.kind](v.values)['euler-distance'] : v.expected,
-    );
-    writeFileSync(join(dir, 'ana.json'), JSON.stringify(right));
-    writeFileSync(join(dir, 'bob.json'), JSON.stringify(bob));
-    const bin = fileURLToPath(new URL('bin/grade-submissions.js', root));
-    const out = join(dir, 'out');
-    const r = spawnSync(process.execPath, [bin, '--quiet', '--out', out, dir], { encoding: 'utf8' });
-    expect(r.status, r.stderr).toBe(0);
-    const points = (id) => ours.find((e) => e.exerciseId === id).points;
-    const gradebook = readFileSync(join(out, 'gradebook.csv'), 'utf8').split('\r\n');
-    const header = gradebook[0].split(',');
-    const total = ours.reduce((s, e) => s + e.points, 0);
-    expect(header.length).toBeGreaterThan(2);
-    const row = (id) => gradebook.find((l) => l.startsWith(`${id},`));
-    // other lessons' exercises were not submitted: each student's total is this lesson's share
-    expect(row('e200')).toBe(`e200,Ana,${total}`);
-    expect(row('e201')).toBe(`e201,Bob,${total - points('rotation-distance')}`);
-    const details = readFileSync(join(out, 'details.csv'), 'utf8');
-    expect(details).toMatch(/e201,.*,rotation-space\/rotation-distance,.*euler-distance/);
-  });
+describeGradingByNpm({
+  lesson,
+  engine: () => engine,
+  mistakes: MISTAKES,
+  mistaken: { exerciseId: 'rotation-distance', code: 'euler-distance' },
 });

@@ -4,19 +4,12 @@
 // tests/core/reference.js (not the kinds' C++) and gets its words, every choice has its words; the variants are what
 // the lesson needs (q₀·q₁ < 0 in about half, exact components); and `npm run grade` (bin/grade-submissions.js, on the
 // real course.json and lessons/) grades a class's submissions of the lesson.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { engine as loadEngine } from '../core/load.js';
 import { MISTAKES, rotationAngle, slerpRow, slerpTowards } from './slerp-mistakes.js';
 import { readLesson } from './course-files.js';
-import { describeLessonExercises } from './lesson-exercises-kit.js';
+import { describeGradingByNpm, describeLessonExercises } from './lesson-exercises-kit.js';
 import { numberTex } from '../../web/exercises/values.js';
-import { courseDefinition } from '../../web/grader/course.js';
-import { makeSubmission } from '../../web/grader/submission.js';
 
 const lesson = readLesson('slerp');
 const dot4 = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
@@ -93,56 +86,9 @@ describe('what the variants are, checked independently', () => {
   });
 });
 
-describe('npm run grade on the course as configured', () => {
-  let dir;
-  afterAll(() => dir && rmSync(dir, { recursive: true, force: true }));
-
-  it('grades submissions of lesson 6: right answers score the points, a misconception is named', () => {
-    const root = new URL('../../', import.meta.url);
-    const config = JSON.parse(readFileSync(new URL('course.json', root), 'utf8'));
-    expect(config.lessons).toContain('slerp');
-    const course = courseDefinition(
-      config,
-      Object.fromEntries(config.lessons.map((id) => [id, readLesson(id)])),
-    );
-    const ours = course.exercises.filter((e) => e.lessonId === 'slerp');
-    expect(ours.length).toBe(lesson.exercises.length);
-    const submissionOf = (student, answer) =>
-      makeSubmission({
-        courseId: config.id,
-        student,
-        appVersion: 'test',
-        coreVersion: engine.version,
-        now: new Date('2026-12-15T10:00:00Z'),
-        exercises: ours.map((ex) => {
-          const seed = engine.deriveSeed(config.id, student.id, ex.key, 0);
-          const v = engine.generate(ex.kind, ex.params, seed);
-          return {
-            lessonId: ex.lessonId,
-            exerciseId: ex.exerciseId,
-            attempts: [{ submission: answer(ex, v), at: '2026-12-15T09:00:00Z' }],
-          };
-        }),
-      });
-    dir = mkdtempSync(join(tmpdir(), 'grade-slerp-'));
-    const right = submissionOf({ id: 'e300', name: 'Ana' }, (_ex, v) => v.expected);
-    // Bob gives the LERP point's norm as 1.
-    const bob = submissionOf({ id: 'e301', name: 'Bob' }, (ex, v) =>
-      ex.exerciseId === 'lerp-norm' ? MISTAKES[ex.kind](v.values)['lerp-unnormalized'] : v.expected,
-    );
-    writeFileSync(join(dir, 'ana.json'), JSON.stringify(right));
-    writeFileSync(join(dir, 'bob.json'), JSON.stringify(bob));
-    const bin = fileURLToPath(new URL('bin/grade-submissions.js', root));
-    const out = join(dir, 'out');
-    const r = spawnSync(process.execPath, [bin, '--quiet', '--out', out, dir], { encoding: 'utf8' });
-    expect(r.status, r.stderr).toBe(0);
-    const points = (id) => ours.find((e) => e.exerciseId === id).points;
-    const gradebook = readFileSync(join(out, 'gradebook.csv'), 'utf8').split('\r\n');
-    const total = ours.reduce((s, e) => s + e.points, 0);
-    const row = (id) => gradebook.find((l) => l.startsWith(`${id},`));
-    expect(row('e300')).toBe(`e300,Ana,${total}`);
-    expect(row('e301')).toBe(`e301,Bob,${total - points('lerp-norm')}`);
-    const details = readFileSync(join(out, 'details.csv'), 'utf8');
-    expect(details).toMatch(/e301,.*,slerp\/lerp-norm,.*lerp-unnormalized/);
-  });
+describeGradingByNpm({
+  lesson,
+  engine: () => engine,
+  mistakes: MISTAKES,
+  mistaken: { exerciseId: 'lerp-norm', code: 'lerp-unnormalized' },
 });
