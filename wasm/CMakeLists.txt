@@ -75,7 +75,7 @@ if(EMSCRIPTEN)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
   list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp)
   add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
-    bindings/glue.cpp bindings/interpolation_batch.cpp)
+    bindings/glue.cpp bindings/interpolation_batch.cpp bindings/module_numbers.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
   # CMAKE_CXX_FLAGS_RELEASE's -O3 comes first on the line; this -Oz wins (the batch objects above never see it).
   target_compile_options(rotcore_wasm PRIVATE -Oz -fwasm-exceptions -Wall -Wextra)

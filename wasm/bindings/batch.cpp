@@ -1,10 +1,9 @@
 #include "batch.hpp"
 
-#include <emscripten/val.h>
-
 #include <cmath>
 #include <vector>
 
+#include "module_numbers.hpp"
 #include "rot/batch.hpp"
 #include "rot/batch_matrix.hpp"
 #include "rot/rot.hpp"
@@ -66,56 +65,48 @@ void randomQuatsEulerUniform(const std::string& seq, Address out, int n, double 
 
 namespace {
 Quat quatAt(const double* p, size_t i) { return quat(p[4 * i], p[4 * i + 1], p[4 * i + 2], p[4 * i + 3]); }
-void put(double* out, size_t i, const Quat& q) {
-  out[4 * i] = q.w, out[4 * i + 1] = q.x, out[4 * i + 2] = q.y, out[4 * i + 3] = q.z;
-}
 }  // namespace
 
-namespace {
-std::vector<double> small;  // result of the two val-based entries; copied by the facade at once
-
-std::vector<double> numbers(const val& array, const char* what, size_t stride) {
-  if (!array.instanceof (val::global("Float64Array")))
-    throw InvalidInput(std::string(what) + " must be a Float64Array");
-  std::vector<double> v = emscripten::convertJSArrayToNumberVector<double>(array);
-  if (v.size() % stride != 0)
-    throw InvalidInput(std::string(what) + " must hold a multiple of " + std::to_string(stride) + " numbers");
-  return v;
-}
-}  // namespace
-
-val angularSpeedAlong(const std::string& method, const val& q0Js, const val& q1Js, int samples) {
-  const auto q0 = numbers(q0Js, "q0", 4), q1 = numbers(q1Js, "q1", 4);
-  if (q0.size() != 4 || q1.size() != 4) throw InvalidInput("q0 and q1 must be one quaternion each");
-  small = rot::angularSpeedAlong(parseInterpolationMethod(method), quatAt(q0.data(), 0), quatAt(q1.data(), 0),
-                                 samples);
-  return val(emscripten::typed_memory_view(small.size(), small.data()));
+Address angularSpeedAlong(const std::string& method, Address q0, int q0Count, Address q1, int q1Count,
+                          int samples) {
+  const Numbers a = numbersAt(q0, q0Count, "q0", 4), b = numbersAt(q1, q1Count, "q1", 4);
+  if (a.size != 4 || b.size != 4) throw InvalidInput("q0 and q1 must be one quaternion each");
+  const std::vector<double> speeds =
+      rot::angularSpeedAlong(parseInterpolationMethod(method), quatAt(a.data, 0), quatAt(b.data, 0), samples);
+  Result& r = result();
+  r.begin();
+  r.push(speeds.begin(), speeds.end());
+  return r.done();
 }
 
-val dualQuatBlend(const val& dqsJs, const val& weightsJs) {
-  const auto d = numbers(dqsJs, "dqs", 8), w = numbers(weightsJs, "weights", 1);
-  std::vector<DualQuat> dqs(d.size() / 8);
-  for (size_t i = 0; i < dqs.size(); ++i) dqs[i] = {quatAt(d.data(), 2 * i), quatAt(d.data(), 2 * i + 1)};
-  const DualQuat r = rot::dualQuatBlend(dqs, w);
-  small.assign(8, 0.0);
-  put(small.data(), 0, r.real);
-  put(small.data(), 1, r.dual);
-  return val(emscripten::typed_memory_view(8, small.data()));
+Address dualQuatBlend(Address dqsAddress, int dqsCount, Address weightsAddress, int weightsCount) {
+  const Numbers d = numbersAt(dqsAddress, dqsCount, "dqs", 8);
+  const Numbers w = numbersAt(weightsAddress, weightsCount, "weights", 1);
+  std::vector<DualQuat> dqs(d.size / 8);
+  for (size_t i = 0; i < dqs.size(); ++i) dqs[i] = {quatAt(d.data, 2 * i), quatAt(d.data, 2 * i + 1)};
+  const DualQuat blend = rot::dualQuatBlend(dqs, std::vector<double>(w.data, w.data + w.size));
+  Result& r = result();
+  r.begin();
+  r.push(blend.real);
+  r.push(blend.dual);
+  return r.done();
 }
 
-val compositionDriftFloat(const val& qJs, int steps, int renormaliseEvery) {
-  const auto q = numbers(qJs, "q", 4);
-  if (q.size() != 4) throw InvalidInput("q must be one quaternion");
-  const FloatDrift d = rot::compositionDriftFloat(quatAt(q.data(), 0), steps, renormaliseEvery);
+Address compositionDriftFloat(Address qAddress, int qCount, int steps, int renormaliseEvery) {
+  const Numbers q = numbersAt(qAddress, qCount, "q", 4);
+  if (q.size != 4) throw InvalidInput("q must be one quaternion");
+  const FloatDrift d = rot::compositionDriftFloat(quatAt(q.data, 0), steps, renormaliseEvery);
   // k samples: k step numbers, k norm errors, k defects, then the last quaternion (4) and matrix (9,
   // row-major).
-  small.assign(d.steps.begin(), d.steps.end());
-  small.insert(small.end(), d.quatNormError.begin(), d.quatNormError.end());
-  small.insert(small.end(), d.matrixDefect.begin(), d.matrixDefect.end());
-  small.insert(small.end(), {d.quat.w, d.quat.x, d.quat.y, d.quat.z});
+  Result& r = result();
+  r.begin();
+  r.push(d.steps.begin(), d.steps.end());
+  r.push(d.quatNormError.begin(), d.quatNormError.end());
+  r.push(d.matrixDefect.begin(), d.matrixDefect.end());
+  r.push(d.quat);
   const Array9 m = toRowMajor(d.matrix);
-  small.insert(small.end(), m.begin(), m.end());
-  return val(emscripten::typed_memory_view(small.size(), small.data()));
+  r.push(m.begin(), m.end());
+  return r.done();
 }
 
 }  // namespace batch

@@ -5,14 +5,11 @@
 // kernels (rot/kernels.hpp) that the single-item API runs after its own checks, so both give the same bits.
 #pragma once
 
-#include <emscripten/val.h>
-
 #include <cstdint>
 #include <string>
 
 namespace batch {
 
-using emscripten::val;
 using Address = uintptr_t;  // a byte address in the module's memory, 8-byte aligned
 
 // `checked` false runs rot::batch::unchecked (no checks, for data the core produced itself).
@@ -31,28 +28,32 @@ void randomQuatsEulerUniform(const std::string& seq, Address out, int n, double 
 
 void matMul(Address a, Address b, Address out, int n, bool checked);
 void matApply(Address m, Address v, Address out, int n, bool checked);
+// The entries below take lists of numbers in the module's memory, each as its address and its count of
+// numbers, and return the address of the result buffer, whose first number is how many numbers follow
+// (module_numbers.hpp); the facade (web/core/module-arrays.js) copies them out at once.
 /// Lesson 5's float drift (rot/operation_costs.hpp): 3k + 13 numbers for k samples: the steps, |q_n| − 1,
 /// ‖R_nᵀR_n − I‖, then the last quaternion and matrix (row-major).
-val compositionDriftFloat(const val& q, int steps, int renormaliseEvery);
+Address compositionDriftFloat(Address q, int qCount, int steps, int renormaliseEvery);
 
-val angularSpeedAlong(const std::string& method, const val& q0, const val& q1, int samples);
+Address angularSpeedAlong(const std::string& method, Address q0, int q0Count, Address q1, int q1Count,
+                          int samples);
 /// dqs: n·8 numbers (real w x y z, dual w x y z); weights: n numbers. Returns 8 numbers.
-val dualQuatBlend(const val& dqs, const val& weights);
+Address dualQuatBlend(Address dqs, int dqsCount, Address weights, int weightsCount);
 
-// Lesson 6's interpolation paths (interpolation_batch.cpp). Quaternion lists cross as Float64Arrays of
-// 4 numbers per item; each returns one view of numbers that the facade (web/core/interpolation-functions.js)
-// copies out at once and splits.
+// Lesson 6's interpolation paths (interpolation_batch.cpp): quaternion lists of 4 numbers per item; the
+// facade (web/core/interpolation-functions.js) splits the result.
 /// quats 4n | norms n | angular speeds n. seq and kind are read for "euler" only.
-val interpolationPath(const std::string& method, const std::string& seq, const std::string& kind,
-                      const val& q0, const val& q1, int n);
-val alignKeySigns(const val& keys);
-val squadControlPoints(const val& keys);
-val squad(const val& keys, const val& controls, double t);
-val piecewiseSlerp(const val& keys, double t);
+Address interpolationPath(const std::string& method, const std::string& seq, const std::string& kind,
+                          Address q0, int q0Count, Address q1, int q1Count, int n);
+Address alignKeySigns(Address keys, int count);
+Address squadControlPoints(Address keys, int count);
+Address squad(Address keys, int keyCount, Address controls, int controlCount, double t);
+Address piecewiseSlerp(Address keys, int count, double t);
 /// quats 4n | ω 3n | speeds n.
-val keyframePath(const std::string& method, const val& keys, int n);
-val keyframeAngularVelocity(const std::string& method, const val& keys, double t, bool fromLeft);
+Address keyframePath(const std::string& method, Address keys, int count, int n);
+Address keyframeAngularVelocity(const std::string& method, Address keys, int count, double t, bool fromLeft);
 /// quats 4·frames | angle to the target after each frame.
-val turnTowards(const val& q, const val& target, double k, double dt, int frames, bool naive);
+Address turnTowards(Address q, int qCount, Address target, int targetCount, double k, double dt, int frames,
+                    bool naive);
 
 }  // namespace batch

@@ -1,14 +1,17 @@
 /**
  * The facade of lesson 6's interpolation entries that take or return many quaternions (core-api-table.js marks
- * them `custom`): lists of quaternions cross as one Float64Array (4 numbers each), and the module returns one view
- * of numbers that is copied out here at once (the next call reuses its buffer) and split into named arrays.
+ * them `custom`): lists of quaternions cross as one Float64Array (4 numbers each) copied into the module's memory,
+ * and the module returns one buffer of numbers that is copied out here at once (the next call reuses it) and split
+ * into named arrays (module-arrays.js).
  */
+import { moduleArrays } from './module-arrays.js';
 
 /**
  * @param {any} module the WebAssembly module
  * @param {{ checkArg: Function, rethrow: Function }} helpers the facade's argument check and error re-throw
  */
 export function interpolationFunctions(module, { checkArg, rethrow }) {
+  const arrays = moduleArrays(module);
   /** `fn`'s quaternion list `name` as one Float64Array, or an Error naming the bad item. */
   function quatList(fn, name, list) {
     if (!Array.isArray(list)) throw new Error(`${fn}: ${name} must be an array of quaternions [w, x, y, z]`);
@@ -24,7 +27,7 @@ export function interpolationFunctions(module, { checkArg, rethrow }) {
   /** Runs the module's batch_<fn> and returns a copy of the numbers it wrote. */
   function call(fn, ...args) {
     try {
-      return Float64Array.from(module[`batch_${fn}`](...args));
+      return arrays.take(module[`batch_${fn}`](...arrays.pass(args)));
     } catch (err) {
       return rethrow(fn, err);
     }

@@ -18,6 +18,7 @@ import { moduleOptions } from './module-options.js';
 
 import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from './core-api-table.js';
 import { interpolationFunctions } from './interpolation-functions.js';
+import { moduleArrays } from './module-arrays.js';
 
 export { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from './euler-sequences.js';
 
@@ -375,6 +376,7 @@ export async function loadRotationCore(options = {}) {
     await moduleOptions(options, new URL('./gen/rotcore.wasm', import.meta.url)),
   );
   const core = { version: module.version(), batch: makeBatch(module) };
+  const arrays = moduleArrays(module);
   for (const { name, args, custom } of CORE_FUNCTIONS) if (!custom) core[name] = wrap(module, name, args);
 
   /**
@@ -388,7 +390,7 @@ export async function loadRotationCore(options = {}) {
     const b = new Float64Array(checkArg(fn, 'q1', 'q', q1));
     checkArg(fn, 'samples', 'int', samples);
     try {
-      return Array.from(module.batch_angularSpeedAlong(method, a, b, samples));
+      return Array.from(arrays.take(module.batch_angularSpeedAlong(...arrays.pass([method, a, b, samples]))));
     } catch (err) {
       return rethrow(fn, err);
     }
@@ -407,7 +409,9 @@ export async function loadRotationCore(options = {}) {
     });
     weights.forEach((w, i) => checkArg(fn, `weights[${i}]`, 'num', w));
     try {
-      const r = Array.from(module.batch_dualQuatBlend(flat, new Float64Array(weights)));
+      const r = Array.from(
+        arrays.take(module.batch_dualQuatBlend(...arrays.pass([flat, new Float64Array(weights)]))),
+      );
       return { real: r.slice(0, 4), dual: r.slice(4, 8) };
     } catch (err) {
       return rethrow(fn, err);
@@ -425,7 +429,9 @@ export async function loadRotationCore(options = {}) {
     checkArg(fn, 'renormaliseEvery', 'int', renormaliseEvery);
     let r;
     try {
-      r = Array.from(module.batch_compositionDriftFloat(flat, steps, renormaliseEvery));
+      r = Array.from(
+        arrays.take(module.batch_compositionDriftFloat(...arrays.pass([flat, steps, renormaliseEvery]))),
+      );
     } catch (err) {
       return rethrow(fn, err);
     }
