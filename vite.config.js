@@ -3,6 +3,8 @@ import { fileURLToPath } from 'node:url';
 import { resolve } from 'node:path';
 import { lessonProsePlugin } from './web/content/prose-build.js';
 import { contentSecurityPolicyPlugin } from './web/security/content-security-policy.js';
+import { coreTableWithoutDocsPlugin } from './web/site-build/core-table-docs.js';
+import { threeShaderChunksPlugin } from './web/site-build/three-shader-chunks.js';
 
 // The site's pages live in web/ (vite's root); lessons/ sits beside it and is imported as data
 // (JSON, Markdown and C++ as raw text), so the build is one static folder that needs no network.
@@ -23,6 +25,10 @@ export default defineConfig({
   plugins: [
     lessonProsePlugin({ alias: { '@course-config': courseConfigPath } }),
     contentSecurityPolicyPlugin(),
+    // What the built pages do not need (issue 11, page weight): the core table's docs, the GLSL of materials the
+    // site never draws with (web/site-build/).
+    coreTableWithoutDocsPlugin(),
+    threeShaderChunksPlugin(),
   ],
   resolve: {
     alias: [
