@@ -4,7 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { STRINGS } from '../../web/i18n/strings.js';
+import { STRINGS, loadPageStrings } from '../../web/i18n/strings.js';
 import { t } from '../../web/i18n/i18n.js';
 import { REFUSAL_KEYS } from '../../web/controls/number-reader/refusals.js';
 import { importRefusal } from '../../web/state/import-refusal.js';
@@ -12,6 +12,9 @@ import { validateGrades } from '../../web/report/class-report.js';
 import { emptyState } from '../../web/state/schema.js';
 import { Store } from '../../web/state/store.js';
 import table from '../../lessons/misconceptions.json';
+
+// The class report's words come with its page (web/i18n/strings.js).
+await loadPageStrings('report');
 
 const source = (path) => readFileSync(fileURLToPath(new URL(`../../${path}`, import.meta.url)), 'utf8');
 const placeholders = (text) => [...text.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();

@@ -2,6 +2,7 @@ import '../styles/site.css';
 import './grade.css';
 import { getStore } from '../state/store.js';
 import { t } from '../i18n/i18n.js';
+import { loadPageStrings } from '../i18n/strings.js';
 import { applyDocumentLanguage, currentLanguage } from '../app/language.js';
 import { mountSiteHeader, renderSiteFooter } from '../app/site-header.js';
 import { courseConfig } from '../app/course-config.js';
@@ -28,6 +29,8 @@ let message = '';
 let busy = false;
 let links = [];
 
+// The page's words come with it, not with every page (web/i18n/strings.js).
+await loadPageStrings('grade');
 const header = mountSiteHeader(document.getElementById('site-header'), {
   lang,
   onLanguage: async (next) => {

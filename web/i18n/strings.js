@@ -68,15 +68,30 @@ const SITE_STRINGS = {
 
 // Every part brings its own words: a widget or a control in its folder's strings.js, an area of the site (exercises,
 // report…) in web/i18n/strings/<area>.js.
-const PART_TABLES = import.meta.glob(['./strings/*.js', '../controls/*/strings.js'], {
-  eager: true,
-  import: 'STRINGS',
-});
+const PART_TABLES = import.meta.glob(
+  [
+    './strings/*.js',
+    '../controls/*/strings.js',
+    '!./strings/report.js',
+    '!./strings/grade.js',
+    '!./strings/grader.js',
+  ],
+  { eager: true, import: 'STRINGS' },
+);
 // A widget's words come with its code (web/widgets/registry.js loads both): a lesson page carries the words of the
 // widgets it mounts, not those of the whole course (issue 11).
 const WIDGET_TABLES = import.meta.glob('../widgets/*/strings.js', { import: 'STRINGS' });
-// A page's own words come with that page (the converter's: web/converter/strings.js), not with every page.
-const PAGE_TABLES = import.meta.glob('../converter/strings.js', { import: 'STRINGS' });
+// A page's own words come with that page, not with every page (issue 11): the converter's, the class report's and
+// the grading page's (the grader's reasons, web/grader/messages.js, 4 KB gzipped, with the last two).
+const PAGE_TABLES = import.meta.glob(
+  ['../converter/strings.js', './strings/report.js', './strings/grade.js', './strings/grader.js'],
+  { import: 'STRINGS' },
+);
+const PAGE_FILES = {
+  converter: ['../converter/strings.js'],
+  report: ['./strings/report.js', './strings/grader.js'],
+  grade: ['./strings/grade.js', './strings/grader.js'],
+};
 
 /** @type {Record<string, {fr: string, en: string}>} */
 export const STRINGS = { ...SITE_STRINGS };
@@ -105,21 +120,25 @@ export function loadWidgetStrings(name) {
   return widgetLoads.get(name);
 }
 
-const pageLoads = new Map();
+const fileLoads = new Map();
 /**
  * Adds a page's own strings to the table, once.
- * @param {string} name the page's folder under web/ (`converter`)
+ * @param {string} name the page: `converter`, `report` or `grade`
  * @returns {Promise<void>}
  */
 export function loadPageStrings(name) {
-  const file = `../${name}/strings.js`;
-  if (!PAGE_TABLES[file]) return Promise.reject(new Error(`no strings for the page ${name}`));
-  if (!pageLoads.has(name))
-    pageLoads.set(
-      name,
-      PAGE_TABLES[file]().then((table) => merge(file, table)),
-    );
-  return pageLoads.get(name);
+  const files = Object.hasOwn(PAGE_FILES, name) ? PAGE_FILES[name] : null;
+  if (!files) return Promise.reject(new Error(`no strings for the page ${name}`));
+  return Promise.all(
+    files.map((file) => {
+      if (!fileLoads.has(file))
+        fileLoads.set(
+          file,
+          PAGE_TABLES[file]().then((table) => merge(file, table)),
+        );
+      return fileLoads.get(file);
+    }),
+  ).then(() => {});
 }
 
 /** Adds every widget's and every page's strings (the strings test reads the whole table). @returns {Promise<void>} */
@@ -128,8 +147,6 @@ export async function loadAllWidgetStrings() {
     ...Object.keys(WIDGET_TABLES).map((file) =>
       loadWidgetStrings(file.slice('../widgets/'.length, -'/strings.js'.length)),
     ),
-    ...Object.keys(PAGE_TABLES).map((file) =>
-      loadPageStrings(file.slice('../'.length, -'/strings.js'.length)),
-    ),
+    ...Object.keys(PAGE_FILES).map(loadPageStrings),
   ]);
 }

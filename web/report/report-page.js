@@ -2,6 +2,7 @@ import '../styles/site.css';
 import '../styles/report.css';
 import { getStore } from '../state/store.js';
 import { t } from '../i18n/i18n.js';
+import { loadPageStrings } from '../i18n/strings.js';
 import { applyDocumentLanguage, currentLanguage } from '../app/language.js';
 import { mountSiteHeader, renderSiteFooter } from '../app/site-header.js';
 import { escapeHtml as esc } from '../lib/html.js';
@@ -21,6 +22,8 @@ let lang = currentLanguage(store);
 let report = null;
 let message = '';
 
+// The page's words come with it, not with every page (web/i18n/strings.js).
+await loadPageStrings('report');
 const header = mountSiteHeader(document.getElementById('site-header'), {
   lang,
   onLanguage: (next) => {
