@@ -11,10 +11,12 @@ import { measurePageLoad } from '../../bench/page-load-measure.mjs';
 // the page-load benchmark, so the bytes are those a reader's browser receives; timings are the benchmark's job.
 
 // The byte budget of a lesson page as first loaded, every ready lesson of lessons/manifest.json, gzipped bytes on
-// the wire. The issue's goal is 350 KB; measured 2026-12-15: 368–386 KB (docs/benchmarks.md, "Page load"). The test
-// holds what was reached, so that a heavy import creeping back (KaTeX's JS, every widget of the lesson, a whole font)
-// fails it; lower it as the page gets lighter, down to the goal.
-const LESSON_BUDGET_KB = 400;
+// the wire. The issue's goal is 350 KB; measured 2026-12-15 after the third page-weight session: 334–364 KB
+// (frames-cosine 363.7, euler-angles 358.3, rodrigues 349.1, rotation-space 338.3, quaternions 343.3, slerp 334.5;
+// docs/benchmarks.md, "Page load"). The test holds what was reached with 11 KB of room for lesson 7's additions to
+// the core every page loads, so that a heavy import creeping back (KaTeX's JS, every widget of the lesson, a whole
+// font, three.js's every shader) fails it; lower it as the page gets lighter, down to the goal.
+const LESSON_BUDGET_KB = 375;
 
 const dist = process.env.E2E_DIST ?? fileURLToPath(new URL('../../dist/', import.meta.url));
 const chunk = (name) => new RegExp(`/assets/${name}-[\\w-]+\\.js$`);
