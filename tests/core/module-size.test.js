@@ -26,9 +26,9 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // and their bindings (wasm/bindings/interpolation_batch.cpp, Float64Arrays through embind's val: the larger part;
 // entries over addresses in the module's memory, as batch_raw.cpp does, would be smaller).
 // Both in: 185,443 B measured. Issue 11 then passed the ten list entries' numbers through the module's memory rather
-// than embind's val, and put the bindings' one try/catch out of line: 175,050 B measured; the budget keeps the same
+// than embind's val, and made the bindings' catch blocks one call each: 171,307 B measured; the budget keeps the same
 // 5,159 B of room.
-const CORE_BUDGET = 180_209;
+const CORE_BUDGET = 176_466;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -6,22 +6,16 @@
 
 #include <exception>
 #include <string>
-#include <type_traits>
 
 #include "batch.hpp"
 #include "glue.hpp"
 
 namespace {
 
-// The one try/catch of the table: `run` calls the bound function. One out-of-line guard instead of a catch
-// block in each of the hundred wrappers (each had its own copy of the Error's construction: 15 KB of the
-// module).
-void runGuarded(void (*run)(void*), void* context) {
-  try {
-    run(context);
-  } catch (const std::exception& e) {
-    emscripten::val::global("Error").new_(std::string(e.what())).throw_();
-  }
+// Out of line: each wrapper's catch block is then one call, the same bytes in every wrapper (which gzip
+// folds).
+[[noreturn]] __attribute__((noinline)) void throwAsJsError(const std::exception& e) {
+  emscripten::val::global("Error").new_(std::string(e.what())).throw_();
 }
 
 template <auto Fn>
@@ -30,14 +24,10 @@ struct Guarded;
 template <typename R, typename... Args, R (*Fn)(Args...)>
 struct Guarded<Fn> {
   static R call(Args... args) {
-    if constexpr (std::is_void_v<R>) {
-      auto run = [&] { Fn(args...); };
-      runGuarded([](void* f) { (*static_cast<decltype(run)*>(f))(); }, &run);
-    } else {
-      R result{};
-      auto run = [&] { result = Fn(args...); };
-      runGuarded([](void* f) { (*static_cast<decltype(run)*>(f))(); }, &run);
-      return result;
+    try {
+      return Fn(args...);
+    } catch (const std::exception& e) {
+      throwAsJsError(e);
     }
   }
 };
