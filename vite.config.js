@@ -5,6 +5,7 @@ import { lessonProsePlugin } from './web/content/prose-build.js';
 import { contentSecurityPolicyPlugin } from './web/security/content-security-policy.js';
 import { coreTableWithoutDocsPlugin } from './web/site-build/core-table-docs.js';
 import { threeShaderChunksPlugin } from './web/site-build/three-shader-chunks.js';
+import { fontFacesWoff2Only } from './web/site-build/font-faces-woff2.js';
 
 // The site's pages live in web/ (vite's root); lessons/ sits beside it and is imported as data
 // (JSON, Markdown and C++ as raw text), so the build is one static folder that needs no network.
@@ -30,6 +31,8 @@ export default defineConfig({
     coreTableWithoutDocsPlugin(),
     threeShaderChunksPlugin(),
   ],
+  // KaTeX's fonts as WOFF2 only (web/site-build/font-faces-woff2.js).
+  css: { postcss: { plugins: [fontFacesWoff2Only()] } },
   resolve: {
     alias: [
       { find: '@course-config', replacement: courseConfigPath },

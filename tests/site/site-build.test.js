@@ -3,11 +3,12 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { ShaderChunk, ShaderLib } from 'three';
 import { coreTableWithoutDocsPlugin } from '../../web/site-build/core-table-docs.js';
+import { fontFacesWoff2Only, woff2Sources } from '../../web/site-build/font-faces-woff2.js';
 import { materialsImported, withUnusedChunksEmptied } from '../../web/site-build/three-shader-chunks.js';
 import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from '../../web/core/core-api-table.js';
 
-// What the site's build leaves out of the pages (web/site-build/, issue 11): the core table's docs, and the GLSL
-// of three.js's materials the site never draws with. Each must leave what the pages use exactly as it was.
+// What the site's build leaves out of the pages (web/site-build/, issue 11): the core table's docs, the GLSL of
+// three.js's materials the site never draws with, KaTeX's non-WOFF2 font sources. Each must leave what the pages use exactly as it was.
 
 const root = new URL('../../', import.meta.url);
 const read = (path) => readFileSync(new URL(path, root), 'utf8');
@@ -109,5 +110,31 @@ describe('three.js without the shaders of unused materials', () => {
   it('keeps every chunk when the site uses a material it does not know', () => {
     const result = withUnusedChunksEmptied(threeSource, new Set(['ShaderMaterial']));
     expect(result.error).toMatch(/ShaderMaterial/);
+  });
+});
+
+describe('KaTeX’s fonts as WOFF2 only', () => {
+  const katexCss = read('node_modules/katex/dist/katex.min.css');
+  /** Runs the plugin's @font-face handler on the `src` of one rule, as PostCSS would. */
+  const srcAfter = (src) => {
+    const decl = { prop: 'src', value: src };
+    fontFacesWoff2Only().AtRule['font-face']({ walkDecls: (name, visit) => name === 'src' && visit(decl) });
+    return decl.value;
+  };
+
+  it('keeps each face’s one WOFF2 source and drops the WOFF and TrueType ones', () => {
+    const sources = [...katexCss.matchAll(/@font-face\{[^}]*src:([^;}]*)/g)].map((m) => m[1]);
+    expect(sources.length).toBeGreaterThan(15);
+    for (const src of sources) {
+      const woff2 = src.match(/url\([^)]*\.woff2\)\s*format\("woff2"\)/)[0];
+      expect(srcAfter(src)).toBe(woff2);
+    }
+  });
+
+  it('leaves a face without WOFF2 as it is, and splits no url at its commas', () => {
+    expect(srcAfter('url(a.woff) format("woff")')).toBe('url(a.woff) format("woff")');
+    expect(woff2Sources('url("a,b.woff2") format("woff2"), url(c.ttf) format("truetype")')).toEqual([
+      'url("a,b.woff2") format("woff2")',
+    ]);
   });
 });
