@@ -8,7 +8,8 @@ import { materialsImported, withUnusedChunksEmptied } from '../../web/site-build
 import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from '../../web/core/core-api-table.js';
 
 // What the site's build leaves out of the pages (web/site-build/, issue 11): the core table's docs, the GLSL of
-// three.js's materials the site never draws with, KaTeX's non-WOFF2 font sources. Each must leave what the pages use exactly as it was.
+// three.js's materials the site never draws with, KaTeX's non-WOFF2 font sources. Each must leave what the pages
+// use exactly as it was.
 
 const root = new URL('../../', import.meta.url);
 const read = (path) => readFileSync(new URL(path, root), 'utf8');
