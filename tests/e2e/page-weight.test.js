@@ -11,9 +11,9 @@ import { measurePageLoad } from '../../bench/page-load-measure.mjs';
 // the page-load benchmark, so the bytes are those a reader's browser receives; timings are the benchmark's job.
 
 // The byte budget of a lesson page as first loaded, every ready lesson of lessons/manifest.json, gzipped bytes on
-// the wire. The issue's goal is 350 KB; measured 2026-12-15 after the third page-weight session: 334–364 KB
-// (frames-cosine 363.7, euler-angles 358.3, rodrigues 349.1, rotation-space 338.3, quaternions 343.3, slerp 334.5;
-// docs/benchmarks.md, "Page load"). The test holds what was reached with 11 KB of room for lesson 7's additions to
+// the wire. The issue's goal is 350 KB; measured 2026-12-15 after the third page-weight session: 332–362 KB
+// (frames-cosine 361.2, euler-angles 355.8, rodrigues 346.5, rotation-space 335.7, quaternions 340.7, slerp 331.9;
+// docs/benchmarks.md, "Page load"). The test holds what was reached with 14 KB of room for lesson 7's additions to
 // the core every page loads, so that a heavy import creeping back (KaTeX's JS, every widget of the lesson, a whole
 // font, three.js's every shader) fails it; lower it as the page gets lighter, down to the goal.
 const LESSON_BUDGET_KB = 375;
