@@ -22,6 +22,7 @@ set(ROT_SOURCES
   src/quaternion.cpp
   src/quaternion_readings.cpp
   src/rotation_space.cpp
+  src/skinning.cpp
   # The exercises' PRNG, shared with the core's seeded samplers (rot/rotation_space.hpp).
   src/exercise/random.cpp)
 # The exercise engine: its own library and its own wasm module (loaded only when an exercise opens).
@@ -69,11 +70,11 @@ if(EMSCRIPTEN)
   # -O3 is not the same as -O3 alone with emcc 3.1.6 (measured: twice the code, 2-5x slower batches). The link stays
   # at -O3: binaryen's -Oz pass over the whole module made the batches 3-18x slower. docs/benchmarks.md measures it.
   add_library(rotcore_batch_objects OBJECT src/batch.cpp src/batch_matrix.cpp bindings/batch.cpp
-    bindings/batch_raw.cpp)
+    bindings/batch_raw.cpp src/skinning.cpp bindings/skinning_raw.cpp)
   target_include_directories(rotcore_batch_objects PRIVATE include bindings ${GLM_LINK_DIR})
   target_compile_options(rotcore_batch_objects PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
-  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp)
+  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp src/skinning.cpp)
   add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
     bindings/glue.cpp bindings/interpolation_batch.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
