@@ -23,6 +23,7 @@ set(ROT_SOURCES
   src/quaternion_readings.cpp
   src/rotation_space.cpp
   src/skinning.cpp
+  src/skinning_checks.cpp
   # The exercises' PRNG, shared with the core's seeded samplers (rot/rotation_space.hpp).
   src/exercise/random.cpp)
 # The exercise engine: its own library and its own wasm module (loaded only when an exercise opens).
