@@ -106,6 +106,7 @@ export function generateDts() {
     'export interface RotationCore {',
     '  readonly version: string;',
     '  readonly batch: RotationBatch;',
+    "  readonly skinning: import('./skinning').Skinning;",
   );
   for (const group of CORE_API) {
     lines.push(`  // ${group.title}`);

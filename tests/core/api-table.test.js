@@ -44,7 +44,7 @@ describe('the table and the bindings', () => {
   });
 
   it('gives the facade every function of the table, and the batch every batch entry', () => {
-    const own = Object.keys(core).filter((k) => !['version', 'batch', 'exercises'].includes(k));
+    const own = Object.keys(core).filter((k) => !['version', 'batch', 'skinning', 'exercises'].includes(k));
     expect(own.sort()).toEqual(CORE_FUNCTIONS.map((f) => f.name).sort());
     expect(Object.keys(core.batch).sort()).toEqual(
       [...BATCH_API, ...BATCH_SAMPLERS]

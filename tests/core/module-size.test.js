@@ -26,7 +26,9 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // and their bindings (wasm/bindings/interpolation_batch.cpp, Float64Arrays through embind's val: the larger part;
 // entries over addresses in the module's memory, as batch_raw.cpp does, would be smaller).
 // Both in: 185,443 B measured; the budget keeps the same 5,159 B of room.
-const CORE_BUDGET = 190_602;
+// Lesson 7's skinning (issue 18) raised it by 6,711 B, measured alone (185,443 → 192,154 B): the LBS and DLB kernels
+// at -O3 (k read at run time: unrolling for k = 2 and 4 cost 4 kB more), their checks at -Oz, two plain exports.
+const CORE_BUDGET = 190_602 + 6_711;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -167,6 +167,7 @@ export interface BatchWorkspace<Input extends string> {
 export interface RotationCore {
   readonly version: string;
   readonly batch: RotationBatch;
+  readonly skinning: import('./skinning').Skinning;
   // Matrices
   /** the elementary rotation $R_x$ of the slide "Rotation autour des axes" */
   rotationX(angle: number): Mat3;

@@ -18,6 +18,7 @@ import { moduleOptions } from './module-options.js';
 
 import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from './core-api-table.js';
 import { interpolationFunctions } from './interpolation-functions.js';
+import { makeSkinning } from './skinning.js';
 
 export { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from './euler-sequences.js';
 
@@ -374,7 +375,7 @@ export async function loadRotationCore(options = {}) {
   const module = await createRotationCore(
     await moduleOptions(options, new URL('./gen/rotcore.wasm', import.meta.url)),
   );
-  const core = { version: module.version(), batch: makeBatch(module) };
+  const core = { version: module.version(), batch: makeBatch(module), skinning: makeSkinning(module) };
   for (const { name, args, custom } of CORE_FUNCTIONS) if (!custom) core[name] = wrap(module, name, args);
 
   /**
