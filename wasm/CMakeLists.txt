@@ -119,6 +119,13 @@ if(EMSCRIPTEN)
   set_target_properties(rotcore_bench_wasm PROPERTIES SUFFIX ".cjs")
   target_link_options(rotcore_bench_wasm PRIVATE -O3 -fwasm-exceptions -sENVIRONMENT=node
     -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH -sSINGLE_FILE)
+  # The skinning benchmark's "wasm inside" side (bench/skinning-bench.mjs).
+  add_executable(rotcore_skinning_bench_wasm ${ROT_SOURCES} bench/skinning_bench.cpp)
+  target_include_directories(rotcore_skinning_bench_wasm PRIVATE include ${GLM_LINK_DIR})
+  target_compile_options(rotcore_skinning_bench_wasm PRIVATE -O3 -fwasm-exceptions)
+  set_target_properties(rotcore_skinning_bench_wasm PROPERTIES SUFFIX ".cjs")
+  target_link_options(rotcore_skinning_bench_wasm PRIVATE -O3 -fwasm-exceptions -sENVIRONMENT=node
+    -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH -sSINGLE_FILE)
 else()
   find_package(glm REQUIRED)
   find_package(GTest REQUIRED)
@@ -156,6 +163,9 @@ else()
   add_executable(rotcore_bench bench/bench_native.cpp)
   target_link_libraries(rotcore_bench PRIVATE rotcore)
   target_compile_options(rotcore_bench PRIVATE -O3)
+  add_executable(rotcore_skinning_bench bench/skinning_bench.cpp)
+  target_link_libraries(rotcore_skinning_bench PRIVATE rotcore)
+  target_compile_options(rotcore_skinning_bench PRIVATE -O3)
 
   # The libFuzzer targets, in the sanitized clang build only (scripts/sanitize.sh, docs/fuzzing.md).
   if(ROT_FUZZ)
