@@ -21,8 +21,6 @@ export const STRINGS = {
     en: 'twist of the forearm about its axis',
   },
   'skinnedArm.bend': { fr: 'flexion du coude', en: 'bend of the elbow' },
-  'skinnedArm.twistLabel': { fr: 'Torsion', en: 'Twist' },
-  'skinnedArm.bendLabel': { fr: 'Flexion', en: 'Bend' },
   'skinnedArm.halfTurn': { fr: 'Torsion d’un demi-tour', en: 'Half-turn twist' },
   'skinnedArm.mesh': {
     fr: '{vertices} sommets, 2 os par sommet ; déformation par le cœur : {ms} ms',
