@@ -5,8 +5,8 @@
  */
 export const STRINGS = {
   'skinningFrameTime.title': {
-    fr: 'Le cœur à chaque image : combien de sommets tiennent en 16.7 ms ?',
-    en: 'The core every frame: how many vertices fit in 16.7 ms?',
+    fr: 'Le cœur à chaque image : combien de sommets tiennent en 16,7 ms ?',
+    en: 'The core every frame: how many vertices fit in 16.7 ms?',
   },
   'skinningFrameTime.scene': {
     fr: 'le bras animé, déformé à chaque image par le cœur : à gauche par LBS, à droite par DLB',
@@ -26,20 +26,20 @@ export const STRINGS = {
   },
   'skinningFrameTime.waiting': { fr: 'Mesure en cours…', en: 'Measuring…' },
   'skinningFrameTime.lbs': {
-    fr: 'LBS : {ms} ms par image, {share} % d’une image de 16.7 ms',
-    en: 'LBS: {ms} ms per frame, {share}% of a 16.7 ms frame',
+    fr: 'LBS : {ms} ms par image, {share} % d’une image de 16,7 ms',
+    en: 'LBS: {ms} ms per frame, {share}% of a 16.7 ms frame',
   },
   'skinningFrameTime.dlb': {
-    fr: 'DLB : {ms} ms par image, {share} % d’une image de 16.7 ms',
-    en: 'DLB: {ms} ms per frame, {share}% of a 16.7 ms frame',
+    fr: 'DLB : {ms} ms par image, {share} % d’une image de 16,7 ms',
+    en: 'DLB: {ms} ms per frame, {share}% of a 16.7 ms frame',
   },
   'skinningFrameTime.fit': {
-    fr: 'À ce rythme, une image de 16.7 ms tiendrait environ {n} sommets en DLB (le dessin en plus).',
-    en: 'At this rate one 16.7 ms frame would hold about {n} vertices with DLB (drawing aside).',
+    fr: 'À ce rythme, une image de 16,7 ms tiendrait environ {n} sommets en DLB (le dessin en plus).',
+    en: 'At this rate one 16.7 ms frame would hold about {n} vertices with DLB (drawing aside).',
   },
   'skinningFrameTime.question': {
-    fr: 'Combien de sommets le cœur peut-il déformer par DLB en une image de 16.7 ms, sur cet appareil ?',
-    en: 'How many vertices can the core deform by DLB in one 16.7 ms frame, on this device?',
+    fr: 'Combien de sommets le cœur peut-il déformer par DLB en une image de 16,7 ms, sur cet appareil ?',
+    en: 'How many vertices can the core deform by DLB in one 16.7 ms frame, on this device?',
   },
   'skinningFrameTime.below10k': { fr: 'moins de 10 000', en: 'fewer than 10,000' },
   'skinningFrameTime.below100k': { fr: '10 000 à 100 000', en: '10,000 to 100,000' },
