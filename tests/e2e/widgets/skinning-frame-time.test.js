@@ -90,6 +90,23 @@ describe('the skinning-frame-time widget', () => {
     expect(errors).toEqual([]);
     await page.close();
   });
+
+  it('starts paused for a reader who asks for less motion, and animates when asked', async () => {
+    const { page, errors } = await open({ props: { vertices: 1000, predict: false } });
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await page.reload();
+    await page.waitForSelector('main[data-ready]');
+    const fresh = page.locator(`.widget[data-widget="${NAME}"]`);
+    expect(await fresh.locator('[data-action="play"]').getAttribute('aria-pressed')).toBe('false');
+    expect(await fresh.getAttribute('data-running')).toBe('false');
+    const before = await measured(fresh);
+    await animationFrames(page, 10);
+    expect(await measured(fresh)).toBe(before);
+    await fresh.locator('[data-action="play"]').click();
+    await expect.poll(() => measured(fresh), { timeout: 20_000 }).toBeGreaterThan(before);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
 });
 
 describe(`the ${NAME} widget on its page`, () => {

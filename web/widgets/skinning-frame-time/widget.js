@@ -35,7 +35,8 @@ const VERTICES_TIMED = 20000;
 export function mount(host, { core, props, lang, saved, save }) {
   let done = saved?.done === true;
   let language = lang;
-  let playing = true;
+  // a reader who asks for less motion starts paused: the arm moves (and is timed) once they press Animate
+  let playing = !(window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false);
   let onScreen = false;
   let frame = 0;
   let judged = null;
@@ -56,7 +57,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     <div class="frame-controls">
       <label class="frame-size"><span data-label="size"></span>
         <select data-input="vertices">${SIZES.map((n) => `<option value="${n}"></option>`).join('')}</select></label>
-      <button type="button" data-action="play" aria-pressed="true"></button>
+      <button type="button" data-action="play"></button>
     </div>
     <div class="prediction-box"></div>
     <div class="frame-times" data-reveal="hidden" aria-live="off">
@@ -255,6 +256,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   }
 
   select.value = String(vertices);
+  playButton.setAttribute('aria-pressed', String(playing));
   build(vertices);
   deform(0);
   setLanguage(lang);
