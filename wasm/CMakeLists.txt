@@ -22,6 +22,8 @@ set(ROT_SOURCES
   src/quaternion.cpp
   src/quaternion_readings.cpp
   src/rotation_space.cpp
+  src/skinning.cpp
+  src/skinning_checks.cpp
   # The exercises' PRNG, shared with the core's seeded samplers (rot/rotation_space.hpp).
   src/exercise/random.cpp)
 # The exercise engine: its own library and its own wasm module (loaded only when an exercise opens).
@@ -69,11 +71,11 @@ if(EMSCRIPTEN)
   # -O3 is not the same as -O3 alone with emcc 3.1.6 (measured: twice the code, 2-5x slower batches). The link stays
   # at -O3: binaryen's -Oz pass over the whole module made the batches 3-18x slower. docs/benchmarks.md measures it.
   add_library(rotcore_batch_objects OBJECT src/batch.cpp src/batch_matrix.cpp bindings/batch.cpp
-    bindings/batch_raw.cpp)
+    bindings/batch_raw.cpp src/skinning.cpp bindings/skinning_raw.cpp)
   target_include_directories(rotcore_batch_objects PRIVATE include bindings ${GLM_LINK_DIR})
   target_compile_options(rotcore_batch_objects PRIVATE -O3 -fwasm-exceptions -Wall -Wextra)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
-  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp)
+  list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp src/skinning.cpp)
   add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
     bindings/glue.cpp bindings/interpolation_batch.cpp bindings/module_numbers.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
@@ -117,6 +119,13 @@ if(EMSCRIPTEN)
   set_target_properties(rotcore_bench_wasm PROPERTIES SUFFIX ".cjs")
   target_link_options(rotcore_bench_wasm PRIVATE -O3 -fwasm-exceptions -sENVIRONMENT=node
     -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH -sSINGLE_FILE)
+  # The skinning benchmark's "wasm inside" side (bench/skinning-bench.mjs).
+  add_executable(rotcore_skinning_bench_wasm ${ROT_SOURCES} bench/skinning_bench.cpp)
+  target_include_directories(rotcore_skinning_bench_wasm PRIVATE include ${GLM_LINK_DIR})
+  target_compile_options(rotcore_skinning_bench_wasm PRIVATE -O3 -fwasm-exceptions)
+  set_target_properties(rotcore_skinning_bench_wasm PROPERTIES SUFFIX ".cjs")
+  target_link_options(rotcore_skinning_bench_wasm PRIVATE -O3 -fwasm-exceptions -sENVIRONMENT=node
+    -sWASM_ASYNC_COMPILATION=0 -sALLOW_MEMORY_GROWTH -sSINGLE_FILE)
 else()
   find_package(glm REQUIRED)
   find_package(GTest REQUIRED)
@@ -154,6 +163,9 @@ else()
   add_executable(rotcore_bench bench/bench_native.cpp)
   target_link_libraries(rotcore_bench PRIVATE rotcore)
   target_compile_options(rotcore_bench PRIVATE -O3)
+  add_executable(rotcore_skinning_bench bench/skinning_bench.cpp)
+  target_link_libraries(rotcore_skinning_bench PRIVATE rotcore)
+  target_compile_options(rotcore_skinning_bench PRIVATE -O3)
 
   # The libFuzzer targets, in the sanitized clang build only (scripts/sanitize.sh, docs/fuzzing.md).
   if(ROT_FUZZ)
