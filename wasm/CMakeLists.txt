@@ -11,7 +11,9 @@ set(ROT_SOURCES
   src/batch_matrix.cpp
   src/checks.cpp
   src/damping.cpp
+  src/dual_number.cpp
   src/dual_quaternion.cpp
+  src/dual_quaternion_algebra.cpp
   src/euler.cpp
   src/interpolation.cpp
   src/keyframes.cpp
@@ -21,6 +23,7 @@ set(ROT_SOURCES
   src/operation_costs.cpp
   src/quaternion.cpp
   src/quaternion_readings.cpp
+  src/rigid_motion.cpp
   src/rotation_space.cpp
   # The exercises' PRNG, shared with the core's seeded samplers (rot/rotation_space.hpp).
   src/exercise/random.cpp)
@@ -75,7 +78,7 @@ if(EMSCRIPTEN)
   set(ROT_SIZE_SOURCES ${ROT_SOURCES})
   list(REMOVE_ITEM ROT_SIZE_SOURCES src/batch.cpp src/batch_matrix.cpp)
   add_executable(rotcore_wasm $<TARGET_OBJECTS:rotcore_batch_objects> ${ROT_SIZE_SOURCES} bindings/bindings.cpp
-    bindings/glue.cpp bindings/interpolation_batch.cpp)
+    bindings/glue.cpp bindings/interpolation_batch.cpp bindings/rigid_motion_bindings.cpp)
   target_include_directories(rotcore_wasm PRIVATE include bindings ${GLM_LINK_DIR})
   # CMAKE_CXX_FLAGS_RELEASE's -O3 comes first on the line; this -Oz wins (the batch objects above never see it).
   target_compile_options(rotcore_wasm PRIVATE -Oz -fwasm-exceptions -Wall -Wextra)
