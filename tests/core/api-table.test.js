@@ -96,6 +96,13 @@ const SAMPLE = {
   pathMethod: 'slerp',
   pathOptions: {},
   keyframeMethod: 'squad',
+  m4: [0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1],
+  dn: [2, 1],
+  motion: { q: [0.5, 0.5, 0.5, 0.5], t: [1, 2, 3] },
+  'motion[]': [{ q: [1, 0, 0, 0], t: [1, 2, 3] }],
+  screw: { angle: 0.5, slide: 1, direction: [0, 0, 1], point: [1, 0, 0] },
+  dualFunction: 'sqrt',
+  rigidPathMethod: 'sclerp',
 };
 
 /** Whether `value` has the TypeScript type `type` as the table writes it. */

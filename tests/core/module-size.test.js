@@ -25,8 +25,11 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // interpolationPath with its Euler path, the keyframes (wasm/src/keyframes.cpp), dampedSlerpFactor and turnTowards,
 // and their bindings (wasm/bindings/interpolation_batch.cpp, Float64Arrays through embind's val: the larger part;
 // entries over addresses in the module's memory, as batch_raw.cpp does, would be smaller).
-// Both in: 185,443 B measured; the budget keeps the same 5,159 B of room.
-const CORE_BUDGET = 190_602;
+// Both in: 185,443 B measured; the budget keeps the same 5,159 B of room. Lesson 7 (issue 18) raised it by 19,595 B,
+// measured (185,443 → 205,038 B): rigid motions and their 4×4 matrices, dual numbers, the dual-quaternion conjugates,
+// norm and matrix, the screw and ScLERP, the three rigid paths, the LBS matrix, and their 17 bindings with four value
+// objects (wasm/bindings/rigid_motion_bindings.cpp; plain exports would be smaller: left to issue 11).
+const CORE_BUDGET = 210_197;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {

@@ -143,6 +143,26 @@ const CALLS = {
   dualQuatMultiply: () => core.dualQuatMultiply(dq, dq).dual[1] === 1,
   dualQuatTransformPoint: () => core.dualQuatTransformPoint(dq, [0, 0, 0]).join() === '1,0,0',
   dualQuatBlend: () => core.dualQuatBlend([dq], [1]).real[0] === 1,
+  // Lesson 7: dq is the translation by (1, 0, 0).
+  rigidMotionMatrix: () => core.rigidMotionMatrix([1, 0, 0, 0], [1, 2, 3])[7] === 2,
+  rigidMotionFromMatrix: () => core.rigidMotionFromMatrix(core.dualQuatToMatrix(dq)).t.join() === '1,0,0',
+  rigidMotionCompose: () =>
+    core.rigidMotionCompose({ q, t: [0, 0, 0] }, { q: [1, 0, 0, 0], t: [1, 0, 0] }).t.join() === '0,1,0',
+  rotationAboutPoint: () => core.rotationAboutPoint([0, 0, 0, 1], [1, 0, 0]).t.join() === '2,0,0',
+  dualNumberProduct: () => core.dualNumberProduct([0, 1], [0, 1]).join() === '0,0',
+  dualNumberApply: () => core.dualNumberApply('square', [3, 1]).join() === '9,6',
+  dualQuatConjugate: () => core.dualQuatConjugate(dq).dual[1] === -0.5,
+  dualQuatConjugateCombined: () => core.dualQuatConjugateCombined(dq).dual[1] === 0.5,
+  dualQuatNorm: () => core.dualQuatNorm(dq).real === 1,
+  dualQuatNormalize: () => core.dualQuatNormalize(dq).dual[1] === 0.5,
+  dualQuatToMatrix: () => core.dualQuatToMatrix(dq)[3] === 1,
+  dualQuatFromMatrix: () => core.dualQuatFromMatrix(core.dualQuatToMatrix(dq)).dual[1] === 0.5,
+  dualQuatScrew: () => core.dualQuatScrew(dq).pureTranslation,
+  dualQuatFromScrew: () =>
+    core.dualQuatFromScrew({ angle: 0, slide: 1, direction: [1, 0, 0], point: [0, 0, 0] }).dual[1] === 0.5,
+  sclerp: () => core.sclerp({ real: [1, 0, 0, 0], dual: [0, 0, 0, 0] }, dq, 0.5).dual[1] === 0.25,
+  rigidInterpolationPath: () => core.rigidInterpolationPath('separate', dq, dq, 2).translations[3] === 1,
+  linearBlendRigid: () => core.linearBlendRigid([{ q, t: [0, 0, 0] }], [1]).determinant > 0.999,
   readNumber: () =>
     core.readNumber('90°', 'degrees').value === 90 &&
     core.readNumber('90°').code === 'degree-sign-not-allowed',

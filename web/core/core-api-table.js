@@ -12,10 +12,12 @@
  * integer; bool; str; seq an Euler sequence name; kind 'intrinsic' | 'extrinsic'; method an interpolation method;
  * dq a dual quaternion { real, dual }; unit the unit a typed number is asked in; q[] a list of quaternions;
  * pathMethod, keyframeMethod the methods of interpolationPath and keyframePath; pathOptions { seq, kind } for the
- * 'euler' path. An optional third element gives the default: { default: value }.
+ * 'euler' path; m4 a 4×4 matrix (16 numbers row-major); dn a dual number [a, b] = a + εb; motion a rigid motion
+ * { q, t } (p ↦ R p + t); screw { angle, slide, direction, point }; dualFunction, rigidPathMethod the names
+ * dualNumberApply and rigidInterpolationPath take. An optional third element gives the default: { default: value }.
  */
 
-/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]' | 'unit' | 'q[]' | 'pathMethod' | 'pathOptions' | 'keyframeMethod'} ArgKind */
+/** @typedef {'v3' | 'q' | 'm' | 'rad' | 'num' | 'int' | 'str' | 'bool' | 'dq' | 'seq' | 'kind' | 'method' | 'dq[]' | 'num[]' | 'unit' | 'q[]' | 'pathMethod' | 'pathOptions' | 'keyframeMethod' | 'm4' | 'dn' | 'motion' | 'motion[]' | 'screw' | 'dualFunction' | 'rigidPathMethod'} ArgKind */
 /** @typedef {[string, ArgKind] | [string, ArgKind, { default: unknown }]} ArgSpec */
 /**
  * @typedef {object} CoreFunction
@@ -47,6 +49,13 @@ export const KIND_TYPES = Object.freeze({
   pathMethod: "'lerp' | 'nlerp' | 'slerp' | 'slerp-long' | 'euler'",
   pathOptions: '{ seq?: EulerSequence; kind?: EulerKind }',
   keyframeMethod: "'piecewise-slerp' | 'squad'",
+  m4: 'number[]',
+  dn: '[number, number]',
+  motion: 'RigidMotion',
+  'motion[]': 'RigidMotion[]',
+  screw: "Pick<Screw, 'angle' | 'slide' | 'direction' | 'point'>",
+  dualFunction: "'sin' | 'cos' | 'exp' | 'sqrt' | 'square' | 'inverse'",
+  rigidPathMethod: "'sclerp' | 'separate' | 'dlb'",
 });
 
 /** The fields of the objects the core returns (value objects in bindings.cpp). */
@@ -89,6 +98,19 @@ export const TYPE_FIELDS = Object.freeze({
   InterpolationPath: { quats: 'Float64Array', norms: 'Float64Array', angularSpeed: 'Float64Array' },
   KeyframePath: { quats: 'Float64Array', angularVelocity: 'Float64Array', angularSpeed: 'Float64Array' },
   TurnTowardsFrames: { quats: 'Float64Array', angleToTarget: 'Float64Array' },
+  RigidMotion: { q: 'Quat', t: 'Vec3' },
+  DualQuatNorm: { real: 'number', dual: 'number' },
+  Screw: {
+    angle: 'number',
+    slide: 'number',
+    direction: 'Vec3',
+    moment: 'Vec3',
+    point: 'Vec3',
+    pitch: 'number',
+    pureTranslation: 'boolean',
+  },
+  LinearBlendRigid: { matrix: 'number[]', determinant: 'number', orthogonalityError: 'number' },
+  RigidInterpolationPath: { quats: 'Float64Array', translations: 'Float64Array' },
 });
 
 /** @type {readonly { title: string, functions: CoreFunction[] }[]} */
@@ -800,6 +822,137 @@ export const CORE_API = [
         ],
         returns: 'DualQuat',
         doc: "Kavan et al.'s linear blending, signs aligned with `dqs[0]`, normalized",
+        custom: true,
+      },
+    ],
+  },
+  {
+    title: 'Rigid motions, dual numbers, screws (lesson 7)',
+    functions: [
+      {
+        name: 'rigidMotionMatrix',
+        args: [
+          ['q', 'q'],
+          ['t', 'v3'],
+        ],
+        returns: 'number[]',
+        doc: 'the 4×4 matrix $\\begin{bmatrix} R & t \\\\ 0 & 1 \\end{bmatrix}$, 16 numbers row-major',
+      },
+      {
+        name: 'rigidMotionFromMatrix',
+        args: [['m', 'm4']],
+        returns: 'RigidMotion',
+        doc: '`{ q, t }` of a 4×4 matrix; refuses a last row other than 0 0 0 1 or a 3×3 block that is not a rotation',
+      },
+      {
+        name: 'rigidMotionCompose',
+        args: [
+          ['a', 'motion'],
+          ['b', 'motion'],
+        ],
+        returns: 'RigidMotion',
+        doc: '`b` first, then `a` (the matrix product $AB$): $q_a q_b$, $R_a t_b + t_a$',
+      },
+      {
+        name: 'rotationAboutPoint',
+        args: [
+          ['q', 'q'],
+          ['c', 'v3'],
+        ],
+        returns: 'RigidMotion',
+        doc: 'the rotation by `q` about the point `c`: $t = c - R c$',
+      },
+      {
+        name: 'dualNumberProduct',
+        args: [
+          ['x', 'dn'],
+          ['y', 'dn'],
+        ],
+        returns: 'number[]',
+        doc: '$(a + \\varepsilon b)(c + \\varepsilon d) = ac + \\varepsilon(ad + bc)$, as `[real, dual]` ($\\varepsilon^2 = 0$)',
+      },
+      {
+        name: 'dualNumberApply',
+        args: [
+          ['name', 'dualFunction'],
+          ['x', 'dn'],
+        ],
+        returns: 'number[]',
+        doc: "$f(a + \\varepsilon b) = f(a) + \\varepsilon f'(a)\\,b$ for sin, cos, exp, sqrt, square, inverse",
+      },
+      {
+        name: 'dualQuatConjugate',
+        args: [['dq', 'dq']],
+        returns: 'DualQuat',
+        doc: '$\\sigma^* = r^* + \\varepsilon d^*$ (quaternion conjugate of both parts): the inverse motion',
+      },
+      {
+        name: 'dualQuatConjugateCombined',
+        args: [['dq', 'dq']],
+        returns: 'DualQuat',
+        doc: '$\\bar\\sigma^* = r^* - \\varepsilon d^*$: $\\sigma (1 + \\varepsilon p) \\bar\\sigma^*$ moves the point $p$',
+      },
+      {
+        name: 'dualQuatNorm',
+        args: [['dq', 'dq']],
+        returns: 'DualQuatNorm',
+        doc: '$\\lVert\\sigma\\rVert = \\lvert r\\rvert + \\varepsilon\\, r\\cdot d/\\lvert r\\rvert$; unit: real 1, dual 0',
+      },
+      {
+        name: 'dualQuatNormalize',
+        args: [['dq', 'dq']],
+        returns: 'DualQuat',
+        doc: '$\\sigma / \\lVert\\sigma\\rVert$ (dual division): $\\lvert r\\rvert = 1$ and $r \\cdot d = 0$',
+      },
+      { name: 'dualQuatToMatrix', args: [['dq', 'dq']], returns: 'number[]', doc: 'its 4×4 matrix' },
+      {
+        name: 'dualQuatFromMatrix',
+        args: [['m', 'm4']],
+        returns: 'DualQuat',
+        doc: 'of a 4×4 rigid-motion matrix (refuses others as `rigidMotionFromMatrix`)',
+      },
+      {
+        name: 'dualQuatScrew',
+        args: [['dq', 'dq']],
+        returns: 'Screw',
+        doc: 'Chasles: rotate by `angle` ∈ [0, π] about the line through `point` (nearest the origin) along `direction`, slide by `slide`; `moment` = point × direction, `pitch` = slide / angle; `pureTranslation` when angle = 0 (direction along t, pitch ∞)',
+      },
+      {
+        name: 'dualQuatFromScrew',
+        args: [['screw', 'screw']],
+        returns: 'DualQuat',
+        doc: 'the motion of a screw (reads angle, slide, direction, point)',
+      },
+      {
+        name: 'sclerp',
+        args: [
+          ['dq0', 'dq'],
+          ['dq1', 'dq'],
+          ['t', 'num'],
+        ],
+        returns: 'DualQuat',
+        doc: '$\\sigma_0 (\\sigma_0^* \\sigma_1)^t$: the relative screw scaled by `t`; short path ($\\sigma_1$ negated when $r_0 \\cdot r_1 < 0$)',
+      },
+      {
+        name: 'rigidInterpolationPath',
+        args: [
+          ['method', 'rigidPathMethod'],
+          ['dq0', 'dq'],
+          ['dq1', 'dq'],
+          ['n', 'int'],
+        ],
+        returns: 'RigidInterpolationPath',
+        doc: '`n` ≥ 2 samples at $t = k/(n-1)$: rotations (4 each) and translations (3 each); sclerp, separate (SLERP + LERP) or dlb',
+        custom: true,
+      },
+      {
+        name: 'linearBlendRigid',
+        args: [
+          ['motions', 'motion[]'],
+          ['weights', 'num[]'],
+        ],
+        returns: 'LinearBlendRigid',
+        doc: "$\\sum w_i [R_i\\ t_i]$ entry by entry (LBS), its 3×3 block's determinant and $\\lVert M^TM - I\\rVert_F$: not a rotation",
         custom: true,
       },
     ],

@@ -110,6 +110,32 @@ export interface TurnTowardsFrames {
   quats: Float64Array;
   angleToTarget: Float64Array;
 }
+export interface RigidMotion {
+  q: Quat;
+  t: Vec3;
+}
+export interface DualQuatNorm {
+  real: number;
+  dual: number;
+}
+export interface Screw {
+  angle: number;
+  slide: number;
+  direction: Vec3;
+  moment: Vec3;
+  point: Vec3;
+  pitch: number;
+  pureTranslation: boolean;
+}
+export interface LinearBlendRigid {
+  matrix: number[];
+  determinant: number;
+  orthogonalityError: number;
+}
+export interface RigidInterpolationPath {
+  quats: Float64Array;
+  translations: Float64Array;
+}
 
 /** Batch entry points: n items over flat Float64Arrays; `out`, if given, receives the result. */
 export interface RotationBatch {
@@ -356,6 +382,41 @@ export interface RotationCore {
   dualQuatTransformPoint(dq: DualQuat, p: Vec3): Vec3;
   /** Kavan et al.'s linear blending, signs aligned with `dqs[0]`, normalized */
   dualQuatBlend(dqs: DualQuat[], weights: number[]): DualQuat;
+  // Rigid motions, dual numbers, screws (lesson 7)
+  /** the 4×4 matrix $\begin{bmatrix} R & t \\ 0 & 1 \end{bmatrix}$, 16 numbers row-major */
+  rigidMotionMatrix(q: Quat, t: Vec3): number[];
+  /** `{ q, t }` of a 4×4 matrix; refuses a last row other than 0 0 0 1 or a 3×3 block that is not a rotation */
+  rigidMotionFromMatrix(m: number[]): RigidMotion;
+  /** `b` first, then `a` (the matrix product $AB$): $q_a q_b$, $R_a t_b + t_a$ */
+  rigidMotionCompose(a: RigidMotion, b: RigidMotion): RigidMotion;
+  /** the rotation by `q` about the point `c`: $t = c - R c$ */
+  rotationAboutPoint(q: Quat, c: Vec3): RigidMotion;
+  /** $(a + \varepsilon b)(c + \varepsilon d) = ac + \varepsilon(ad + bc)$, as `[real, dual]` ($\varepsilon^2 = 0$) */
+  dualNumberProduct(x: [number, number], y: [number, number]): number[];
+  /** $f(a + \varepsilon b) = f(a) + \varepsilon f'(a)\,b$ for sin, cos, exp, sqrt, square, inverse */
+  dualNumberApply(name: 'sin' | 'cos' | 'exp' | 'sqrt' | 'square' | 'inverse', x: [number, number]): number[];
+  /** $\sigma^* = r^* + \varepsilon d^*$ (quaternion conjugate of both parts): the inverse motion */
+  dualQuatConjugate(dq: DualQuat): DualQuat;
+  /** $\bar\sigma^* = r^* - \varepsilon d^*$: $\sigma (1 + \varepsilon p) \bar\sigma^*$ moves the point $p$ */
+  dualQuatConjugateCombined(dq: DualQuat): DualQuat;
+  /** $\lVert\sigma\rVert = \lvert r\rvert + \varepsilon\, r\cdot d/\lvert r\rvert$; unit: real 1, dual 0 */
+  dualQuatNorm(dq: DualQuat): DualQuatNorm;
+  /** $\sigma / \lVert\sigma\rVert$ (dual division): $\lvert r\rvert = 1$ and $r \cdot d = 0$ */
+  dualQuatNormalize(dq: DualQuat): DualQuat;
+  /** its 4×4 matrix */
+  dualQuatToMatrix(dq: DualQuat): number[];
+  /** of a 4×4 rigid-motion matrix (refuses others as `rigidMotionFromMatrix`) */
+  dualQuatFromMatrix(m: number[]): DualQuat;
+  /** Chasles: rotate by `angle` ∈ [0, π] about the line through `point` (nearest the origin) along `direction`, slide by `slide`; `moment` = point × direction, `pitch` = slide / angle; `pureTranslation` when angle = 0 (direction along t, pitch ∞) */
+  dualQuatScrew(dq: DualQuat): Screw;
+  /** the motion of a screw (reads angle, slide, direction, point) */
+  dualQuatFromScrew(screw: Pick<Screw, 'angle' | 'slide' | 'direction' | 'point'>): DualQuat;
+  /** $\sigma_0 (\sigma_0^* \sigma_1)^t$: the relative screw scaled by `t`; short path ($\sigma_1$ negated when $r_0 \cdot r_1 < 0$) */
+  sclerp(dq0: DualQuat, dq1: DualQuat, t: number): DualQuat;
+  /** `n` ≥ 2 samples at $t = k/(n-1)$: rotations (4 each) and translations (3 each); sclerp, separate (SLERP + LERP) or dlb */
+  rigidInterpolationPath(method: 'sclerp' | 'separate' | 'dlb', dq0: DualQuat, dq1: DualQuat, n: number): RigidInterpolationPath;
+  /** $\sum w_i [R_i\ t_i]$ entry by entry (LBS), its 3×3 block's determinant and $\lVert M^TM - I\rVert_F$: not a rotation */
+  linearBlendRigid(motions: RigidMotion[], weights: number[]): LinearBlendRigid;
   // Reading a typed number
   /** the one reader of what a person types in a box (the exercise engine reads answers with it): `{ ok, value }`, or a refusal with its `code`, the `fragment` it is about and its place `at` (docs/conventions.md, "Numbers typed by a student") */
   readNumber(text: string, unit?: 'plain' | 'degrees' | 'radians'): NumberReading;

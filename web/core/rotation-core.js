@@ -18,14 +18,17 @@ import { moduleOptions } from './module-options.js';
 
 import { BATCH_API, BATCH_SAMPLERS, CORE_FUNCTIONS } from './core-api-table.js';
 import { interpolationFunctions } from './interpolation-functions.js';
+import { rigidMotionFunctions } from './rigid-motion-functions.js';
 
 export { EULER_SEQUENCES, PROPER_EULER_SEQUENCES, TAIT_BRYAN_SEQUENCES } from './euler-sequences.js';
 
-const LENGTH = { v3: 3, q: 4, m: 9 };
+const LENGTH = { v3: 3, q: 4, m: 9, m4: 16, dn: 2 };
 const WHAT = {
   v3: 'a vector [x, y, z]',
   q: 'a quaternion [w, x, y, z]',
   m: 'a 3×3 matrix (9 numbers, row-major)',
+  m4: 'a 4×4 matrix (16 numbers, row-major)',
+  dn: 'a dual number [a, b] (a + εb)',
 };
 
 function describe(value) {
@@ -58,6 +61,8 @@ function checkArg(fn, name, kind, value) {
     case 'v3':
     case 'q':
     case 'm':
+    case 'm4':
+    case 'dn':
       return checkArray(fn, name, value, LENGTH[kind], WHAT[kind]);
     case 'num':
     case 'rad':
@@ -73,6 +78,8 @@ function checkArg(fn, name, kind, value) {
     case 'kind':
     case 'method':
     case 'unit':
+    case 'dualFunction':
+    case 'rigidPathMethod':
       if (typeof value !== 'string')
         throw new Error(`${fn}: ${name} must be a string, got ${describe(value)}`);
       return value;
@@ -87,6 +94,32 @@ function checkArg(fn, name, kind, value) {
         real: checkArray(fn, `${name}.real`, value.real, 4, WHAT.q),
         dual: checkArray(fn, `${name}.dual`, value.dual, 4, WHAT.q),
       };
+    case 'motion':
+      if (value === null || typeof value !== 'object')
+        throw new Error(`${fn}: ${name} must be a rigid motion { q, t }, got ${describe(value)}`);
+      return {
+        q: checkArray(fn, `${name}.q`, value.q, 4, WHAT.q),
+        t: checkArray(fn, `${name}.t`, value.t, 3, WHAT.v3),
+      };
+    case 'screw': {
+      if (value === null || typeof value !== 'object')
+        throw new Error(
+          `${fn}: ${name} must be a screw { angle, slide, direction, point }, got ${describe(value)}`,
+        );
+      for (const field of ['angle', 'slide'])
+        if (typeof value[field] !== 'number')
+          throw new Error(`${fn}: ${name}.${field} must be a number, got ${describe(value[field])}`);
+      // The core reads angle, slide, direction and point; the other fields of a Screw are filled in for embind.
+      return {
+        angle: value.angle,
+        slide: value.slide,
+        direction: checkArray(fn, `${name}.direction`, value.direction, 3, WHAT.v3),
+        point: checkArray(fn, `${name}.point`, value.point, 3, WHAT.v3),
+        moment: [0, 0, 0],
+        pitch: 0,
+        pureTranslation: false,
+      };
+    }
     default:
       throw new Error(`internal: unknown argument kind ${kind}`);
   }
@@ -415,6 +448,7 @@ export async function loadRotationCore(options = {}) {
   };
 
   Object.assign(core, interpolationFunctions(module, { checkArg, rethrow }));
+  Object.assign(core, rigidMotionFunctions(module, { checkArg, rethrow }));
   /** Lesson 5's float drift: per step |q_n| − 1 and ‖R_nᵀR_n − I‖ of `q` composed `steps` times in float. */
   core.compositionDriftFloat = (...args) => {
     const fn = 'compositionDriftFloat';
