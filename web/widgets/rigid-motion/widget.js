@@ -38,6 +38,8 @@ const LABELS = {
   aboutHint: 'rigidMotion.aboutHint',
 };
 
+const SCENE_LABELS = { ba: 'rigidMotion.scene.ba', ab: 'rigidMotion.scene.ab' };
+
 const apart = (p, q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
 
 /**
@@ -100,7 +102,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const views = {};
   const poses = {};
   for (const order of ['ba', 'ab']) {
-    const view = shell.addScene(shell.$(`[data-box="${order}"]`), (l) => t(`rigidMotion.scene.${order}`, l), {
+    const view = shell.addScene(shell.$(`[data-box="${order}"]`), (l) => t(SCENE_LABELS[order], l), {
       cameraPosition: CAMERA,
     });
     const rest = makeGhostBody({ color: 0x9aa0a6, opacity: 0.25, wireframe: true });
