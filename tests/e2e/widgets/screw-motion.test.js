@@ -67,7 +67,8 @@ describe('the screw-motion widget', () => {
     const v = await values(widget);
     expect(v.screw.pureTranslation).toBe(true);
     expect(v.screw.slide).toBeCloseTo(Math.sqrt(5), 14);
-    expect(v.right).toEqual(['length']);
+    // a translation slides along itself: its length is the screw's slide
+    expect(v.right).toEqual(['length', 'slide']);
     expect(await widget.locator('[data-readout="screw"]').textContent()).toContain('2,236');
     expect(await widget.locator('[data-readout="axis"]').textContent()).toBe('');
     // the axis (1, 1, 0) and the translation along it: a slide of |t| along the axis, through the origin

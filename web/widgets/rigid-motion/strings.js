@@ -26,8 +26,8 @@ export const STRINGS = {
     en: '{axis} coordinate of the translation of {name}',
   },
   'rigidMotion.centerSpoken': { fr: 'coordonnée {axis} du point c', en: '{axis} coordinate of the point c' },
-  'rigidMotion.sceneBA': { fr: 'B puis A : M_A M_B', en: 'B then A: M_A M_B' },
-  'rigidMotion.sceneAB': { fr: 'A puis B : M_B M_A', en: 'A then B: M_B M_A' },
+  'rigidMotion.sceneBA': { fr: 'B puis A', en: 'B then A' },
+  'rigidMotion.sceneAB': { fr: 'A puis B', en: 'A then B' },
   'rigidMotion.scene.ba': {
     fr: 'le corps déplacé par B (fantôme violet), puis par A (plein)',
     en: 'the body moved by B (purple ghost), then by A (solid)',

@@ -25,7 +25,7 @@ const IDENTITY = [1, 0, 0, 0];
 const CANDIDATES = ['sum', 'ab', 'ba'];
 /** two places closer than this are one (scene units) */
 const SAME = 1e-9;
-const CAMERA = [4.6, -6.2, 4.2];
+const CAMERA = [3.3, -4.4, 3.0];
 const horizontal = new Plane(new Vector3(0, 0, 1), 0);
 const scratchHit = new Vector3();
 
@@ -76,11 +76,11 @@ export function mount(host, { core, props, lang, saved, save }) {
     hint: 'rigidMotion.hint',
     layout: `
     <div class="goal-box"></div>
-    <div class="rigid-inputs">${motionFieldset('A')}${motionFieldset('B')}</div>
-    <div class="rigid-matrices"><div data-matrix="A"></div><div data-matrix="B"></div></div>
-    <div class="prediction-box"></div>
     <div class="rigid-scenes">${sceneFigure('ba')}${sceneFigure('ab')}</div>
     <p class="scene-hint"></p>
+    <div class="prediction-box"></div>
+    <div class="rigid-inputs">${motionFieldset('A')}${motionFieldset('B')}</div>
+    <div class="rigid-matrices"><div data-matrix="A"></div><div data-matrix="B"></div></div>
     <section class="rigid-about">
       <h4 data-label="about"></h4>
       <p class="rigid-about-hint" data-label="aboutHint"></p>

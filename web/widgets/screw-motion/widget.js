@@ -62,31 +62,31 @@ export function mount(host, { core, props, lang, saved, save }) {
     title: 'screwMotion.title',
     hint: 'screwMotion.hint',
     sceneLabel: 'screwMotion.scene',
-    camera: [4.6, -6.2, 4.2],
+    camera: [3.4, -4.6, 3.2],
     layout: `
     <div class="goal-box"></div>
     <div class="screw-layout">
-      <div class="screw-scene">
+      <div class="screw-main">
         <div class="scene-box"></div>
         <p class="scene-hint"></p>
         <div class="screw-tau"></div>
+        <div class="screw-numbers">
+          <p class="readout-formula" data-readout="real"></p>
+          <p class="readout-formula" data-readout="dual"></p>
+          <p class="readout-line" data-readout="norm"></p>
+          <p class="readout-line" data-readout="image"></p>
+        </div>
+        <div class="prediction-box"></div>
+        <div class="screw-result" data-reveal="hidden">
+          <p class="readout-line" data-readout="screw"></p>
+          <p class="readout-line" data-readout="axis"></p>
+          <p class="readout-line" data-readout="dual-form"></p>
+        </div>
       </div>
       <div class="screw-side">
         <fieldset class="screw-motion-input"><legend data-label="motion"></legend></fieldset>
         <fieldset class="screw-point"><legend data-label="point"></legend></fieldset>
       </div>
-    </div>
-    <div class="screw-numbers">
-      <p class="readout-formula" data-readout="real"></p>
-      <p class="readout-formula" data-readout="dual"></p>
-      <p class="readout-line" data-readout="norm"></p>
-      <p class="readout-line" data-readout="image"></p>
-    </div>
-    <div class="prediction-box"></div>
-    <div class="screw-result" data-reveal="hidden">
-      <p class="readout-line" data-readout="screw"></p>
-      <p class="readout-line" data-readout="axis"></p>
-      <p class="readout-line" data-readout="dual-form"></p>
     </div>`,
   });
   const readout = (name) => shell.$(`[data-readout="${name}"]`);
