@@ -3,6 +3,7 @@
 // numbers and dual quaternions as pairs, the screw drawn from its axis and angle), never with the core. Each claim is
 // also found, word for word, in both texts.
 import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
 import { readLessonFile } from './course-files.js';
 import {
   apply,
@@ -496,6 +497,33 @@ describe('step sclerp', () => {
       const expected = 2 * Math.atan2(t * Math.sin(90 * deg), 1 - t + t * Math.cos(90 * deg));
       expect(angle).toBeCloseTo(expected, 12);
       if (t !== 0.5) expect(Math.abs(angle - t * Math.PI)).toBeGreaterThan(0.1);
+    }
+  });
+});
+
+describe('docs/conventions.md, rigid motions and dual quaternions', () => {
+  it('names, for each claim, a test of this file', () => {
+    const docs = readFileSync(new URL('../../docs/conventions.md', import.meta.url), 'utf8');
+    const section = docs.slice(docs.indexOf('## Rigid motions and dual quaternions'));
+    const rows = section
+      .split('\n')
+      .filter((line) => line.startsWith('| ') && !line.startsWith('| Claim') && !line.startsWith('| ---'));
+    expect(rows.length).toBeGreaterThanOrEqual(9);
+    const self = readFileSync(new URL(import.meta.url), 'utf8');
+    const titles = [...self.matchAll(/\bit\(\s*'([^']+)'/g)].map((m) => m[1]);
+    for (const row of rows) {
+      const named = [
+        ...row
+          .split('|')
+          .at(-2)
+          .matchAll(/"([^"]+)"/g),
+      ].map((m) => m[1].replace(/ ?…$/, ''));
+      expect(named.length, row).toBeGreaterThan(0);
+      for (const name of named)
+        expect(
+          titles.some((title) => title.startsWith(name)),
+          `"${name}" is a test here`,
+        ).toBe(true);
     }
   });
 });
