@@ -194,8 +194,8 @@ export function mount(host, { core, props, lang, saved, save }) {
   shell.$('.prediction-box').append(prediction.element);
 
   /** the motion τ of the way along the screw: τθ about the same line, slid by τs */
-  const along = (screw, tau) =>
-    core.dualQuatFromScrew({ ...screw, angle: tau * screw.angle, slide: tau * screw.slide });
+  const along = ({ angle, slide, direction, point: through }, tau) =>
+    core.dualQuatFromScrew({ angle: tau * angle, slide: tau * slide, direction, point: through });
   /** poses a three.js object by a unit dual quaternion: its rotation and its translation 2 d r* */
   const pose = (object, dq) =>
     setObjectRotation(object, core.matrixFromQuat(dq.real), core.dualQuatTranslation(dq));
