@@ -154,6 +154,12 @@ describe('step dual-quaternions', () => {
     both("$(a + \\varepsilon\\,b)(a' + \\varepsilon\\,b') = a\\,a' + \\varepsilon\\,(a\\,b' + b\\,a')$");
     both("$f(a + \\varepsilon\\,b) = f(a) + \\varepsilon\\,b\\,f'(a)$");
     expect(dmul([0, 1], [0, 1])).toEqual([0, 0]);
+    // the question the step asks first: the ε part of (2 + ε)² is 4
+    both(
+      'la partie en $\\varepsilon$ de $(2 + \\varepsilon)^2$',
+      'the $\\varepsilon$ part of $(2 + \\varepsilon)^2$',
+    );
+    expect(dmul([2, 1], [2, 1])).toEqual([4, 4]);
     // a polynomial evaluated on a dual number: x³ − 2x at a + ε b, by dual arithmetic, against f(a) + ε b f′(a)
     for (const [a, b] of [
       [0.3, 2],
@@ -302,6 +308,9 @@ describe('step blending', () => {
       expect(det(M)).toBeCloseTo(Math.cos(theta / 2) ** 2, 14);
     }
     expect(norm(apply(average(90 * deg), [1, 0, 0]))).toBeCloseTo(0.7071, 4);
+    // the question the step asks first: a half-turn twist, equal weights: the average is singular
+    both('pour une torsion d’un demi-tour et des poids égaux', 'for a half-turn twist and equal weights');
+    expect(det(average(180 * deg))).toBeCloseTo(0, 15);
     expect(norm(apply(average(180 * deg), [1, 0, 0]))).toBeCloseTo(0, 15);
   });
 
