@@ -70,7 +70,8 @@ export async function openWidget(
   expect(await page.locator('main').getAttribute('data-ready'), `${name} mounted`).toBe('true');
   const widget = page.locator(`.widget[data-widget="${name}"]`);
   const canvas = widget.locator('canvas').first();
-  await waitForFrameAfter(canvas, 0);
+  // a widget without a scene (a calculator and its plot) has no frame to wait for
+  if (await canvas.count()) await waitForFrameAfter(canvas, 0);
   return { page, errors, widget, canvas };
 }
 
@@ -188,6 +189,7 @@ export function itFitsBothSizesAndLanguages(open, name) {
     await expect
       .poll(
         async () => {
+          if (!(await canvas.count())) return 1; // no scene to draw
           const pixels = await canvasPixels(canvas);
           return pixels.drawn / (pixels.width * pixels.height);
         },
