@@ -26,6 +26,8 @@ const ANSWERS = { one: 1, half: 0.5, zero: 0, minusOne: -1 };
 const VANISHED = 1e-9;
 
 const column = (m, c) => [m[c], m[3 + c], m[6 + c]];
+/** the 3×3 block of a 4×4 homogeneous matrix (row-major), where the blend of the rotations is */
+const linearBlock = (m16) => [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => m16[4 * r + c]));
 
 /**
  * Why skinning cannot average matrices: bone 1 stays (R₁ = I), bone 2 is twisted by θ about the bone's axis, and a
@@ -129,12 +131,12 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   /** the two bones' motions for a twist of `radians`, as the core's blends take them */
   const bones = (radians) => [
-    { rotation: IDENTITY_QUAT, translation: NO_TRANSLATION },
-    { rotation: core.quatFromAxisAngle(axis, radians), translation: NO_TRANSLATION },
+    { q: IDENTITY_QUAT, t: NO_TRANSLATION },
+    { q: core.quatFromAxisAngle(axis, radians), t: NO_TRANSLATION },
   ];
   const averageOf = (radians, w) => core.linearBlendRigid(bones(radians), [w, 1 - w]);
   // the answer to the question, from the core at the half-turn whatever θ and w are set to: the nearest choice
-  const detAtHalfTurn = averageOf(Math.PI, 0.5).det;
+  const detAtHalfTurn = averageOf(Math.PI, 0.5).determinant;
   const answer = Object.keys(ANSWERS).reduce((best, key) =>
     Math.abs(ANSWERS[key] - detAtHalfTurn) < Math.abs(ANSWERS[best] - detAtHalfTurn) ? key : best,
   );
@@ -145,16 +147,14 @@ export function mount(host, { core, props, lang, saved, save }) {
     const motions = bones(radians);
     const weights = [weight, 1 - weight];
     const average = core.linearBlendRigid(motions, weights);
-    const M = average.matrix;
-    const dualQuats = motions.map(({ rotation, translation }) =>
-      core.dualQuatFromRotationTranslation(rotation, translation),
-    );
+    const M = linearBlock(average.matrix);
+    const dualQuats = motions.map(({ q, t: shift }) => core.dualQuatFromRotationTranslation(q, shift));
     const blended = core.dualQuatBlend(dualQuats, weights);
     const dlb = core.matrixFromQuat(blended.real);
     const dlbDefect = core.rotationDefect(dlb);
     const dlbAngle = core.axisAngleFromQuat(blended.real).angle;
 
-    const boneMatrices = [core.matrixFromQuat(motions[0].rotation), core.matrixFromQuat(motions[1].rotation)];
+    const boneMatrices = [core.matrixFromQuat(motions[0].q), core.matrixFromQuat(motions[1].q)];
     boneFrames.forEach((frame, i) => setObjectRotation(frame, boneMatrices[i % 2], frame.userData.at));
     const lengths = [0, 1, 2].map((c) => Math.hypot(...column(M, c)));
     averageAxes.forEach((arrow, c) => {
@@ -178,7 +178,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     matrices.dlb.update(dlb);
 
     readout('lbs').textContent = t('matrixAverage.lbs', l, {
-      det: formatNumber(average.det, l, 4),
+      det: formatNumber(average.determinant, l, 4),
       error: formatNumber(average.orthogonalityError, l, 4),
       lengths: lengths.map((x) => formatNumber(x, l, 3)).join(' ; '),
     });
@@ -195,7 +195,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       angleDeg,
       w: weight,
       average: M,
-      det: average.det,
+      det: average.determinant,
       orthogonalityError: average.orthogonalityError,
       lengths,
       dlbQuat: blended.real,

@@ -21,8 +21,6 @@ const GHOSTS = [25, 50, 75];
 const COLORS = { sclerp: 0x1f6fd1, separate: 0xd9480f, axis: 0x6b6d75 };
 /** two points closer than this are one */
 const MEET = 1e-9;
-/** a screw turning less than this has no axis: a pure translation */
-const NO_TURN = 1e-9;
 /** how far the screw axis is drawn on each side of its point */
 const AXIS_REACH = 3;
 /** how far the second pose of the "slid along the axis" preset moves along it */
@@ -149,7 +147,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   /** the second pose's translation moved so that the screw axis goes through the body's origin at the first pose */
   function slidAlongAxis(start) {
     const screw = core.dualQuatScrew(relative(poses()));
-    const direction = screw.angle > NO_TURN ? screw.direction : [0, 0, 1];
+    const direction = screw.pureTranslation ? [0, 0, 1] : screw.direction;
     return start.map((c, i) => c + SLIDE * direction[i]);
   }
 
@@ -200,7 +198,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       drawLine(paths[method].points, COLORS[method]);
       drawLine(paths[method].origins, COLORS[method], 0.45);
     }
-    const turns = screw.angle > NO_TURN;
+    const turns = !screw.pureTranslation;
     if (turns)
       drawLine(
         [-AXIS_REACH, AXIS_REACH].map((s) => screw.point.map((c, i) => c + s * screw.direction[i])),
