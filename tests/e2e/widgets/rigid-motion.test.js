@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { PerspectiveCamera, Vector3 } from 'three';
+import { waitForFrameAfter } from '../browser.js';
 import { expectClose, field, itFitsBothSizesAndLanguages, json, lastSaved, widgetTestbed } from './kit.js';
 import { apply, matrixOfQuat, mul, Rx, Rz } from '../../core/reference.js';
 
@@ -48,6 +50,17 @@ function mul4(a, b) {
   return out;
 }
 const add = (a, b) => a.map((x, i) => x + b[i]);
+
+/** where a point of the scene is on the page, seen by the widget's camera (44°, looking at the origin, z up) */
+function screenPoint(box, p, cameraPosition) {
+  const camera = new PerspectiveCamera(44, box.width / box.height, 0.05, 50);
+  camera.up.set(0, 0, 1);
+  camera.position.set(...cameraPosition);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  const ndc = new Vector3(...p).project(camera);
+  return [box.x + ((ndc.x + 1) / 2) * box.width, box.y + ((1 - ndc.y) / 2) * box.height];
+}
 
 describe('the rigid-motion widget', () => {
   it('hides A then B until the guess; its origin is at R_B t_A + t_B, and the matrices are M_A M_B and M_B M_A', async () => {
@@ -128,6 +141,33 @@ describe('the rigid-motion widget', () => {
     await field(widget, 'center-x').fill('abc');
     expect(await widget.locator('[data-angle="center-x"] .angle-error').isVisible()).toBe(true);
     expectClose((await values(widget)).center, [0, 1, 0.5], 14);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('the rigid-motion widget, dragging c', () => {
+  it('drags c in its horizontal plane: c_x and c_y change, c_z does not, and t = c − R c follows', async () => {
+    const { page, errors, widget } = await open();
+    const canvas = widget.locator('[data-box="about"] canvas');
+    await canvas.scrollIntoViewIfNeeded();
+    // the scene draws once it is in view, at its own size: the camera's aspect is then the box's
+    await waitForFrameAfter(canvas, 0);
+    const box = await canvas.boundingBox();
+    const [x, y] = screenPoint(box, [1, 0, 0], [3.3, -4.4, 3.0]);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x - 40, y + 15, { steps: 4 });
+    await page.mouse.up();
+    const read = async (name) => Number((await field(widget, name).inputValue()).replace(',', '.'));
+    await expect.poll(() => read('center-x'), { message: 'dragged' }).not.toBe(1);
+    const c = [await read('center-x'), await read('center-y'), await read('center-z')];
+    expect(c[2]).toBe(0);
+    const v = await values(widget);
+    expectClose(v.center, c, 14);
+    // t = c − R_z(90°) c, by the reference rotation
+    const Rc = apply(Rz(rad(90)), c);
+    expectClose(v.about.t, [c[0] - Rc[0], c[1] - Rc[1], c[2] - Rc[2]], 14);
     expect(errors).toEqual([]);
     await page.close();
   });
