@@ -154,7 +154,7 @@ describe('the rigid-motion widget, dragging c', () => {
     // the scene draws once it is in view, at its own size: the camera's aspect is then the box's
     await waitForFrameAfter(canvas, 0);
     const box = await canvas.boundingBox();
-    const [x, y] = screenPoint(box, [1, 0, 0], [3.3, -4.4, 3.0]);
+    const [x, y] = screenPoint(box, [1, 0, 0], [2.8, -3.7, 2.6]);
     await page.mouse.move(x, y);
     await page.mouse.down();
     await page.mouse.move(x - 40, y + 15, { steps: 4 });

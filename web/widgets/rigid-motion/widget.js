@@ -25,7 +25,7 @@ const IDENTITY = [1, 0, 0, 0];
 const CANDIDATES = ['sum', 'ab', 'ba'];
 /** two places closer than this are one (scene units) */
 const SAME = 1e-9;
-const CAMERA = [3.3, -4.4, 3.0];
+const CAMERA = [2.8, -3.7, 2.6];
 const horizontal = new Plane(new Vector3(0, 0, 1), 0);
 const scratchHit = new Vector3();
 
