@@ -75,5 +75,5 @@ describeGradingByNpm({
   lesson,
   engine: () => engine,
   mistakes: MISTAKES,
-  mistaken: { exerciseId: 'dlb-vertex', code: 'blend-not-normalized' },
+  mistaken: { exerciseId: 'dlb-vertex', code: 'blend-method-swapped' },
 });
