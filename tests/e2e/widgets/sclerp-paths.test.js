@@ -22,7 +22,7 @@ const bed = widgetTestbed(NAME, {});
 const open = bed.open;
 const rad = (d) => (d * PI) / 180;
 const T0 = [-1.2, -0.4, -0.3];
-const POINT = [0.84, 0, 0];
+const POINT = [0.4, 0, 0];
 const add = (a, b) => a.map((c, i) => c + b[i]);
 const sub = (a, b) => a.map((c, i) => c - b[i]);
 const scale = (a, s) => a.map((c) => c * s);

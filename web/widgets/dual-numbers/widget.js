@@ -61,12 +61,13 @@ export function mount(host, { core, props, lang, saved, save }) {
   let fName = props.f;
   let language = lang;
 
+  // a dual number's two boxes as it is written, (□ + ε□); the letter of each box is its name for screen readers
   const box = (field) =>
-    `<label class="dual-box"><span>${field.letter}</span><input type="text" inputmode="decimal" data-field="${field.name}"></label>`;
-  const boxes = (number) =>
-    FIELDS.filter((field) => field.number === number)
-      .map(box)
-      .join('');
+    `<input type="text" inputmode="decimal" data-field="${field.name}" aria-label="${field.letter}" title="${field.letter}">`;
+  const boxes = (number) => {
+    const [real, dual] = FIELDS.filter((field) => field.number === number);
+    return `<span class="dual-number">(${box(real)} + ε${box(dual)})</span>`;
+  };
   const shell = widgetShell(host, {
     name: 'dual-numbers',
     title: 'dualNumbers.title',
@@ -235,9 +236,11 @@ export function mount(host, { core, props, lang, saved, save }) {
     const ys = curve.map(([, y]) => y).filter(Number.isFinite);
     let yMin = Math.min(...ys, fa);
     let yMax = Math.max(...ys, fa);
+    // a little room above and below, the ends rounded to a tenth (or a unit on a tall plot) so that they read well
     const pad = Math.max((yMax - yMin) * 0.1, 0.1);
-    yMin -= pad;
-    yMax += pad;
+    const unit = yMax - yMin > 4 ? 1 : 0.1;
+    yMin = Math.floor((yMin - pad) / unit) * unit;
+    yMax = Math.ceil((yMax + pad) / unit) * unit;
     // the tangent y = f(a) + f′(a)(x − a), left out where it leaves the picture (a straight line stays one piece)
     const tangent = xs.map((x) => {
       const y = fa + slope * (x - a);

@@ -20,7 +20,7 @@ export const STRINGS = {
     fr: 'torsion θ du second os, en degrés',
     en: 'twist θ of the second bone, in degrees',
   },
-  'matrixAverage.wLabel': { fr: 'Poids w du premier os', en: 'Weight w of the first bone' },
+  'matrixAverage.wLabel': { fr: 'Poids w de l’os 1', en: 'Weight w of bone 1' },
   'matrixAverage.wSpoken': {
     fr: 'poids w du premier os, en centièmes',
     en: 'weight w of the first bone, in hundredths',

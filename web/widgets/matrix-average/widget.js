@@ -3,6 +3,7 @@ import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { setObjectLinearMap, setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
+import { makeTextSprite } from '../../scene/text-sprite.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
@@ -88,7 +89,13 @@ export function mount(host, { core, props, lang, saved, save }) {
   });
   const dlbFrame = makeFrameAxes({ labels: false, length: SIZE, radius: 0.03 });
   const bodies = { lbs: makeAsymmetricBody(), dlb: makeAsymmetricBody() };
-  view.scene.add(...boneFrames, ...averageAxes, dlbFrame, bodies.lbs, bodies.dlb);
+  // the names of the two blends above them (the same in both languages)
+  const names = Object.entries(PLACES).map(([name, at]) => {
+    const label = makeTextSprite(name.toUpperCase(), '#3a3c44', 0.2);
+    label.position.set(at[0], at[1], at[2] + 1.05);
+    return label;
+  });
+  view.scene.add(...boneFrames, ...averageAxes, dlbFrame, bodies.lbs, bodies.dlb, ...names);
 
   const matrices = {
     lbs: new MatrixView({ nameTex: 'M = wR_1 + (1 - w)R_2', name: 'M', lang }),

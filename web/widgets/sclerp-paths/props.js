@@ -24,8 +24,8 @@ export const props = {
     axis1: { ...vector3, default: [0, 0, 1] },
     /** the translation of the second pose */
     translation1: { ...translation, default: [1.2, 0.4, 0.5] },
-    /** the point of the body whose trajectories are drawn, in the body's frame */
-    point: { ...vector3, default: [0.84, 0, 0] },
+    /** the point of the body whose trajectories are drawn, in the body's frame (the tip of its nose by default) */
+    point: { ...vector3, default: [0.4, 0, 0] },
     /** where the bodies are, 0 (first pose) to 1 (second) */
     t: { type: 'number', minimum: 0, maximum: 1, default: 0.5 },
     /** the step's goal in one sentence, when the widget is the whole of its step (none by default) */

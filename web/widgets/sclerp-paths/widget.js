@@ -2,6 +2,7 @@ import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeGhostBody } from '../../scene/ghost.js';
 import { makePolyline } from '../../scene/polyline.js';
+import { makePoint } from '../../scene/point-marker.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
@@ -27,6 +28,8 @@ const AXIS_REACH = 3;
 const SLIDE = 1.2;
 
 const METHODS = ['sclerp', 'separate'];
+/** the bodies are drawn at this scale, so that their paths stand out (props.point is in the scaled body) */
+const BODY_SCALE = 0.6;
 
 /**
  * Interpolating rigid motions: two poses of a body (a rotation and a translation each, dual quaternions by
@@ -52,7 +55,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     title: 'sclerpPaths.title',
     hint: 'sclerpPaths.hint',
     sceneLabel: 'sclerpPaths.scene',
-    camera: [0.8, -5.2, 3.2],
+    camera: [0.6, -3.9, 2.5],
     layout: `
     <div class="goal-box"></div>
     <div class="scene-box"></div>
@@ -81,7 +84,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   const ghosts = Object.fromEntries(
     METHODS.map((method) => [
       method,
-      GHOSTS.map(() => makeGhostBody({ color: COLORS[method], opacity: 0.3, wireframe: true })),
+      GHOSTS.map(() => makeGhostBody({ color: COLORS[method], opacity: 0.22 })),
     ]),
   );
   const bodies = {
@@ -94,6 +97,11 @@ export function mount(host, { core, props, lang, saved, save }) {
     ...Object.values(bodies),
   );
   view.scene.add(...METHODS.flatMap((method) => ghosts[method]));
+  // the point of the body, where each body is at t
+  const markers = Object.fromEntries(
+    METHODS.map((method) => [method, makePoint({ radius: 0.045, color: COLORS[method] })]),
+  );
+  view.scene.add(...Object.values(markers));
   /** the lines drawn from the core's points, made again at each update */
   let lines = [];
   shell.onDestroy(() => dropLines());
@@ -177,7 +185,12 @@ export function mount(host, { core, props, lang, saved, save }) {
   }
 
   const distance = (a, b) => Math.hypot(...a.map((c, i) => c - b[i]));
-  const pose = (object, q, at) => setObjectRotation(object, core.matrixFromQuat(q), at);
+  const pose = (object, q, at) =>
+    setObjectRotation(
+      object,
+      core.matrixFromQuat(q).map((c) => c * BODY_SCALE),
+      at,
+    );
 
   function update() {
     const l = language;
@@ -192,6 +205,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       const path = paths[method];
       GHOSTS.forEach((g, i) => pose(ghosts[method][i], path.quats[g], path.origins[g]));
       pose(bodies[method], path.quats[k], path.origins[k]);
+      markers[method].position.set(...path.points[k]);
     }
     dropLines();
     for (const method of METHODS) {
