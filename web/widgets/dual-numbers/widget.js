@@ -19,6 +19,24 @@ const FIELDS = [
 ];
 /** the prediction's answers, by the ε part they stand for */
 const ANSWERS = { zero: 0, one: 1, two: 2, four: 4 };
+/** each function's name in the reader's language */
+const FUNCTION_NAMES = {
+  sin: 'dualNumbers.sin',
+  cos: 'dualNumbers.cos',
+  exp: 'dualNumbers.exp',
+  sqrt: 'dualNumbers.sqrt',
+  square: 'dualNumbers.square',
+  inverse: 'dualNumbers.inverse',
+};
+/** the widget's fixed words, by their data-label */
+const LABELS = {
+  product: 'dualNumbers.product',
+  function: 'dualNumbers.function',
+  f: 'dualNumbers.f',
+  caption: 'dualNumbers.caption',
+  legendCurve: 'dualNumbers.legendCurve',
+  legendTangent: 'dualNumbers.legendTangent',
+};
 /** points of f's graph in the plot */
 const SAMPLES = 81;
 /** how far the plot reaches on each side of a */
@@ -199,7 +217,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const result = apply(fName, values.at);
     const slope = apply(fName, [a, 1])?.[1];
     const error = shell.$('[data-error="function"]');
-    const label = t(`dualNumbers.${fName}`, l);
+    const label = t(FUNCTION_NAMES[fName], l);
     if (!result || !Number.isFinite(slope)) {
       error.textContent = t('dualNumbers.outside', l, { f: label, a: short(a, l) });
       error.hidden = false;
@@ -288,9 +306,9 @@ export function mount(host, { core, props, lang, saved, save }) {
     shell.setLanguage(next);
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);
-    for (const name of ['product', 'function', 'f', 'caption', 'legendCurve', 'legendTangent'])
-      shell.$(`[data-label="${name}"]`).textContent = t(`dualNumbers.${name}`, next);
-    for (const option of fSelect.options) option.textContent = t(`dualNumbers.${option.value}`, next);
+    for (const [name, key] of Object.entries(LABELS))
+      shell.$(`[data-label="${name}"]`).textContent = t(key, next);
+    for (const option of fSelect.options) option.textContent = t(FUNCTION_NAMES[option.value], next);
     plot.setLabel(t('dualNumbers.plot', next));
     update();
   }

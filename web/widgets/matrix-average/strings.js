@@ -25,8 +25,6 @@ export const STRINGS = {
     fr: 'poids w du premier os, en centièmes',
     en: 'weight w of the first bone, in hundredths',
   },
-  'matrixAverage.lbsName': { fr: 'moyenne des matrices', en: 'average of the matrices' },
-  'matrixAverage.dlbName': { fr: 'rotation du mélange DLB', en: 'rotation of the DLB blend' },
   'matrixAverage.lbs': {
     fr: 'Moyenne : det M = {det}, ‖MᵀM − I‖ = {error} ; longueurs des axes {lengths}.',
     en: 'Average: det M = {det}, ‖MᵀM − I‖ = {error}; lengths of the axes {lengths}.',

@@ -21,8 +21,14 @@ const NO_TRANSLATION = [0, 0, 0];
 const PLACES = { lbs: [-1.15, 0, 0], dlb: [1.15, 0, 0] };
 /** the scene's frames are drawn at this scale */
 const SIZE = 0.8;
-/** the prediction's answers, by the determinant they stand for */
+/** the prediction's answers, by the determinant they stand for, and their words */
 const ANSWERS = { one: 1, half: 0.5, zero: 0, minusOne: -1 };
+const ANSWER_WORDS = {
+  one: 'matrixAverage.one',
+  half: 'matrixAverage.half',
+  zero: 'matrixAverage.zero',
+  minusOne: 'matrixAverage.minusOne',
+};
 /** an axis shorter than this is drawn as gone */
 const VANISHED = 1e-9;
 
@@ -128,7 +134,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     lang,
     name: 'half-turn-det',
     question: 'matrixAverage.question',
-    choices: Object.keys(ANSWERS).map((value) => ({ value, label: `matrixAverage.${value}` })),
+    choices: Object.keys(ANSWERS).map((value) => ({ value, label: ANSWER_WORDS[value] })),
     onCommit: () => update(),
     onReset: () => update(),
   });

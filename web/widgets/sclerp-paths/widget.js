@@ -1,4 +1,3 @@
-import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeGhostBody } from '../../scene/ghost.js';
 import { makePolyline } from '../../scene/polyline.js';
@@ -28,6 +27,13 @@ const AXIS_REACH = 3;
 const SLIDE = 1.2;
 
 const METHODS = ['sclerp', 'separate'];
+const PRESET_WORDS = { screw: 'sclerpPaths.screw', slide: 'sclerpPaths.slide' };
+/** the prediction's answers and their words */
+const ANSWER_WORDS = {
+  never: 'sclerpPaths.never',
+  middle: 'sclerpPaths.middle',
+  always: 'sclerpPaths.always',
+};
 /** the bodies are drawn at this scale, so that their paths stand out (props.point is in the scaled body) */
 const BODY_SCALE = 0.6;
 
@@ -87,10 +93,10 @@ export function mount(host, { core, props, lang, saved, save }) {
       GHOSTS.map(() => makeGhostBody({ color: COLORS[method], opacity: 0.22 })),
     ]),
   );
-  const bodies = {
-    sclerp: makeAsymmetricBody(),
-    separate: makeGhostBody({ color: COLORS.separate, opacity: 0.7 }),
-  };
+  // the two bodies at t, in their method's colour (the ghosts' colour, less faint)
+  const bodies = Object.fromEntries(
+    METHODS.map((method) => [method, makeGhostBody({ color: COLORS[method], opacity: 0.75 })]),
+  );
   view.scene.add(
     makeFrameAxes({ labelHeight: 0.16, opacity: 0.3, length: 0.6 }),
     ...ends,
@@ -136,7 +142,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     lang,
     name: 'paths-meet',
     question: 'sclerpPaths.question',
-    choices: ['never', 'middle', 'always'].map((value) => ({ value, label: `sclerpPaths.${value}` })),
+    choices: Object.entries(ANSWER_WORDS).map(([value, label]) => ({ value, label })),
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -299,7 +305,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     shell.$('[data-label="t"]').textContent = t('sclerpPaths.tLabel', next);
     shell.$('[data-label="presets"]').textContent = t('sclerpPaths.presets', next);
     for (const button of shell.$$('[data-preset]'))
-      button.textContent = t(`sclerpPaths.${button.dataset.preset}`, next);
+      button.textContent = t(PRESET_WORDS[button.dataset.preset], next);
     tInput.setAttribute('aria-label', t('sclerpPaths.tSpoken', next));
     update();
   }
