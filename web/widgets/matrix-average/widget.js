@@ -201,7 +201,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       angle: `${formatNumber(radToDeg(dlbAngle), l, 2)}°`,
     });
     wInput.value = String(Math.round(weight * 100));
-    wInput.setAttribute('aria-valuetext', formatNumber(weight, l, 2));
+    wInput.setAttribute('aria-valuetext', String(Math.round(weight * 100)));
     if (prediction.revealed) prediction.judge(prediction.committed === answer);
     numbers.dataset.reveal = prediction.revealed ? 'shown' : 'hidden';
     numbers.dataset.values = JSON.stringify({

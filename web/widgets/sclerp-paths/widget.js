@@ -262,7 +262,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
 
     tInput.value = String(k);
-    tInput.setAttribute('aria-valuetext', tText);
+    tInput.setAttribute('aria-valuetext', String(k));
     if (prediction.revealed) prediction.judge(prediction.committed === verdict);
     numbers.dataset.reveal = prediction.revealed ? 'shown' : 'hidden';
     numbers.dataset.values = JSON.stringify({
