@@ -82,7 +82,9 @@ describe('the dual-numbers widget', () => {
     await widget.locator('[data-input="f"]').selectOption('sqrt');
     await typeInto(widget, 'at-a', '-1');
     const outside = widget.locator('[data-error="function"]');
-    expect(await outside.textContent()).toContain('racine carrée n’est pas dérivable en a = −1');
+    expect(await outside.textContent()).toContain(
+      'La fonction racine carrée √x n’a pas de dérivée en a = −1',
+    );
     await typeInto(widget, 'at-a', '4');
     expect(await outside.isVisible()).toBe(false);
     v = await json(results);

@@ -17,13 +17,13 @@ export const STRINGS = {
   'dualNumbers.sin': { fr: 'sinus', en: 'sine' },
   'dualNumbers.cos': { fr: 'cosinus', en: 'cosine' },
   'dualNumbers.exp': { fr: 'exponentielle', en: 'exponential' },
-  'dualNumbers.sqrt': { fr: 'racine carrée', en: 'square root' },
-  'dualNumbers.square': { fr: 'carré', en: 'square' },
-  'dualNumbers.inverse': { fr: 'inverse', en: 'inverse' },
+  'dualNumbers.sqrt': { fr: 'racine carrée √x', en: 'square root √x' },
+  'dualNumbers.square': { fr: 'carré x²', en: 'square x²' },
+  'dualNumbers.inverse': { fr: 'inverse 1/x', en: 'reciprocal 1/x' },
   'dualNumbers.refused': { fr: 'Case {name} : {why}', en: 'Box {name}: {why}' },
   'dualNumbers.outside': {
-    fr: '{f} n’est pas dérivable en a = {a} : choisissez un autre a.',
-    en: '{f} has no derivative at a = {a}: choose another a.',
+    fr: 'La fonction {f} n’a pas de dérivée en a = {a} : choisissez un autre a.',
+    en: 'The function {f} has no derivative at a = {a}: choose another a.',
   },
   'dualNumbers.struck': { fr: 'nul car ε² = 0', en: 'zero since ε² = 0' },
   'dualNumbers.derivative': {

@@ -230,6 +230,9 @@ export function mount(host, { core, props, lang, saved, save }) {
     const interior = gaps.slice(1, -1);
     const widest = gaps.indexOf(Math.max(...gaps));
     const least = Math.min(...interior);
+    // where the two trajectories meet between the ends, at equal t. Their gap is that of the body origin's helix to
+    // its chord: zero inside (0, 1) only when the turn is nil or the screw axis goes through the body's origin, and
+    // then zero everywhere, so 'middle' and 'elsewhere' (no choice) do not happen; the core's numbers decide anyway
     const meets = interior.map((gap) => gap < MEET);
     const verdict = meets.every(Boolean)
       ? 'always'
