@@ -19,6 +19,24 @@ const FIELDS = [
 ];
 /** the prediction's answers, by the ε part they stand for */
 const ANSWERS = { zero: 0, one: 1, two: 2, four: 4 };
+/** each function's name in the reader's language */
+const FUNCTION_NAMES = {
+  sin: 'dualNumbers.sin',
+  cos: 'dualNumbers.cos',
+  exp: 'dualNumbers.exp',
+  sqrt: 'dualNumbers.sqrt',
+  square: 'dualNumbers.square',
+  inverse: 'dualNumbers.inverse',
+};
+/** the widget's fixed words, by their data-label */
+const LABELS = {
+  product: 'dualNumbers.product',
+  function: 'dualNumbers.function',
+  f: 'dualNumbers.f',
+  caption: 'dualNumbers.caption',
+  legendCurve: 'dualNumbers.legendCurve',
+  legendTangent: 'dualNumbers.legendTangent',
+};
 /** points of f's graph in the plot */
 const SAMPLES = 81;
 /** how far the plot reaches on each side of a */
@@ -61,12 +79,13 @@ export function mount(host, { core, props, lang, saved, save }) {
   let fName = props.f;
   let language = lang;
 
+  // a dual number's two boxes as it is written, (□ + ε□); the letter of each box is its name for screen readers
   const box = (field) =>
-    `<label class="dual-box"><span>${field.letter}</span><input type="text" inputmode="decimal" data-field="${field.name}"></label>`;
-  const boxes = (number) =>
-    FIELDS.filter((field) => field.number === number)
-      .map(box)
-      .join('');
+    `<input type="text" inputmode="decimal" data-field="${field.name}" aria-label="${field.letter}" title="${field.letter}">`;
+  const boxes = (number) => {
+    const [real, dual] = FIELDS.filter((field) => field.number === number);
+    return `<span class="dual-number">(${box(real)} + ε${box(dual)})</span>`;
+  };
   const shell = widgetShell(host, {
     name: 'dual-numbers',
     title: 'dualNumbers.title',
@@ -198,7 +217,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const result = apply(fName, values.at);
     const slope = apply(fName, [a, 1])?.[1];
     const error = shell.$('[data-error="function"]');
-    const label = t(`dualNumbers.${fName}`, l);
+    const label = t(FUNCTION_NAMES[fName], l);
     if (!result || !Number.isFinite(slope)) {
       error.textContent = t('dualNumbers.outside', l, { f: label, a: short(a, l) });
       error.hidden = false;
@@ -235,9 +254,11 @@ export function mount(host, { core, props, lang, saved, save }) {
     const ys = curve.map(([, y]) => y).filter(Number.isFinite);
     let yMin = Math.min(...ys, fa);
     let yMax = Math.max(...ys, fa);
+    // a little room above and below, the ends rounded to a tenth (or a unit on a tall plot) so that they read well
     const pad = Math.max((yMax - yMin) * 0.1, 0.1);
-    yMin -= pad;
-    yMax += pad;
+    const unit = yMax - yMin > 4 ? 1 : 0.1;
+    yMin = Math.floor((yMin - pad) / unit) * unit;
+    yMax = Math.ceil((yMax + pad) / unit) * unit;
     // the tangent y = f(a) + f′(a)(x − a), left out where it leaves the picture (a straight line stays one piece)
     const tangent = xs.map((x) => {
       const y = fa + slope * (x - a);
@@ -285,9 +306,9 @@ export function mount(host, { core, props, lang, saved, save }) {
     shell.setLanguage(next);
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);
-    for (const name of ['product', 'function', 'f', 'caption', 'legendCurve', 'legendTangent'])
-      shell.$(`[data-label="${name}"]`).textContent = t(`dualNumbers.${name}`, next);
-    for (const option of fSelect.options) option.textContent = t(`dualNumbers.${option.value}`, next);
+    for (const [name, key] of Object.entries(LABELS))
+      shell.$(`[data-label="${name}"]`).textContent = t(key, next);
+    for (const option of fSelect.options) option.textContent = t(FUNCTION_NAMES[option.value], next);
     plot.setLabel(t('dualNumbers.plot', next));
     update();
   }
