@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { readLessonFile } from './course-files.js';
+import { SIZES } from '../../web/widgets/skinning-frame-time/props.js';
 import {
   apply,
   matrixOfQuat,
@@ -415,6 +416,17 @@ describe('step blending', () => {
 });
 
 describe('step skinning', () => {
+  it('the mesh of the step goes from a thousand to a hundred thousand vertices; its times are medians of sixty frames', () => {
+    both('de mille à cent mille', 'from a thousand to a hundred thousand');
+    both('la médiane des soixante dernières images', 'the median of the last sixty frames');
+    expect([Math.min(...SIZES), Math.max(...SIZES)]).toEqual([1000, 100000]);
+    const widget = readFileSync(
+      new URL('../../web/widgets/skinning-frame-time/widget.js', import.meta.url),
+      'utf8',
+    );
+    expect(widget).toMatch(/const WINDOW = 60;/);
+  });
+
   it('a 3 × 4 matrix has twelve numbers, a dual quaternion eight; 60 frames per second leave 16.7 ms each', () => {
     both('deux matrices de douze nombres', 'two matrices of twelve numbers');
     both('deux fois huit nombres', 'twice eight numbers');
