@@ -20,13 +20,11 @@ export const STRINGS = {
     fr: 'torsion θ du second os, en degrés',
     en: 'twist θ of the second bone, in degrees',
   },
-  'matrixAverage.wLabel': { fr: 'Poids w du premier os', en: 'Weight w of the first bone' },
+  'matrixAverage.wLabel': { fr: 'Poids w de l’os 1', en: 'Weight w of bone 1' },
   'matrixAverage.wSpoken': {
     fr: 'poids w du premier os, en centièmes',
     en: 'weight w of the first bone, in hundredths',
   },
-  'matrixAverage.lbsName': { fr: 'moyenne des matrices', en: 'average of the matrices' },
-  'matrixAverage.dlbName': { fr: 'rotation du mélange DLB', en: 'rotation of the DLB blend' },
   'matrixAverage.lbs': {
     fr: 'Moyenne : det M = {det}, ‖MᵀM − I‖ = {error} ; longueurs des axes {lengths}.',
     en: 'Average: det M = {det}, ‖MᵀM − I‖ = {error}; lengths of the axes {lengths}.',

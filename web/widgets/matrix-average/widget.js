@@ -3,6 +3,7 @@ import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { setObjectLinearMap, setObjectRotation } from '../../scene/adapter.js';
 import { AXIS_COLORS } from '../../scene/colors.js';
+import { makeTextSprite } from '../../scene/text-sprite.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
@@ -20,8 +21,14 @@ const NO_TRANSLATION = [0, 0, 0];
 const PLACES = { lbs: [-1.15, 0, 0], dlb: [1.15, 0, 0] };
 /** the scene's frames are drawn at this scale */
 const SIZE = 0.8;
-/** the prediction's answers, by the determinant they stand for */
+/** the prediction's answers, by the determinant they stand for, and their words */
 const ANSWERS = { one: 1, half: 0.5, zero: 0, minusOne: -1 };
+const ANSWER_WORDS = {
+  one: 'matrixAverage.one',
+  half: 'matrixAverage.half',
+  zero: 'matrixAverage.zero',
+  minusOne: 'matrixAverage.minusOne',
+};
 /** an axis shorter than this is drawn as gone */
 const VANISHED = 1e-9;
 
@@ -88,7 +95,13 @@ export function mount(host, { core, props, lang, saved, save }) {
   });
   const dlbFrame = makeFrameAxes({ labels: false, length: SIZE, radius: 0.03 });
   const bodies = { lbs: makeAsymmetricBody(), dlb: makeAsymmetricBody() };
-  view.scene.add(...boneFrames, ...averageAxes, dlbFrame, bodies.lbs, bodies.dlb);
+  // the names of the two blends above them (the same in both languages)
+  const names = Object.entries(PLACES).map(([name, at]) => {
+    const label = makeTextSprite(name.toUpperCase(), '#3a3c44', 0.2);
+    label.position.set(at[0], at[1], at[2] + 1.05);
+    return label;
+  });
+  view.scene.add(...boneFrames, ...averageAxes, dlbFrame, bodies.lbs, bodies.dlb, ...names);
 
   const matrices = {
     lbs: new MatrixView({ nameTex: 'M = wR_1 + (1 - w)R_2', name: 'M', lang }),
@@ -121,7 +134,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     lang,
     name: 'half-turn-det',
     question: 'matrixAverage.question',
-    choices: Object.keys(ANSWERS).map((value) => ({ value, label: `matrixAverage.${value}` })),
+    choices: Object.keys(ANSWERS).map((value) => ({ value, label: ANSWER_WORDS[value] })),
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -188,7 +201,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       angle: `${formatNumber(radToDeg(dlbAngle), l, 2)}°`,
     });
     wInput.value = String(Math.round(weight * 100));
-    wInput.setAttribute('aria-valuetext', formatNumber(weight, l, 2));
+    wInput.setAttribute('aria-valuetext', String(Math.round(weight * 100)));
     if (prediction.revealed) prediction.judge(prediction.committed === answer);
     numbers.dataset.reveal = prediction.revealed ? 'shown' : 'hidden';
     numbers.dataset.values = JSON.stringify({

@@ -1,7 +1,7 @@
-import { makeAsymmetricBody } from '../../scene/body.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { makeGhostBody } from '../../scene/ghost.js';
 import { makePolyline } from '../../scene/polyline.js';
+import { makePoint } from '../../scene/point-marker.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
@@ -27,6 +27,15 @@ const AXIS_REACH = 3;
 const SLIDE = 1.2;
 
 const METHODS = ['sclerp', 'separate'];
+const PRESET_WORDS = { screw: 'sclerpPaths.screw', slide: 'sclerpPaths.slide' };
+/** the prediction's answers and their words */
+const ANSWER_WORDS = {
+  never: 'sclerpPaths.never',
+  middle: 'sclerpPaths.middle',
+  always: 'sclerpPaths.always',
+};
+/** the bodies are drawn at this scale, so that their paths stand out (props.point is in the scaled body) */
+const BODY_SCALE = 0.6;
 
 /**
  * Interpolating rigid motions: two poses of a body (a rotation and a translation each, dual quaternions by
@@ -52,7 +61,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     title: 'sclerpPaths.title',
     hint: 'sclerpPaths.hint',
     sceneLabel: 'sclerpPaths.scene',
-    camera: [0.8, -5.2, 3.2],
+    camera: [0.6, -3.9, 2.5],
     layout: `
     <div class="goal-box"></div>
     <div class="scene-box"></div>
@@ -81,19 +90,24 @@ export function mount(host, { core, props, lang, saved, save }) {
   const ghosts = Object.fromEntries(
     METHODS.map((method) => [
       method,
-      GHOSTS.map(() => makeGhostBody({ color: COLORS[method], opacity: 0.3, wireframe: true })),
+      GHOSTS.map(() => makeGhostBody({ color: COLORS[method], opacity: 0.22 })),
     ]),
   );
-  const bodies = {
-    sclerp: makeAsymmetricBody(),
-    separate: makeGhostBody({ color: COLORS.separate, opacity: 0.7 }),
-  };
+  // the two bodies at t, in their method's colour (the ghosts' colour, less faint)
+  const bodies = Object.fromEntries(
+    METHODS.map((method) => [method, makeGhostBody({ color: COLORS[method], opacity: 0.75 })]),
+  );
   view.scene.add(
     makeFrameAxes({ labelHeight: 0.16, opacity: 0.3, length: 0.6 }),
     ...ends,
     ...Object.values(bodies),
   );
   view.scene.add(...METHODS.flatMap((method) => ghosts[method]));
+  // the point of the body, where each body is at t
+  const markers = Object.fromEntries(
+    METHODS.map((method) => [method, makePoint({ radius: 0.045, color: COLORS[method] })]),
+  );
+  view.scene.add(...Object.values(markers));
   /** the lines drawn from the core's points, made again at each update */
   let lines = [];
   shell.onDestroy(() => dropLines());
@@ -128,7 +142,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     lang,
     name: 'paths-meet',
     question: 'sclerpPaths.question',
-    choices: ['never', 'middle', 'always'].map((value) => ({ value, label: `sclerpPaths.${value}` })),
+    choices: Object.entries(ANSWER_WORDS).map(([value, label]) => ({ value, label })),
     onCommit: () => update(),
     onReset: () => update(),
   });
@@ -177,7 +191,12 @@ export function mount(host, { core, props, lang, saved, save }) {
   }
 
   const distance = (a, b) => Math.hypot(...a.map((c, i) => c - b[i]));
-  const pose = (object, q, at) => setObjectRotation(object, core.matrixFromQuat(q), at);
+  const pose = (object, q, at) =>
+    setObjectRotation(
+      object,
+      core.matrixFromQuat(q).map((c) => c * BODY_SCALE),
+      at,
+    );
 
   function update() {
     const l = language;
@@ -192,6 +211,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       const path = paths[method];
       GHOSTS.forEach((g, i) => pose(ghosts[method][i], path.quats[g], path.origins[g]));
       pose(bodies[method], path.quats[k], path.origins[k]);
+      markers[method].position.set(...path.points[k]);
     }
     dropLines();
     for (const method of METHODS) {
@@ -210,6 +230,9 @@ export function mount(host, { core, props, lang, saved, save }) {
     const interior = gaps.slice(1, -1);
     const widest = gaps.indexOf(Math.max(...gaps));
     const least = Math.min(...interior);
+    // where the two trajectories meet between the ends, at equal t. Their gap is that of the body origin's helix to
+    // its chord: zero inside (0, 1) only when the turn is nil or the screw axis goes through the body's origin, and
+    // then zero everywhere, so 'middle' and 'elsewhere' (no choice) do not happen; the core's numbers decide anyway
     const meets = interior.map((gap) => gap < MEET);
     const verdict = meets.every(Boolean)
       ? 'always'
@@ -242,7 +265,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     });
 
     tInput.value = String(k);
-    tInput.setAttribute('aria-valuetext', tText);
+    tInput.setAttribute('aria-valuetext', String(k));
     if (prediction.revealed) prediction.judge(prediction.committed === verdict);
     numbers.dataset.reveal = prediction.revealed ? 'shown' : 'hidden';
     numbers.dataset.values = JSON.stringify({
@@ -285,7 +308,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     shell.$('[data-label="t"]').textContent = t('sclerpPaths.tLabel', next);
     shell.$('[data-label="presets"]').textContent = t('sclerpPaths.presets', next);
     for (const button of shell.$$('[data-preset]'))
-      button.textContent = t(`sclerpPaths.${button.dataset.preset}`, next);
+      button.textContent = t(PRESET_WORDS[button.dataset.preset], next);
     tInput.setAttribute('aria-label', t('sclerpPaths.tSpoken', next));
     update();
   }
