@@ -55,6 +55,20 @@ describe('what the variants are, checked independently', () => {
     }
   });
 
+  it('shows every rotation exactly: components ±0.5, or ±0.2, ±0.4, ±0.8 (never 4/7 rounded)', () => {
+    const exact = new Set([0.5, 0.2, 0.4, 0.8]);
+    const kinds = {
+      'dual-quat-translation': ['qr'],
+      'compose-rigid-motions': ['qa', 'qb'],
+      'dlb-vertex': ['q1', 'q2'],
+    };
+    for (const [kind, names] of Object.entries(kinds))
+      for (const v of variants(kind, 60))
+        for (const name of names)
+          for (const x of v.values[name].value)
+            expect(exact.has(Math.round(Math.abs(x) * 1e12) / 1e12), `${kind} ${name} ${x}`).toBe(true);
+  });
+
   it('never a zero translation, never a rotation about a principal axis', () => {
     for (const kind of ['dual-quat-from-motion', 'compose-rigid-motions']) {
       for (const v of variants(kind, 100)) {
