@@ -11,9 +11,9 @@
 
 namespace rot::exercise::rigid {
 
-/// A unit quaternion with short decimal components, (1, 1, 1, 1)/2 or (1, 2, 2, 4)/5 in any order and signs, so
-/// the statement shows it exactly (0.5, 0.2, 0.4, 0.8; a norm of 6, 7 or 9 would show 0.571… rounded): never about
-/// a principal axis, never by a multiple of 90°.
+/// A unit quaternion with short decimal components, (1, 1, 1, 1)/2 or (1, 2, 2, 4)/5 in any order and signs,
+/// so the statement shows it exactly (0.5, 0.2, 0.4, 0.8; a norm of 6, 7 or 9 would show 0.571… rounded):
+/// never about a principal axis, never by a multiple of 90°.
 inline Quat niceRotation(Rng& rng) {
   for (;;) {
     const Quat q = niceIntegerQuat(rng);
