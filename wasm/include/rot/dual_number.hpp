@@ -1,4 +1,4 @@
-// Dual numbers a + εb with ε² = 0 (lesson 7, "dual-quaternions"): multiplying them drops the ε² term,
+// Dual numbers a + εb with ε² = 0 (lesson 7, the dual-quaternion step): multiplying them drops the ε² term,
 // so a function applied to a + εb gives f(a) + ε f′(a) b, the derivative coming out of the algebra.
 #pragma once
 
