@@ -30,7 +30,10 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // 5,159 B of room.
 // Lesson 7's skinning (issue 18) raised it by 6,711 B, measured alone (185,443 → 192,154 B): the LBS and DLB kernels
 // at -O3 (k read at run time: unrolling for k = 2 and 4 cost 4 kB more), their checks at -Oz, two plain exports.
-const CORE_BUDGET = 176_466 + 6_711;
+// Lesson 7 (issue 18) raised it by 19,595 B, measured alone (185,443 → 205,038 B): rigid motions and their 4×4
+// matrices, dual numbers, the dual-quaternion conjugates, norm and matrix, the screw and ScLERP, the three rigid
+// paths, the LBS matrix, and their 17 bindings with four value objects (wasm/bindings/rigid_motion_bindings.cpp).
+const CORE_BUDGET = 176_466 + 6_711 + 19_595;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {
