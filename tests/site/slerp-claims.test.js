@@ -159,6 +159,62 @@ describe('step three-paths', () => {
       '$1.17$ for $\\theta = 90°$, $2$ for $\\theta = 180°$',
     );
   });
+  it('on the projection from −1 the arc from 1 is a segment: α on S³ at tan(α/2), q₁ at tan(θ/4), 1 at 180°', () => {
+    // the projection from its definition, p = (x, y, z)/(1 + w); the core's the same
+    const project = (q) => q.slice(1).map((c) => c / (1 + q[0]));
+    const u = [0.48, 0.6, 0.64];
+    for (const alpha of [0.1, 0.7, 1.2, Math.PI / 2]) {
+      const q = qaxis(u, 2 * alpha); // at the angle α from 1 on S³
+      const p = project(q);
+      expect(Math.hypot(...p)).toBeCloseTo(Math.tan(alpha / 2), 14);
+      // along the axis: a segment from the centre
+      expect(Math.abs(dot(p, u) / Math.hypot(...p))).toBeCloseTo(1, 14);
+      core.stereographicFromQuat(q).forEach((c, i) => expect(c).toBeCloseTo(p[i], 14));
+    }
+    const [, q1] = pairOf(180);
+    expect(Math.hypot(...project(q1))).toBeCloseTo(Math.tan(Math.PI / 4), 14);
+    expect(Math.hypot(...project(q1))).toBeCloseTo(1, 14);
+    both('donc $q_1$ à $\\tan\\tfrac{\\theta}{4}$', 'so $q_1$ at $\\tan\\tfrac{\\theta}{4}$');
+    // equal steps of α look longer away from the centre: tan(α/2) grows ever faster
+    const spans = Array.from(
+      { length: 10 },
+      (_, k) => Math.tan(((k + 1) * Math.PI) / 40) - Math.tan((k * Math.PI) / 40),
+    );
+    for (let k = 1; k < 10; k++) expect(spans[k]).toBeGreaterThan(spans[k - 1]);
+  });
+  it('from tick to tick (t = k/10) at 180°: SLERP 18°, NLERP 12.68° at the ends and 22.62° in the middle', () => {
+    const [q0, q1] = pairOf(180);
+    const omega = Math.PI / 2;
+    // NLERP's point is at atan2(t sin Ω, 1 − t + t cos Ω) on the arc, the rotation twice that
+    const nlerpTurn = (t) => 2 * Math.atan2(t * Math.sin(omega), 1 - t + t * Math.cos(omega));
+    const steps = Array.from({ length: 10 }, (_, k) => (nlerpTurn((k + 1) / 10) - nlerpTurn(k / 10)) / deg);
+    expect(steps[0].toFixed(2)).toBe('12.68');
+    expect(steps[9].toFixed(2)).toBe('12.68');
+    expect(Math.max(...steps).toFixed(2)).toBe('22.62');
+    expect(steps[4]).toBeCloseTo(Math.max(...steps), 12);
+    // SLERP's rotation from tick to tick, by the sine formula
+    for (let k = 0; k < 10; k++)
+      expect(rotationAngle(slerp(q0, q1, k / 10), slerp(q0, q1, (k + 1) / 10)) / deg).toBeCloseTo(18, 9);
+    // the core's paths at the same ticks
+    const path = (method) => core.interpolationPath(method, q0, q1, 11, {}).quats;
+    const quat = (quats, k) => Array.from(quats.subarray(4 * k, 4 * k + 4));
+    const [slerpTicks, nlerpTicks, lerpTicks] = ['slerp', 'nlerp', 'lerp'].map(path);
+    for (let k = 0; k < 10; k++) {
+      expect(core.geodesicAngle(quat(slerpTicks, k), quat(slerpTicks, k + 1)) / deg).toBeCloseTo(18, 9);
+      expect(core.geodesicAngle(quat(nlerpTicks, k), quat(nlerpTicks, k + 1)) / deg).toBeCloseTo(steps[k], 9);
+    }
+    // LERP's points divided by their norm are NLERP's
+    for (let k = 0; k <= 10; k++) {
+      const l = quat(lerpTicks, k);
+      const n = Math.hypot(...l);
+      quat(nlerpTicks, k).forEach((c, i) => expect(l[i] / n).toBeCloseTo(c, 14));
+    }
+    both('soit $18°$ pour $\\theta = 180°$', 'that is $18°$ for $\\theta = 180°$');
+    both(
+      '$12{,}68°$ du premier au deuxième, $22{,}62°$ au milieu',
+      '$12.68°$ from the first to the second, $22.62°$ in the middle',
+    );
+  });
 });
 
 describe('step formula', () => {

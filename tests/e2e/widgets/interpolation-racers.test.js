@@ -60,6 +60,41 @@ function expectReference(v) {
   expect(v.ratioAt180).toBeCloseTo(2, 6);
 }
 
+// The stereographic projection from −1 (lesson 4), written from its definition p = (x, y, z)/(1 + w).
+const stereographic = (q) => q.slice(1).map((c) => c / (1 + q[0]));
+const expectPoint = (actual, expected) => expected.forEach((c, i) => expect(actual[i]).toBeCloseTo(c, 9));
+
+/** The projected picture against the definitions: the arc's end, every tick, LERP's norms, the racers' points. */
+function expectProjection(drawn, v) {
+  const theta = rad(v.angleDeg);
+  const omega = theta / 2;
+  const q1 = qaxis(Z, theta);
+  expectPoint(drawn.end, stereographic(q1));
+  // on this arc from 1 a point at the angle α on S³ projects to tan(α/2) along the axis: q₁ to tan(θ/4)
+  expect(Math.hypot(...drawn.end)).toBeCloseTo(Math.tan(theta / 4), 12);
+  const nlerpAt = (s) => {
+    const l = lerp(ONE, q1, s);
+    return l.map((c) => c / norm(l));
+  };
+  const nlerpAngle = (s) => Math.atan2(s * Math.sin(omega), 1 - s + s * Math.cos(omega));
+  for (let i = 0; i <= 10; i++) {
+    const s = i / 10;
+    expectPoint(drawn.ticks.slerp[i], stereographic(qaxis(Z, s * theta)));
+    expectPoint(drawn.ticks.nlerp[i], stereographic(nlerpAt(s)));
+    // LERP's point divided by its norm is NLERP's: its bead sits on NLERP's tick, at its norm
+    expectPoint(drawn.ticks.lerp[i], stereographic(nlerpAt(s)));
+    expect(drawn.ticks.lerpNorms[i]).toBeCloseTo(norm(lerp(ONE, q1, s)), 12);
+  }
+  for (let i = 0; i < 10; i++) {
+    expect(drawn.ticks.steps.slerp[i]).toBeCloseTo(theta / 10, 9);
+    expect(drawn.ticks.steps.nlerp[i]).toBeCloseTo(2 * (nlerpAngle((i + 1) / 10) - nlerpAngle(i / 10)), 9);
+  }
+  expectPoint(drawn.current.slerp, stereographic(qaxis(Z, v.t * theta)));
+  expectPoint(drawn.current.nlerp, stereographic(nlerpAt(v.t)));
+  expectPoint(drawn.current.lerp, stereographic(nlerpAt(v.t)));
+  expect(drawn.lerpNorm).toBeCloseTo(norm(lerp(ONE, q1, v.t)), 12);
+}
+
 describe('the interpolation-racers widget', () => {
   it('hides the numbers until the student guesses; at 180° NLERP runs from 114.6 to 229.2°/t, ratio 2', async () => {
     const { page, errors, widget, canvas } = await open({ props: { angle: 180, t: 0.5 } });
@@ -83,7 +118,17 @@ describe('the interpolation-racers widget', () => {
     const L = points.find((p) => p.name === 'L').at;
     expect(Math.hypot(...L)).toBeCloseTo(Math.SQRT1_2, 12);
     expect(await widget.locator('[data-plot="speed"] [data-series="nlerp"]').count()).toBe(1);
+    const projection = widget.locator('.racers-projection');
+    expectProjection(await json(projection), v);
+    // at 180° SLERP's ticks are 18° apart, NLERP's 12.68° at the ends and 22.62° in the middle; |q| sags to 0.7071
+    const ticks = await widget.locator('[data-readout="ticks"]').textContent();
+    for (const text of ['18,00°', '12,68°', '22,62°', '0,7071']) expect(ticks).toContain(text);
 
+    const projectionCanvas = projection.locator('canvas');
+    await projectionCanvas.scrollIntoViewIfNeeded();
+    const projectionBefore = await pixelsAfter(projectionCanvas, { frames: 0 });
+    expect(projectionBefore.drawn, 'the projection is drawn').toBeGreaterThan(2000);
+    await canvas.scrollIntoViewIfNeeded();
     const before = await canvasPixels(canvas);
     await widget.locator('[data-input="t"]').fill('20');
     v = await json(numbers);
@@ -91,6 +136,12 @@ describe('the interpolation-racers widget', () => {
     expectReference(v);
     await canvas.scrollIntoViewIfNeeded(); // a scene off screen does not draw
     expect((await pixelsAfter(canvas, before)).digest, 'the racers move').not.toBe(before.digest);
+    expectProjection(await json(projection), v);
+    await projectionCanvas.scrollIntoViewIfNeeded();
+    expect(
+      (await pixelsAfter(projectionCanvas, projectionBefore)).digest,
+      'the projected racers move',
+    ).not.toBe(projectionBefore.digest);
     expect(await lastSaved(page)).toEqual({ angle: 180, t: 0.2, done: true });
     expect(errors).toEqual([]);
     await page.close();
@@ -109,6 +160,7 @@ describe('the interpolation-racers widget', () => {
     expectReference(v);
     expect(v.nlerpMax / v.nlerpMin).toBeCloseTo(1 / Math.cos(rad(22.5)) ** 2, 6);
     expect(await widget.locator('[data-readout="ratio"]').textContent()).toContain('1,172');
+    expectProjection(await json(widget.locator('.racers-projection')), v);
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -118,6 +170,8 @@ describe(`the ${NAME} widget on its page`, () => {
   itFitsBothSizesAndLanguages(async () => {
     const opened = await open({ props: { angle: 180, t: 0.5 } });
     await opened.widget.locator('[data-prediction="nlerp-ratio"] button[data-value="sqrt2"]').click();
+    // back to the racers, so that the resizes find them on screen and the screenshots show them drawn
+    await opened.canvas.scrollIntoViewIfNeeded();
     return opened;
   }, NAME);
 });

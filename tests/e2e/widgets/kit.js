@@ -184,7 +184,9 @@ export function itFitsBothSizesAndLanguages(open, name) {
       Object.keys(STRINGS).filter((key) => text.includes(key)),
       'keys shown instead of text',
     ).toEqual([]);
-    // The last resize cleared the drawing buffer; the next frame, which a loaded machine may delay, redraws it.
+    // The last resize cleared the drawing buffer; the next frame, which a loaded machine may delay, redraws it, if
+    // the scene is on screen (a tall widget may have left it above the view).
+    await canvas.scrollIntoViewIfNeeded();
     await expect
       .poll(
         async () => {

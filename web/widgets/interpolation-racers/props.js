@@ -3,7 +3,7 @@ import { bilingual, vector3 } from '../prop-types.js';
 export const props = {
   type: 'object',
   description:
-    'LERP, NLERP and SLERP from q₀ = 1 to q₁ = `core.quatFromAxisAngle(axis, angle)`, three bodies racing at t (LERP’s scaled by |q|², its norm from `core.interpolationPath`), the three paths on the great circle of q₀ and q₁ drawn flat (the chord, the arc), and their angular speeds along t (`core.interpolationPath`’s `angularSpeed`) plotted; asks first how uneven NLERP is at 180°',
+    'LERP, NLERP and SLERP from q₀ = 1 to q₁ = `core.quatFromAxisAngle(axis, angle)`, three bodies racing at t (LERP’s scaled by |q|², its norm from `core.interpolationPath`), the three paths on the great circle of q₀ and q₁ drawn flat (the chord, the arc) and on lesson 4’s stereographic projection of S³ from −1 (`batch.stereographicFromQuats`: the arc, each method’s points at t = 0, 0.1, …, 1 ticked in its colour, LERP’s divided by their norm, beads on NLERP’s ticks at their norm), and their angular speeds along t (`core.interpolationPath`’s `angularSpeed`) plotted; asks first how uneven NLERP is at 180°',
   additionalProperties: false,
   properties: {
     /** the angle of the rotation from q₀ to q₁, degrees */

@@ -10,8 +10,8 @@ export const STRINGS = {
     en: 'three bodies turned from q₀ towards q₁: from left to right by LERP, NLERP and SLERP',
   },
   'racers.hint': {
-    fr: 'De gauche à droite : LERP (agrandi ou réduit par |q|²), NLERP, SLERP. Glisser : tourner la vue.',
-    en: 'Left to right: LERP (scaled by |q|²), NLERP, SLERP. Drag: turn the view.',
+    fr: 'De gauche à droite : LERP (agrandi ou réduit par |⁠q⁠|⁠²), NLERP, SLERP. Glisser : tourner la vue.',
+    en: 'Left to right: LERP (scaled by |⁠q⁠|⁠²), NLERP, SLERP. Drag: turn the view.',
   },
   'racers.angleSpoken': {
     fr: 'angle de la rotation de q₀ à q₁, en degrés',
@@ -44,8 +44,8 @@ export const STRINGS = {
   'racers.legendNlerp': { fr: 'NLERP', en: 'NLERP' },
   'racers.legendSlerp': { fr: 'SLERP', en: 'SLERP' },
   'racers.norm': {
-    fr: 'LERP à t = {t} : norme |q| = {norm}, l’objet est mis à l’échelle {scale}.',
-    en: 'LERP at t = {t}: norm |q| = {norm}, the body is scaled by {scale}.',
+    fr: 'LERP à t = {t} : norme |⁠q⁠| = {norm}, l’objet est mis à l’échelle {scale}.',
+    en: 'LERP at t = {t}: norm |⁠q⁠| = {norm}, the body is scaled by {scale}.',
   },
   'racers.speeds': {
     fr: 'Vitesses à t = {t} : NLERP {nlerp}, SLERP {slerp} (°/unité de t).',
@@ -58,5 +58,17 @@ export const STRINGS = {
   'racers.ahead': {
     fr: 'À t = {t}, NLERP est à {gap} de SLERP.',
     en: 'At t = {t}, NLERP is {gap} away from SLERP.',
+  },
+  'racers.projection': {
+    fr: 'la projection stéréographique de S³ depuis −1 : le grand arc de q₀ à q₁, un trait par dixième de t pour chaque méthode, et les trois coureurs à t',
+    en: 'the stereographic projection of S³ from −1: the great arc from q₀ to q₁, a tick every tenth of t for each method, and the three racers at t',
+  },
+  'racers.projectionCaption': {
+    fr: 'S³ projetée depuis −1 comme à la leçon 4 (1 au centre, les demi-tours sur la sphère) : l’arc de q₀ à q₁, un trait par dixième de t pour S (SLERP), N (NLERP) et L (LERP). Les points de LERP, à l’intérieur de S³, n’ont pas d’image : divisés par |⁠q|⁠, ce sont ceux de NLERP ; une perle orange les marque sur les traits de NLERP, à |⁠q|⁠ de leur longueur.',
+    en: 'S³ projected from −1 as in lesson 4 (1 at the centre, the half turns on the sphere): the arc from q₀ to q₁, a tick every tenth of t for S (SLERP), N (NLERP) and L (LERP). LERP’s points, inside S³, have no image: divided by |⁠q|⁠ they are NLERP’s; an orange bead marks them on NLERP’s ticks, at |⁠q|⁠ of their length.',
+  },
+  'racers.ticks': {
+    fr: 'D’un trait au suivant, SLERP tourne toujours de {slerp} ; NLERP de {ends} aux bouts et jusqu’à {middle} au milieu ; la norme |⁠q|⁠ de LERP descend à {norm}. La projection étire S³ loin de son centre : des pas égaux y paraissent plus longs vers q₁.',
+    en: 'From one tick to the next, SLERP always turns by {slerp}; NLERP by {ends} at the ends and up to {middle} in the middle; LERP’s norm |⁠q|⁠ sags to {norm}. The projection stretches S³ away from its centre: equal steps look longer towards q₁.',
   },
 };

@@ -10,6 +10,7 @@ import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { renderTex } from '../../content/tex.js';
+import { makeProjectedPaths } from './projected-paths.js';
 import { t } from '../../i18n/i18n.js';
 import './interpolation-racers.css';
 
@@ -31,7 +32,9 @@ const speedText = (radPerT, lang) => formatNumber(radToDeg(radPerT), lang, 1);
  * Three racers from q₀ = 1 to q₁ = core.quatFromAxisAngle(axis, θ): LERP, NLERP and SLERP at the same t. Every path
  * comes from core.interpolationPath: its quaternions (LERP's as computed, its norm sagging), their norms and the
  * angular speed along t. The bodies are posed by those quaternions (LERP's by p ↦ q p q* = |q|² R, so it shrinks);
- * the great circle of q₀ and q₁ is drawn flat with LERP's chord and the arc; the speeds are plotted against t. The
+ * the great circle of q₀ and q₁ is drawn flat with LERP's chord and the arc; beside it, lesson 4's stereographic
+ * projection of S³ shows the same arc with each method's equal-t ticks and the racers (projected-paths.js, which says
+ * how LERP's points, off S³, are drawn honestly); the speeds are plotted against t. The
  * student first says how uneven NLERP's speed is at 180° (the core's max/min there); the readouts wait until then.
  * Props and their defaults: props.js. Saved: { angle, t, done }.
  */
@@ -59,6 +62,8 @@ export function mount(host, { core, props, lang, saved, save }) {
     </div>
     <div class="racers-pictures">
       <figure class="racers-circle"><div class="circle-slot"></div><figcaption data-label="caption"></figcaption></figure>
+      <figure class="racers-projection"><div class="scene-box"></div>
+        <figcaption data-label="projectionCaption"></figcaption></figure>
       <figure class="racers-plot"><div class="plot-slot"></div>
         <ul class="curve-legend">
           <li class="series-a dashed" data-label="legendLerp"></li>
@@ -72,6 +77,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       <p class="readout-line" data-readout="speeds"></p>
       <p class="readout-line" data-readout="ratio"></p>
       <p class="readout-line" data-readout="ahead"></p>
+      <p class="readout-line" data-readout="ticks"></p>
     </div>`,
   });
   const readout = (name) => shell.$(`[data-readout="${name}"]`);
@@ -87,6 +93,13 @@ export function mount(host, { core, props, lang, saved, save }) {
     return axes;
   });
   view.scene.add(...frames, ...bodies);
+
+  // lesson 4's picture of S³, projected from −1: the great arc with each method's equal-t ticks, and the racers
+  const projectionView = shell.addScene(shell.$('.racers-projection .scene-box'), (l) =>
+    t('racers.projection', l),
+  );
+  const projected = makeProjectedPaths(core);
+  projectionView.scene.add(projected.object);
 
   const circle = new GreatCircle({ name: 'slice' });
   shell.$('.circle-slot').append(circle.element);
@@ -188,6 +201,10 @@ export function mount(host, { core, props, lang, saved, save }) {
       ],
     });
 
+    const drawnOnS3 = projected.update(q0, q1, at);
+    projectionView.requestRender();
+    shell.$('.racers-projection').dataset.values = JSON.stringify(drawnOnS3);
+
     const ts = Array.from({ length: SAMPLES }, (_, k) => k / (SAMPLES - 1));
     const [lerpSpeed, nlerpSpeed, slerpSpeed] = paths.map((p) => Array.from(p.angularSpeed));
     const top = Math.max(...nlerpSpeed, ...slerpSpeed);
@@ -235,6 +252,15 @@ export function mount(host, { core, props, lang, saved, save }) {
       gap: `${formatNumber(radToDeg(gap), language, 2)}°`,
     });
 
+    const { steps, lerpNorms } = drawnOnS3.ticks;
+    const degreesText = (radians) => `${formatNumber(radToDeg(radians), language, 2)}°`;
+    readout('ticks').textContent = t('racers.ticks', language, {
+      slerp: degreesText(steps.slerp[0]),
+      ends: degreesText(steps.nlerp[0]),
+      middle: degreesText(Math.max(...steps.nlerp)),
+      norm: formatNumber(Math.min(...lerpNorms), language, 4),
+    });
+
     tInput.value = String(Math.round(progress * 100));
     tInput.setAttribute('aria-valuetext', String(Math.round(progress * 100)));
     if (prediction.revealed) prediction.judge(prediction.committed === answer);
@@ -272,6 +298,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     const labels = {
       t: 'racers.tLabel',
       caption: 'racers.caption',
+      projectionCaption: 'racers.projectionCaption',
       legendLerp: 'racers.legendLerp',
       legendNlerp: 'racers.legendNlerp',
       legendSlerp: 'racers.legendSlerp',
@@ -285,5 +312,10 @@ export function mount(host, { core, props, lang, saved, save }) {
   }
 
   setLanguage(lang);
+  // the projection's first view: on the arc, from beside it (the student may turn it from there)
+  const { target, position } = projected.viewpoint();
+  projectionView.controls.target.set(...target);
+  projectionView.camera.position.set(...position);
+  projectionView.controls.update();
   return { setLanguage, destroy: shell.destroy };
 }
