@@ -8,8 +8,7 @@ import { ACCENT } from '../../scene/colors.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
-import { StepGoal } from '../../controls/step-goal/step-goal.js';
-import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
+import { twoScenesShell } from '../../controls/two-scenes/two-scenes.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { formatVector } from '../../controls/format/format-vector.js';
@@ -80,55 +79,36 @@ export function mount(host, { core, props, lang, saved, save }) {
   let language = lang;
   let done = saved?.done === true;
 
-  const shell = widgetShell(host, {
+  const frame = twoScenesShell(host, {
     name: 'hypersphere-projection',
     title: 'hypersphereProjection.title',
     hint: 'hypersphereProjection.hint',
-    layout: `
-    <div class="goal-box"></div>
-    <div class="hp-scenes">
-      <section class="hp-scene" data-scene="body">
-        <h4 class="hp-scene-title" data-label="bodyTitle"></h4>
-        <div class="scene-box"></div>
-      </section>
-      <section class="hp-scene" data-scene="sphere">
-        <h4 class="hp-scene-title" data-label="sphereTitle"></h4>
-        <div class="scene-box"></div>
-      </section>
-    </div>
-    <p class="scene-hint"></p>
-    <div class="controls-readout">
-      <div class="controls-column">
-        <div class="angles-box"></div>
-        <div class="prediction-box"></div>
-      </div>
-      <div class="readout-column" aria-live="polite">
+    lang,
+    goal,
+    scenes: [
+      {
+        key: 'body',
+        title: 'hypersphereProjection.bodyTitle',
+        label: 'hypersphereProjection.bodyScene',
+        camera: [3.2, 2.3, 1.8],
+      },
+      {
+        key: 'sphere',
+        title: 'hypersphereProjection.sphereTitle',
+        label: 'hypersphereProjection.sphereScene',
+        camera: [5.4, 4.0, 3.0],
+      },
+    ],
+    readouts: `
         <p class="readout-formula" data-readout="quat"></p>
         <p class="readout-line" data-readout="angle"></p>
         <p class="readout-line" data-readout="point"></p>
-        <p class="readout-line" data-readout="slice"></p>
-        <div class="revealed" data-reveal="hidden">
-          <p class="readout-line" data-readout="twin"></p>
-        </div>
-      </div>
-    </div>`,
+        <p class="readout-line" data-readout="slice"></p>`,
+    revealed: `
+          <p class="readout-line" data-readout="twin"></p>`,
   });
-  const revealed = shell.$('.revealed');
-  const readout = (name) => shell.$(`[data-readout="${name}"]`);
-
-  const stepGoal = goal ? new StepGoal({ lang, text: goal }) : null;
-  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
-
-  const bodyView = shell.addScene(
-    shell.$('[data-scene="body"] .scene-box'),
-    (l) => t('hypersphereProjection.bodyScene', l),
-    { cameraPosition: [3.2, 2.3, 1.8] },
-  );
-  const sphereView = shell.addScene(
-    shell.$('[data-scene="sphere"] .scene-box'),
-    (l) => t('hypersphereProjection.sphereScene', l),
-    { cameraPosition: [5.4, 4.0, 3.0] },
-  );
+  const { shell, revealed, readout, stepGoal } = frame;
+  const [bodyView, sphereView] = frame.views;
 
   const body = makeAsymmetricBody();
   bodyView.scene.add(makeFrameAxes({ labelHeight: 0.24 }), body);
@@ -312,12 +292,9 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    shell.setLanguage(next);
-    shell.$('[data-label="bodyTitle"]').textContent = t('hypersphereProjection.bodyTitle', next);
-    shell.$('[data-label="sphereTitle"]').textContent = t('hypersphereProjection.sphereTitle', next);
+    frame.setLanguage(next);
     euler.setLanguage(next);
     prediction.setLanguage(next);
-    stepGoal?.setLanguage(next);
     update();
   }
 

@@ -9,14 +9,12 @@ import { setObjectRotation } from '../../scene/adapter.js';
 import { mountEulerAngles } from '../../controls/euler-angle-input/euler-angle-input.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
-import { StepGoal } from '../../controls/step-goal/step-goal.js';
-import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
+import { twoScenesShell } from '../../controls/two-scenes/two-scenes.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { renderTex } from '../../content/tex.js';
 import { t } from '../../i18n/i18n.js';
-import './rotation-ball.css';
 
 const PI = Math.PI;
 /** samples of the trail per turn of α (one every 2°) */
@@ -61,54 +59,35 @@ export function mount(host, { core, props, lang, saved, save }) {
   let language = lang;
   let done = saved?.done === true;
 
-  const shell = widgetShell(host, {
+  const frame = twoScenesShell(host, {
     name: 'rotation-ball',
     title: 'rotationBall.title',
     hint: 'rotationBall.hint',
-    layout: `
-    <div class="goal-box"></div>
-    <div class="rb-scenes">
-      <section class="rb-scene" data-scene="body">
-        <h4 class="rb-scene-title" data-label="bodyTitle"></h4>
-        <div class="scene-box"></div>
-      </section>
-      <section class="rb-scene" data-scene="ball">
-        <h4 class="rb-scene-title" data-label="ballTitle"></h4>
-        <div class="scene-box"></div>
-      </section>
-    </div>
-    <p class="scene-hint"></p>
-    <div class="controls-readout">
-      <div class="controls-column">
-        <div class="angles-box"></div>
-        <div class="prediction-box"></div>
-      </div>
-      <div class="readout-column" aria-live="polite">
+    lang,
+    goal,
+    scenes: [
+      {
+        key: 'body',
+        title: 'rotationBall.bodyTitle',
+        label: 'rotationBall.bodyScene',
+        camera: [3.2, 2.3, 1.8],
+      },
+      {
+        key: 'ball',
+        title: 'rotationBall.ballTitle',
+        label: 'rotationBall.ballScene',
+        camera: [6.4, 4.6, 3.4],
+      },
+    ],
+    readouts: `
         <p class="readout-formula" data-readout="vector"></p>
         <p class="readout-line" data-readout="angle"></p>
-        <p class="readout-line" data-readout="axis"></p>
-        <div class="revealed" data-reveal="hidden">
-          <p class="readout-line" data-readout="jump"></p>
-        </div>
-      </div>
-    </div>`,
+        <p class="readout-line" data-readout="axis"></p>`,
+    revealed: `
+          <p class="readout-line" data-readout="jump"></p>`,
   });
-  const revealed = shell.$('.revealed');
-  const readout = (name) => shell.$(`[data-readout="${name}"]`);
-
-  const stepGoal = goal ? new StepGoal({ lang, text: goal }) : null;
-  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
-
-  const bodyView = shell.addScene(
-    shell.$('[data-scene="body"] .scene-box'),
-    (l) => t('rotationBall.bodyScene', l),
-    { cameraPosition: [3.2, 2.3, 1.8] },
-  );
-  const ballView = shell.addScene(
-    shell.$('[data-scene="ball"] .scene-box'),
-    (l) => t('rotationBall.ballScene', l),
-    { cameraPosition: [6.4, 4.6, 3.4] },
-  );
+  const { shell, revealed, readout, stepGoal } = frame;
+  const [bodyView, ballView] = frame.views;
 
   // the body and the fixed axis a of the turn (a unit axis as the core normalizes it: the vector part of R(π, a)'s quaternion)
   const a = core.quatFromAxisAngle(turnAxis, PI).slice(1);
@@ -284,9 +263,7 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    shell.setLanguage(next);
-    shell.$('[data-label="bodyTitle"]').textContent = t('rotationBall.bodyTitle', next);
-    shell.$('[data-label="ballTitle"]').textContent = t('rotationBall.ballTitle', next);
+    frame.setLanguage(next);
     const axisText = formatVector(a, next, 2);
     turnInput.setLabel(
       `${renderTex('\\alpha')} — ${t('rotationBall.turn', next, { axis: axisText })}`,
@@ -295,7 +272,6 @@ export function mount(host, { core, props, lang, saved, save }) {
     turnInput.setLanguage(next);
     euler.setLanguage(next);
     prediction.setLanguage(next);
-    stepGoal?.setLanguage(next);
     update();
   }
 

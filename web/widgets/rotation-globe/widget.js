@@ -11,14 +11,12 @@ import { ACCENT } from '../../scene/colors.js';
 import { setObjectRotation } from '../../scene/adapter.js';
 import { AngleInput } from '../../controls/angle-input/angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
-import { StepGoal } from '../../controls/step-goal/step-goal.js';
-import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
+import { twoScenesShell } from '../../controls/two-scenes/two-scenes.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatNumber } from '../../controls/format/format.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { renderTex } from '../../content/tex.js';
 import { t } from '../../i18n/i18n.js';
-import './rotation-globe.css';
 
 const TURN = 2 * Math.PI;
 /** the parallels drawn, rotation angles in degrees (180°, the equator, in the accent colour) */
@@ -53,54 +51,35 @@ export function mount(host, { core, props, lang, saved, save }) {
   let language = lang;
   let done = saved?.done === true;
 
-  const shell = widgetShell(host, {
+  const frame = twoScenesShell(host, {
     name: 'rotation-globe',
     title: 'rotationGlobe.title',
     hint: 'rotationGlobe.hint',
-    layout: `
-    <div class="goal-box"></div>
-    <div class="rg-scenes">
-      <section class="rg-scene" data-scene="body">
-        <h4 class="rg-scene-title" data-label="bodyTitle"></h4>
-        <div class="scene-box"></div>
-      </section>
-      <section class="rg-scene" data-scene="globe">
-        <h4 class="rg-scene-title" data-label="globeTitle"></h4>
-        <div class="scene-box"></div>
-      </section>
-    </div>
-    <p class="scene-hint"></p>
-    <div class="controls-readout">
-      <div class="controls-column">
-        <div class="angles-box"></div>
-        <div class="prediction-box"></div>
-      </div>
-      <div class="readout-column" aria-live="polite">
+    lang,
+    goal,
+    scenes: [
+      {
+        key: 'body',
+        title: 'rotationGlobe.bodyTitle',
+        label: 'rotationGlobe.bodyScene',
+        camera: [3.2, 2.3, 1.8],
+      },
+      {
+        key: 'globe',
+        title: 'rotationGlobe.globeTitle',
+        label: 'rotationGlobe.globeScene',
+        camera: [2.45, 1.8, 1.05],
+      },
+    ],
+    readouts: `
         <p class="readout-formula" data-readout="quat"></p>
-        <p class="readout-line" data-readout="point"></p>
-        <div class="revealed" data-reveal="hidden">
+        <p class="readout-line" data-readout="point"></p>`,
+    revealed: `
           <p class="readout-line" data-readout="twin"></p>
-          <p class="readout-line" data-readout="south"></p>
-        </div>
-      </div>
-    </div>`,
+          <p class="readout-line" data-readout="south"></p>`,
   });
-  const revealed = shell.$('.revealed');
-  const readout = (name) => shell.$(`[data-readout="${name}"]`);
-
-  const stepGoal = goal ? new StepGoal({ lang, text: goal }) : null;
-  if (stepGoal) shell.$('.goal-box').append(stepGoal.element);
-
-  const bodyView = shell.addScene(
-    shell.$('[data-scene="body"] .scene-box'),
-    (l) => t('rotationGlobe.bodyScene', l),
-    { cameraPosition: [3.2, 2.3, 1.8] },
-  );
-  const globeView = shell.addScene(
-    shell.$('[data-scene="globe"] .scene-box'),
-    (l) => t('rotationGlobe.globeScene', l),
-    { cameraPosition: [2.45, 1.8, 1.05] },
-  );
+  const { shell, revealed, readout, stepGoal } = frame;
+  const [bodyView, globeView] = frame.views;
 
   /** the axis of the plane z = 0 at `degrees` from x: Rz(φ) x, from the core */
   const axisAt = (degrees) => core.matApply(core.rotationZ(degToRad(degrees)), [1, 0, 0]);
@@ -261,9 +240,7 @@ export function mount(host, { core, props, lang, saved, save }) {
 
   function setLanguage(next) {
     language = next;
-    shell.setLanguage(next);
-    shell.$('[data-label="bodyTitle"]').textContent = t('rotationGlobe.bodyTitle', next);
-    shell.$('[data-label="globeTitle"]').textContent = t('rotationGlobe.globeTitle', next);
+    frame.setLanguage(next);
     angleInput.setLabel(
       `${renderTex('\\theta')} — ${t('rotationGlobe.angleLabel', next)}`,
       t('rotationGlobe.angleLabel', next),
@@ -275,7 +252,6 @@ export function mount(host, { core, props, lang, saved, save }) {
     angleInput.setLanguage(next);
     azimuthInput.setLanguage(next);
     prediction.setLanguage(next);
-    stepGoal?.setLanguage(next);
     update();
   }
 
