@@ -10,6 +10,7 @@ import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
+import { TPlayer } from '../../controls/t-player/t-player.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { t } from '../../i18n/i18n.js';
 import { PRESETS, PRESET_NAMES } from './presets.js';
@@ -36,8 +37,6 @@ const PRESET_WORDS = {
   tumble: 'keyframes.preset.tumble',
 };
 
-const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
-
 /**
  * Several keyframes, and what joining them costs. Piecewise SLERP runs each segment at its own constant angular
  * velocity, so at an inner key ω jumps (a new axis, a new speed): the motion jerks. SQUAD (Shoemake's spherical
@@ -54,7 +53,6 @@ export function mount(host, { core, props, lang, saved, save }) {
   let along = props.t;
   let selected = 0;
   let language = lang;
-  let frame = 0;
 
   const shell = widgetShell(host, {
     name: 'keyframes',
@@ -154,36 +152,17 @@ export function mount(host, { core, props, lang, saved, save }) {
       else update();
     });
   }
-  alongInput.addEventListener('input', () => {
-    stop();
-    along = Number(alongInput.value) / 100;
-    update();
-  });
-  playButton.addEventListener('click', () => (frame ? stop() : play()));
-
-  function play() {
-    const from = along >= 1 ? 0 : along;
-    const start = performance.now();
-    const ms = PLAY_MS * (1 - from);
-    const jumps = reducedMotion() ? 8 : 0;
-    const tick = (now) => {
-      let f = Math.min(1, (now - start) / ms);
-      if (jumps) f = Math.min(1, Math.ceil(f * jumps) / jumps);
-      along = Math.round((from + (1 - from) * f) * 100) / 100;
+  const player = new TPlayer({
+    input: alongInput,
+    button: playButton,
+    durationMs: PLAY_MS,
+    current: () => along,
+    onChange: (value) => {
+      along = value;
       update();
-      frame = f < 1 ? requestAnimationFrame(tick) : (stop(), 0);
-    };
-    frame = requestAnimationFrame(tick);
-    playButton.setAttribute('aria-pressed', 'true');
-    playButton.textContent = t('keyframes.pause', language);
-  }
-
-  function stop() {
-    if (frame) cancelAnimationFrame(frame);
-    frame = 0;
-    playButton.setAttribute('aria-pressed', 'false');
-    playButton.textContent = t('keyframes.play', language);
-  }
+    },
+    words: { play: 'keyframes.play', pause: 'keyframes.pause', spoken: 'keyframes.tSpoken' },
+  });
 
   function clearDrawn() {
     for (const object of drawn) {
@@ -196,7 +175,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     drawn = [];
   }
   shell.onDestroy(() => {
-    stop();
+    player.stop();
     clearDrawn();
   });
 
@@ -258,8 +237,7 @@ export function mount(host, { core, props, lang, saved, save }) {
       t: formatNumber(selected / (keys.length - 1), language, 2),
       q: formatVector(quats[selected], language),
     });
-    alongInput.value = String(Math.round(along * 100));
-    alongInput.setAttribute('aria-valuetext', formatNumber(along, language, 2));
+    player.show(along, language);
     const list = (values) =>
       values.map((v) => formatError(v, language)).join(language === 'fr' ? ' ; ' : ', ');
     readout('jumps').textContent = t('keyframes.jumps', language, {
@@ -316,6 +294,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   function setLanguage(next) {
     language = next;
     shell.setLanguage(next);
+    player.setLanguage(next);
     anglesInput.setLanguage(next);
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);
@@ -333,8 +312,6 @@ export function mount(host, { core, props, lang, saved, save }) {
       button.setAttribute('aria-label', t('keyframes.key', next, { n: Number(button.dataset.key) + 1 }));
     shell.$('[data-legend="piecewise"]').textContent = t('keyframes.legendPiecewise', next);
     shell.$('[data-legend="squad"]').textContent = t('keyframes.legendSquad', next);
-    alongInput.setAttribute('aria-label', t('keyframes.tSpoken', next));
-    playButton.textContent = t(frame ? 'keyframes.pause' : 'keyframes.play', next);
     plot.setLabel(t('keyframes.plot', next));
     update();
   }

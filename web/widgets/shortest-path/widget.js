@@ -9,6 +9,7 @@ import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { degToRad, radToDeg } from '../../controls/format/units.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
+import { TPlayer } from '../../controls/t-player/t-player.js';
 import { formatVector } from '../../controls/format/format-vector.js';
 import { t } from '../../i18n/i18n.js';
 import './shortest-path.css';
@@ -24,7 +25,6 @@ const SAME = 1e-6;
 /** playing runs t from 0 to 1 in this time */
 const PLAY_MS = 3000;
 
-const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const degrees = (radians, lang) => `${formatNumber(radToDeg(radians), lang, 1)}°`;
 
 /**
@@ -45,7 +45,6 @@ export function mount(host, { core, props, lang, saved, save }) {
   let flipped = props.flipped;
   let along = props.t;
   let language = lang;
-  let frame = 0;
 
   const shell = widgetShell(host, {
     name: 'shortest-path',
@@ -137,37 +136,18 @@ export function mount(host, { core, props, lang, saved, save }) {
     flipped = !flipped;
     update();
   });
-  alongInput.addEventListener('input', () => {
-    stop();
-    along = Number(alongInput.value) / 100;
-    update();
-  });
-  playButton.addEventListener('click', () => (frame ? stop() : play()));
-
-  function play() {
-    const from = along >= 1 ? 0 : along;
-    const start = performance.now();
-    const ms = PLAY_MS * (1 - from);
-    const jumps = reducedMotion() ? 8 : 0;
-    const tick = (now) => {
-      let f = Math.min(1, (now - start) / ms);
-      if (jumps) f = Math.min(1, Math.ceil(f * jumps) / jumps);
-      along = Math.round((from + (1 - from) * f) * 100) / 100;
+  const player = new TPlayer({
+    input: alongInput,
+    button: playButton,
+    durationMs: PLAY_MS,
+    current: () => along,
+    onChange: (value) => {
+      along = value;
       update();
-      frame = f < 1 ? requestAnimationFrame(tick) : (stop(), 0);
-    };
-    frame = requestAnimationFrame(tick);
-    playButton.setAttribute('aria-pressed', 'true');
-    playButton.textContent = t('shortestPath.pause', language);
-  }
-
-  function stop() {
-    if (frame) cancelAnimationFrame(frame);
-    frame = 0;
-    playButton.setAttribute('aria-pressed', 'false');
-    playButton.textContent = t('shortestPath.play', language);
-  }
-  shell.onDestroy(stop);
+    },
+    words: { play: 'shortestPath.play', pause: 'shortestPath.pause', spoken: 'shortestPath.tSpoken' },
+  });
+  shell.onDestroy(() => player.stop());
 
   function update() {
     const q0 = core.quatFromEuler(sequence, kind, angles0.map(degToRad));
@@ -211,8 +191,7 @@ export function mount(host, { core, props, lang, saved, save }) {
 
     const mixTurned = turned(mixNow);
     const slerpTurned = turned(slerpNow);
-    alongInput.value = String(Math.round(along * 100));
-    alongInput.setAttribute('aria-valuetext', formatNumber(along, language, 2));
+    player.show(along, language);
     if (equal) {
       readout('mix').textContent = t('shortestPath.equal', language);
       readout('slerp').textContent = '';
@@ -287,6 +266,7 @@ export function mount(host, { core, props, lang, saved, save }) {
   function setLanguage(next) {
     language = next;
     shell.setLanguage(next);
+    player.setLanguage(next);
     inputs.forEach((input) => input.setLanguage(next));
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);
@@ -300,8 +280,6 @@ export function mount(host, { core, props, lang, saved, save }) {
       shell.$(`[data-label="${name}"]`).textContent = t(key, next);
     readout('rule').textContent = t('shortestPath.rule', next);
     flipButton.textContent = t('shortestPath.flip', next);
-    playButton.textContent = t(frame ? 'shortestPath.pause' : 'shortestPath.play', next);
-    alongInput.setAttribute('aria-label', t('shortestPath.tSpoken', next));
     circle.setLabel(t('shortestPath.circle', next));
     update();
   }
