@@ -6,11 +6,12 @@ import { disposeObject } from '../../scene/angle-arc.js';
 import { ACCENT } from '../../scene/colors.js';
 import { setObjectLinearMap } from '../../scene/adapter.js';
 import { MatrixInput } from '../../controls/matrix-input/matrix-input.js';
-import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
+import { mountAxisAngle } from '../../controls/axis-angle-input/axis-angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { formatError, formatNumber } from '../../controls/format/format.js';
 import { formatVector } from '../../controls/format/format-vector.js';
+import { formatSignificant as significant } from '../../controls/format/significant.js';
 import { t } from '../../i18n/i18n.js';
 import './axis-angle-recovery.css';
 
@@ -48,16 +49,6 @@ const LABELS = {
 };
 
 const maxAbs = (m) => Math.max(...m.map(Math.abs));
-
-/** a number with `digits` significant digits, in the readout's language */
-function significant(value, lang, digits = 10) {
-  if (!Number.isFinite(value)) return String(value);
-  const text =
-    Math.abs(value) >= 1e-3 || value === 0
-      ? String(Number(value.toPrecision(digits)))
-      : value.toExponential(digits - 1);
-  return (lang === 'fr' ? text.replace('.', ',') : text).replace('-', '−');
-}
 
 /**
  * Back from a matrix M to (θ, u), two ways, both from the core: the naive recipe core.axisAngleByTrace
@@ -132,15 +123,15 @@ export function mount(host, { core, props, lang, save }) {
     },
   });
   shell.$('.matrix-box').append(matrixInput.element);
-  const axisInput = makeAxisInput({
+  const { axisInput } = mountAxisAngle({
     lang,
-    value: axis,
-    onChange: (next) => {
+    axis,
+    axisSlot: shell.$('.axis-box'),
+    onAxis: (next) => {
       axis = next;
       if (preset) choose(preset);
     },
   });
-  shell.$('.axis-box').append(axisInput.element);
 
   const prediction = new Prediction({
     lang,
@@ -177,7 +168,7 @@ export function mount(host, { core, props, lang, save }) {
     readout('parts').textContent = t('recovery.parts', language, {
       trace: significant(trace, language, 16),
       cos: significant((trace - 1) / 2, language, 16),
-      sin: significant(sinPart, language),
+      sin: significant(sinPart, language, 10),
     });
 
     const byTrace = core.axisAngleByTrace(M);

@@ -3,13 +3,13 @@ import { makeArrow, pointArrow } from '../../scene/arrow.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { ACCENT } from '../../scene/colors.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import { AngleInput } from '../../controls/angle-input/angle-input.js';
-import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
+import { mountAxisAngle } from '../../controls/axis-angle-input/axis-angle-input.js';
 import { MatrixView } from '../../controls/matrix-view/matrix-view.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
 import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
 import { formatError } from '../../controls/format/format.js';
+import { formatSignificant as significant } from '../../controls/format/significant.js';
 import { degToRad } from '../../controls/format/units.js';
 import { renderTex } from '../../content/tex.js';
 import { t } from '../../i18n/i18n.js';
@@ -38,16 +38,6 @@ const LABELS = {
 };
 
 const maxAbs = (values) => Math.max(...values.map(Math.abs));
-
-/** a number with `digits` significant digits, in the readout's language */
-function significant(value, lang, digits = 6) {
-  if (!Number.isFinite(value)) return String(value);
-  const text =
-    Math.abs(value) >= 1e-3 || value === 0
-      ? String(Number(value.toPrecision(digits)))
-      : value.toExponential(digits - 1);
-  return (lang === 'fr' ? text.replace('.', ',') : text).replace('-', '−');
-}
 
 const quatText = (q, lang, digits) =>
   `[${q.map((c) => significant(c, lang, digits)).join(lang === 'fr' ? ' ; ' : ', ')}]`;
@@ -130,32 +120,32 @@ export function mount(host, { core, props, lang, saved, save }) {
   const axisArrow = makeArrow([1, 0, 0], { length: 1.4, radius: 0.025, color: ACCENT });
   view.scene.add(makeFrameAxes({ labelHeight: 0.2, opacity: 0.35 }), body, axisArrow);
 
-  const angleInput = new AngleInput({
-    labelHtml: renderTex('\\theta'),
-    labelText: 'θ',
-    spoken: (l) => t('quatConv.angleSpoken', l),
+  const axisAngle = mountAxisAngle({
     lang,
-    value: angleDeg,
-    min: 0,
-    max: 360,
-    step: 0.5,
-    digits: 6,
-    name: 'theta',
-    onChange: (degrees) => {
+    axis,
+    axisSlot: shell.$('.axis-slot'),
+    onAxis: (next) => {
+      axis = next;
+      update();
+    },
+    angleSlot: shell.$('.angle-slot'),
+    angle: {
+      labelHtml: renderTex('\\theta'),
+      labelText: 'θ',
+      spoken: (l) => t('quatConv.angleSpoken', l),
+      value: angleDeg,
+      min: 0,
+      max: 360,
+      step: 0.5,
+      digits: 6,
+      name: 'theta',
+    },
+    onAngle: (degrees) => {
       angleDeg = degrees;
       update();
     },
   });
-  shell.$('.angle-slot').append(angleInput.element);
-  const axisInput = makeAxisInput({
-    lang,
-    value: axis,
-    onChange: (next) => {
-      axis = next;
-      update();
-    },
-  });
-  shell.$('.axis-slot').append(axisInput.element);
+  const { angleInput } = axisAngle;
   for (const button of shell.$$('[data-preset]'))
     button.addEventListener('click', () => {
       angleDeg = PRESETS[Number(button.dataset.preset)];
@@ -304,8 +294,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     shell.$('[data-table="to-angle"] [data-formula="acos"] th').textContent = t('quatConv.acos', next);
     shell.$('[data-table="to-angle"] [data-formula="atan2"] th').textContent = t('quatConv.atan2', next);
     readout('noAxis').textContent = t('quatConv.noAxis', next);
-    angleInput.setLanguage(next);
-    axisInput.setLanguage(next);
+    axisAngle.setLanguage(next);
     matrixView.setLanguage(next);
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);

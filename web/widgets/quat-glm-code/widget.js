@@ -3,8 +3,7 @@ import { makeArrow, pointArrow } from '../../scene/arrow.js';
 import { makeFrameAxes } from '../../scene/frame-axes.js';
 import { ACCENT } from '../../scene/colors.js';
 import { setObjectRotation } from '../../scene/adapter.js';
-import { AngleInput } from '../../controls/angle-input/angle-input.js';
-import { makeAxisInput } from '../../controls/axis-input/axis-input.js';
+import { mountAxisAngle } from '../../controls/axis-angle-input/axis-angle-input.js';
 import { Prediction } from '../../controls/prediction/prediction.js';
 import { StepGoal } from '../../controls/step-goal/step-goal.js';
 import { widgetShell } from '../../controls/widget-shell/widget-shell.js';
@@ -82,28 +81,27 @@ export function mount(host, { core, props, lang, save, saved }) {
   const axisArrow = makeArrow([1, 0, 0], { length: 1.4, radius: 0.025, color: ACCENT });
   view.scene.add(makeFrameAxes({ labelHeight: 0.2, opacity: 0.35 }), body, axisArrow);
 
-  const angleInput = new AngleInput({
-    labelHtml: 'θ',
-    labelText: 'θ',
-    spoken: (l) => t('glmCode.angleSpoken', l),
+  const axisAngle = mountAxisAngle({
     lang,
-    value: angleDeg,
-    name: 'angle',
-    onChange: (degrees) => {
+    axis,
+    axisSlot: shell.$('.axis-slot'),
+    onAxis: (next) => {
+      axis = next;
+      update();
+    },
+    angleSlot: shell.$('.angle-slot'),
+    angle: {
+      labelHtml: 'θ',
+      labelText: 'θ',
+      spoken: (l) => t('glmCode.angleSpoken', l),
+      value: angleDeg,
+      name: 'angle',
+    },
+    onAngle: (degrees) => {
       angleDeg = degrees;
       update();
     },
   });
-  shell.$('.angle-slot').append(angleInput.element);
-  const axisInput = makeAxisInput({
-    lang,
-    value: axis,
-    onChange: (next) => {
-      axis = next;
-      update();
-    },
-  });
-  shell.$('.axis-slot').append(axisInput.element);
 
   const prediction = new Prediction({
     lang,
@@ -170,8 +168,7 @@ export function mount(host, { core, props, lang, save, saved }) {
     shell.setLanguage(next);
     for (const element of shell.$$('[data-label]'))
       element.textContent = t(LABELS[element.dataset.label], next);
-    angleInput.setLanguage(next);
-    axisInput.setLanguage(next);
+    axisAngle.setLanguage(next);
     prediction.setLanguage(next);
     stepGoal?.setLanguage(next);
     update();
