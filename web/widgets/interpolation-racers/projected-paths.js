@@ -18,7 +18,7 @@ const METHODS = {
   nlerp: { color: 0x1f6fd1, label: 'N', css: '#1f6fd1', turn: Math.PI },
   slerp: { color: 0x8e44ad, label: 'S', css: '#8e44ad', turn: 0 },
 };
-/** LERP's beads, scene units */
+/** LERP's beads on the longest arc (a half turn: q₁ on the unit sphere), scene units */
 const BEAD = 0.022;
 /**
  * a tick's length, as a part of the arc's length (at least of ARC_FLOOR, so that a short arc keeps readable ticks);
@@ -167,22 +167,25 @@ export function makeProjectedPaths(core) {
         ]),
       ),
     };
+    // on a short arc the ticks are closer: thinner, and smaller beads, so that neighbours stay apart
+    const thin = Math.max(0.006, 0.012 * size);
     for (let i = 0; i < TICKS; i++) {
-      drawn.add(tick(ticks.slerp[i], 'slerp', TICK * size));
-      drawn.add(tick(ticks.nlerp[i], 'nlerp', TICK * size));
-      drawn.add(bead(ticks.lerp[i], TICK * size * ticks.lerpNorms[i], BEAD));
+      drawn.add(tick(ticks.slerp[i], 'slerp', TICK * size, thin));
+      drawn.add(tick(ticks.nlerp[i], 'nlerp', TICK * size, thin));
+      drawn.add(bead(ticks.lerp[i], TICK * size * ticks.lerpNorms[i], BEAD * size));
     }
   }
 
   return {
     object: group,
     /**
-     * Where to look from first, once update has run: the arc's middle, seen from beside it with SLERP's ticks
-     * across the view and NLERP's and LERP's towards and away from it, a little from above.
+     * Where to look from first, once update has run: half way from the centre to the unit sphere along the arc
+     * (whatever θ, so that the picture keeps its scale: a small turn is a short arc near the centre), seen from
+     * beside it with SLERP's ticks on one side and NLERP's on the other, a little from above.
      * @returns {{ target: number[], position: number[] }}
      */
     viewpoint() {
-      const target = scale(end, 0.5);
+      const target = scale(unit(end), 0.5);
       const d = unit(end);
       const facing = unit(cross(d, across.slerp));
       return { target, position: add(target, scale(unit(add(facing, scale(d, 0.35))), VIEW_DISTANCE)) };
