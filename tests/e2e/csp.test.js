@@ -91,7 +91,7 @@ describe('the policy on every built page', () => {
     });
     expect(ran).toEqual({ inline: false, directive: 'script-src-elem' });
     await page.close();
-  });
+  }, 120_000); // every ready lesson is opened with all its widgets: about 6 s each on a loaded 2-core machine
 });
 
 describe('files are data, never markup', () => {

@@ -63,8 +63,9 @@ describe('lesson navigation', () => {
   );
 
   it('shows a clear message, not a placeholder page, for a coming or unknown lesson', async () => {
-    const coming = lessons.find((l) => l.status === 'coming');
-    for (const id of [coming.id, 'no-such-lesson']) {
+    // a coming lesson, while the course has one (every lesson may be ready), and an id no lesson has
+    const coming = lessons.filter((l) => l.status === 'coming').slice(0, 1);
+    for (const id of [...coming.map((l) => l.id), 'no-such-lesson']) {
       const { page, errors } = await openPage(browser.context);
       await page.goto(lessonAddress(baseUrl, id));
       await page.waitForSelector('.not-found');
