@@ -57,7 +57,7 @@ export function mount(host, { core, props, lang, saved, save }) {
     title: 'matrixAverage.title',
     hint: 'matrixAverage.hint',
     sceneLabel: 'matrixAverage.scene',
-    camera: [0.6, -4.2, 1.9],
+    camera: [0.5, -3.5, 1.6],
     layout: `
     <div class="goal-box"></div>
     <div class="scene-box"></div>
