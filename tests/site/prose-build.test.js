@@ -39,8 +39,10 @@ describe('the lessons prose rendered at build time', () => {
     });
   });
 
-  it('renders every step of every ready lesson, in both languages, without a TeX error', () => {
-    for (const id of readyIds()) {
+  // One test per lesson: each renders two languages' worth of KaTeX, about half a second apiece on a loaded machine.
+  it.each(readyIds())(
+    'renders every step of the ready lesson %s, in both languages, without a TeX error',
+    (id) => {
       const lesson = readLesson(id);
       for (const lang of ['fr', 'en']) {
         const prose = renderLessonProse(md, readLessonFile(id, `${lang}.md`), lesson.summary[lang], lang);
@@ -53,8 +55,8 @@ describe('the lessons prose rendered at build time', () => {
         for (const html of all) expect(html, `${id} ${lang}`).not.toMatch(/katex-error|\$\$/);
         expect(all.join('').match(/class="katex"/g)?.length ?? 0, `${id} ${lang}`).toBeGreaterThan(10);
       }
-    }
-  });
+    },
+  );
 });
 
 describe('the vite plugin', () => {
