@@ -33,7 +33,9 @@ const bytes = (name) => statSync(new URL(name, gen)).size;
 // Lesson 7 (issue 18) raised it by 19,595 B, measured alone (185,443 → 205,038 B): rigid motions and their 4×4
 // matrices, dual numbers, the dual-quaternion conjugates, norm and matrix, the screw and ScLERP, the three rigid
 // paths, the LBS matrix, and their 17 bindings with four value objects (wasm/bindings/rigid_motion_bindings.cpp).
-const CORE_BUDGET = 176_466 + 6_711 + 19_595;
+// All three in (issue 11's bindings, the skinning, the rest of lesson 7): 198,521 B measured; the budget keeps the same
+// 5,159 B of room.
+const CORE_BUDGET = 198_521 + 5_159;
 
 describe('the WebAssembly modules', () => {
   it(`the rotation core every page loads stays under ${CORE_BUDGET / 1000} kB`, () => {
