@@ -120,61 +120,148 @@ async function openLesson(viewport, id, hash = '', { asReader = false } = {}) {
   return { page, errors };
 }
 
-describe.each(VIEWPORTS)('at the %s size', (size, viewport) => {
+/** On a phone: a step's scenes come right after the text that says what to do with them (all steps checked). */
+async function expectScenesAfterTheirTask(page) {
+  const steps = await page.$$eval('.step.with-widgets', (sections) =>
+    sections.map((section) => {
+      const task = [...section.querySelectorAll('.prose > .task')];
+      const rest = [...section.querySelectorAll('.prose > :not(.task)')];
+      const aside = section.querySelector('.step-aside').getBoundingClientRect();
+      const lastTask = task.at(-1)?.getBoundingClientRect();
+      return {
+        id: section.id,
+        tasks: task.length,
+        gap: lastTask ? aside.top - lastTask.bottom : null,
+        restBelow: rest.every((el) => el.getBoundingClientRect().top >= aside.bottom - 1),
+      };
+    }),
+  );
+  expect(steps.length).toBeGreaterThan(0);
+  for (const step of steps) {
+    expect(step.tasks, step.id).toBeGreaterThan(0);
+    expect(step.gap, step.id).toBeGreaterThanOrEqual(0);
+    expect(step.gap, step.id).toBeLessThanOrEqual(40);
+    expect(step.restBelow, step.id).toBe(true);
+  }
+}
+
+/** At desktop size: a step's scenes stand beside its text (all steps checked). */
+async function expectScenesBesideTheText(page) {
+  const beside = await page.$$eval('.step.with-widgets', (sections) =>
+    sections.map((s) => {
+      const text = s.querySelector('.step-text').getBoundingClientRect();
+      const aside = s.querySelector('.step-aside').getBoundingClientRect();
+      return aside.left >= text.right && aside.top < text.bottom;
+    }),
+  );
+  expect(beside.length).toBeGreaterThan(0);
+  expect(beside.every(Boolean)).toBe(true);
+}
+
+/** On a phone, in the page's current language: every display formula fits the screen, none is cut or made small. */
+async function expectFormulasFit(page, lang) {
+  const cut = await page.$$eval('.prose .katex-display', (displays) =>
+    displays
+      .filter((d) => d.scrollWidth > d.clientWidth + 1 || d.getBoundingClientRect().right > window.innerWidth)
+      .map(
+        (d) =>
+          `${d.querySelector('annotation')?.textContent.slice(0, 60)} (${d.scrollWidth} > ${d.clientWidth})`,
+      ),
+  );
+  expect(cut, `formulas cut in ${lang}`).toEqual([]);
+  // and the text of a formula is not made small: KaTeX's display size stays above the body text's
+  const sizes = await page.$eval('.prose .katex-display > .katex', (k) => [
+    parseFloat(getComputedStyle(k).fontSize),
+    parseFloat(getComputedStyle(document.body).fontSize),
+  ]);
+  expect(sizes[0], `formula size in ${lang}`).toBeGreaterThan(sizes[1]);
+  expect(await horizontalOverflow(page), `overflow in ${lang}`).toBe(0);
+}
+
+/**
+ * Reads down the lesson a screen at a time, the exercises opening a screen ahead of the reader (in place before the
+ * reader gets there: a reader who reads; a fling to the end may arrive first, and see them come), then checks the
+ * layout shift score of the load and the read.
+ */
+async function expectStillOverARead(page, viewport) {
+  const height = await page.evaluate(() => document.documentElement.scrollHeight);
+  for (let y = 0; y < height; y += Math.round(viewport.height * 0.8)) {
+    await page.evaluate((top) => window.scrollTo(0, top), y);
+    // a reader reads the screen: what it started loading (the exercises, a screen ahead) arrives meanwhile
+    await twoFrames(page);
+    await page.waitForFunction(() => !document.querySelector('.step-exercises[data-engine="loading"]'));
+    await twoFrames(page);
+  }
+  if ((await page.locator('.step-exercises').count()) > 0)
+    await page.waitForFunction(() =>
+      [...document.querySelectorAll('.step-exercises')].every((h) => h.dataset.engine === 'ready'),
+    );
+  await twoFrames(page);
+  const shifts = await page.evaluate(() => window.__shifts);
+  const score = shifts.reduce((sum, s) => sum + s.value, 0);
+  expect(score, JSON.stringify(shifts.filter((s) => s.value > 0.001))).toBeLessThanOrEqual(0.05);
+}
+
+/**
+ * A language switch (to English, then back to French) keeps the reader on the paragraph in the middle of the lesson
+ * they were reading at the top of the screen; `inEnglish(page)` runs while the page is in English.
+ */
+async function expectLanguageSwitchKeepsTheParagraph(page, inEnglish = async () => {}) {
+  await openAllExercises(page);
+  const index = await page.evaluate(
+    (sel) => Math.floor(document.querySelectorAll(sel).length / 2),
+    PARAGRAPHS,
+  );
+  const target = await scrollParagraphTo(page, index, 10);
+  const frenchText = await paragraphText(page, index);
+  for (const lang of ['en', 'fr']) {
+    // clicked as a reader clicks it (playwright's click would first scroll the sticky header "into view")
+    await page.$eval(`.language-switch button[data-lang="${lang}"]`, (button) => button.click());
+    await page.waitForFunction((l) => document.documentElement.lang === l, lang);
+    await settle(page);
+    const moved = Math.abs((await paragraphTop(page, index)) - target);
+    expect(moved, `after switching to ${lang}`).toBeLessThanOrEqual(4);
+    if (lang === 'en') await inEnglish(page);
+  }
+  // back in French, it is the same paragraph (the text was rewritten twice, in place)
+  expect(await paragraphText(page, index)).toBe(frenchText);
+}
+
+// One page per lesson and size does the read and what can be checked on the same page after it (CI time,
+// docs/testing.md): where the scenes stand (on the page as loaded), the layout shift of the load and the read, on a
+// phone the formulas in French, then the language switch (on a phone with the formulas checked in English).
+describe('at the desktop size', () => {
   it.each(LESSONS.map((l) => l.id))(
-    '%s: layout shift ≤ 0.05 over the load and a read to the end',
+    "%s: a step's scenes stand beside its text; layout shift ≤ 0.05 over the load and a read to the end; a language switch keeps the reader on the same paragraph",
     async (id) => {
-      const { page, errors } = await openLesson(viewport, id);
-      await screenshot(page, `layout-${id}-${size}`);
-      // Read down the lesson a screen at a time; the exercises open a screen ahead of the reader, and are in place
-      // before the reader gets there (a reader who reads; a fling to the end may arrive first, and see them come).
-      const height = await page.evaluate(() => document.documentElement.scrollHeight);
-      for (let y = 0; y < height; y += Math.round(viewport.height * 0.8)) {
-        await page.evaluate((top) => window.scrollTo(0, top), y);
-        // a reader reads the screen: what it started loading (the exercises, a screen ahead) arrives meanwhile
-        await twoFrames(page);
-        await page.waitForFunction(() => !document.querySelector('.step-exercises[data-engine="loading"]'));
-        await twoFrames(page);
-      }
-      if ((await page.locator('.step-exercises').count()) > 0)
-        await page.waitForFunction(() =>
-          [...document.querySelectorAll('.step-exercises')].every((h) => h.dataset.engine === 'ready'),
-        );
-      await twoFrames(page);
-      const shifts = await page.evaluate(() => window.__shifts);
-      const score = shifts.reduce((sum, s) => sum + s.value, 0);
-      expect(score, JSON.stringify(shifts.filter((s) => s.value > 0.001))).toBeLessThanOrEqual(0.05);
+      const { page, errors } = await openLesson(DESKTOP, id);
+      await screenshot(page, `layout-${id}-desktop`);
+      await expectScenesBesideTheText(page);
+      await expectStillOverARead(page, DESKTOP);
+      await expectLanguageSwitchKeepsTheParagraph(page);
       expect(errors).toEqual([]);
       await page.close();
     },
   );
+});
 
+describe('on a phone (390 px)', () => {
   it.each(LESSONS.map((l) => l.id))(
-    '%s: a language switch keeps the reader on the same paragraph',
+    "%s: a step's scenes sit right after the text that says what to do with them; layout shift ≤ 0.05 over the load and a read to the end; every display formula fits the screen, none is cut, in French and English; a language switch keeps the reader on the same paragraph",
     async (id) => {
-      const { page } = await openLesson(viewport, id);
-      await openAllExercises(page);
-      // The reader reads a paragraph in the middle of the lesson, at the top of the screen.
-      const index = await page.evaluate(
-        (sel) => Math.floor(document.querySelectorAll(sel).length / 2),
-        PARAGRAPHS,
-      );
-      const target = await scrollParagraphTo(page, index, 10);
-      const frenchText = await paragraphText(page, index);
-      for (const lang of ['en', 'fr']) {
-        // clicked as a reader clicks it (playwright's click would first scroll the sticky header "into view")
-        await page.$eval(`.language-switch button[data-lang="${lang}"]`, (button) => button.click());
-        await page.waitForFunction((l) => document.documentElement.lang === l, lang);
-        await settle(page);
-        const moved = Math.abs((await paragraphTop(page, index)) - target);
-        expect(moved, `after switching to ${lang}`).toBeLessThanOrEqual(4);
-      }
-      // back in French, it is the same paragraph (the text was rewritten twice, in place)
-      expect(await paragraphText(page, index)).toBe(frenchText);
+      const { page, errors } = await openLesson(PHONE, id);
+      await screenshot(page, `layout-${id}-phone`);
+      await expectScenesAfterTheirTask(page);
+      await expectStillOverARead(page, PHONE);
+      await expectFormulasFit(page, 'fr');
+      await expectLanguageSwitchKeepsTheParagraph(page, (p) => expectFormulasFit(p, 'en'));
+      expect(errors).toEqual([]);
       await page.close();
     },
   );
+});
 
+describe.each(VIEWPORTS)('at the %s size', (size, viewport) => {
   it.each(LESSONS.map((l) => l.id))(
     '%s: the exercises opening above the reader do not move the text',
     async (id) => {
@@ -223,83 +310,4 @@ describe.each(VIEWPORTS)('at the %s size', (size, viewport) => {
       await page.close();
     },
   );
-});
-
-describe('on a phone (390 px)', () => {
-  it.each(LESSONS.map((l) => l.id))(
-    "%s: a step's scenes sit right after the text that says what to do with them",
-    async (id) => {
-      const { page } = await openLesson(PHONE, id);
-      const steps = await page.$$eval('.step.with-widgets', (sections) =>
-        sections.map((section) => {
-          const task = [...section.querySelectorAll('.prose > .task')];
-          const rest = [...section.querySelectorAll('.prose > :not(.task)')];
-          const aside = section.querySelector('.step-aside').getBoundingClientRect();
-          const lastTask = task.at(-1)?.getBoundingClientRect();
-          return {
-            id: section.id,
-            tasks: task.length,
-            gap: lastTask ? aside.top - lastTask.bottom : null,
-            restBelow: rest.every((el) => el.getBoundingClientRect().top >= aside.bottom - 1),
-          };
-        }),
-      );
-      expect(steps.length).toBeGreaterThan(0);
-      for (const step of steps) {
-        expect(step.tasks, step.id).toBeGreaterThan(0);
-        expect(step.gap, step.id).toBeGreaterThanOrEqual(0);
-        expect(step.gap, step.id).toBeLessThanOrEqual(40);
-        expect(step.restBelow, step.id).toBe(true);
-      }
-      await page.close();
-    },
-  );
-
-  it.each(
-    LESSONS.flatMap((l) => [
-      [l.id, 'fr'],
-      [l.id, 'en'],
-    ]),
-  )('%s (%s): every display formula fits the screen, none is cut', async (id, lang) => {
-    const { page } = await openLesson(PHONE, id);
-    if (lang !== 'fr') {
-      await page.click(`.language-switch button[data-lang="${lang}"]`);
-      await page.waitForFunction((l) => document.documentElement.lang === l, lang);
-    }
-    const cut = await page.$$eval('.prose .katex-display', (displays) =>
-      displays
-        .filter(
-          (d) => d.scrollWidth > d.clientWidth + 1 || d.getBoundingClientRect().right > window.innerWidth,
-        )
-        .map(
-          (d) =>
-            `${d.querySelector('annotation')?.textContent.slice(0, 60)} (${d.scrollWidth} > ${d.clientWidth})`,
-        ),
-    );
-    expect(cut).toEqual([]);
-    // and the text of a formula is not made small: KaTeX's display size stays above the body text's
-    const sizes = await page.$eval('.prose .katex-display > .katex', (k) => [
-      parseFloat(getComputedStyle(k).fontSize),
-      parseFloat(getComputedStyle(document.body).fontSize),
-    ]);
-    expect(sizes[0]).toBeGreaterThan(sizes[1]);
-    expect(await horizontalOverflow(page)).toBe(0);
-    await page.close();
-  });
-});
-
-describe('at desktop size', () => {
-  it.each(LESSONS.map((l) => l.id))("%s: a step's scenes stand beside its text", async (id) => {
-    const { page } = await openLesson(DESKTOP, id);
-    const beside = await page.$$eval('.step.with-widgets', (sections) =>
-      sections.map((s) => {
-        const text = s.querySelector('.step-text').getBoundingClientRect();
-        const aside = s.querySelector('.step-aside').getBoundingClientRect();
-        return aside.left >= text.right && aside.top < text.bottom;
-      }),
-    );
-    expect(beside.length).toBeGreaterThan(0);
-    expect(beside.every(Boolean)).toBe(true);
-    await page.close();
-  });
 });
