@@ -67,17 +67,22 @@ describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson %s', (id,
   let page;
   let errors;
   const widgetCount = lesson.steps.reduce((n, step) => n + (step.widgets?.length ?? 0), 0);
+  // The page is opened by a deep link to a step (its fourth, or its last), so that the one load checks the landing too.
+  const linked = lesson.steps[Math.min(3, lesson.steps.length - 1)];
 
   beforeAll(async () => {
     ({ page, errors } = await openPage(browser.context));
     await page.setViewportSize(DESKTOP);
     await page.goto(baseUrl);
     await page.evaluate(() => localStorage.clear()); // the lesson as a student first sees it, in French
-    await gotoLesson(page, lessonAddress(baseUrl, id));
+    await gotoLesson(page, lessonAddress(baseUrl, id, linked.id));
   });
   afterAll(() => page?.close());
 
-  it('opens with its steps in order, contents, prose typeset, and every widget mounted', async () => {
+  it('opens at the step its deep link names, with its steps in order, contents, prose typeset, and every widget mounted', async () => {
+    const box = await page.locator(`section#${linked.id}`).boundingBox();
+    expect(box.y, `#${linked.id} is scrolled to`).toBeGreaterThanOrEqual(0);
+    expect(box.y, `#${linked.id} is scrolled to`).toBeLessThan(DESKTOP.height / 3);
     expect(await page.locator('section.step').evaluateAll((s) => s.map((e) => e.id))).toEqual(
       lesson.steps.map((s) => s.id),
     );
@@ -87,6 +92,7 @@ describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson %s', (id,
     expect(await page.locator('.widget').count()).toBe(widgetCount);
     expect(await page.locator('.widget[data-ready="true"]').count(), 'widgets mounted').toBe(widgetCount);
     expect(await page.locator('.widget-error').count(), 'widgets that failed').toBe(0);
+    await page.evaluate(() => window.scrollTo(0, 0));
     await screenshot(page, `${id}-1280x720`);
   });
 
@@ -162,19 +168,5 @@ describe.each(readyLessons().map((l) => [l.id, l.lesson]))('the lesson %s', (id,
 
   it('logged no console error, exception or failed request', () => {
     expect(errors).toEqual([]);
-  });
-});
-
-describe('a deep link', () => {
-  it.each(readyLessons().map((l) => [l.id, l.lesson]))('opens %s at its step', async (id, lesson) => {
-    const { page, errors } = await openPage(browser.context);
-    await page.setViewportSize(DESKTOP);
-    const step = lesson.steps[Math.min(3, lesson.steps.length - 1)];
-    await gotoLesson(page, lessonAddress(baseUrl, id, step.id));
-    const box = await page.locator(`section#${step.id}`).boundingBox();
-    expect(box.y).toBeGreaterThanOrEqual(0);
-    expect(box.y).toBeLessThan(DESKTOP.height / 3);
-    expect(errors).toEqual([]);
-    await page.close();
   });
 });

@@ -33,25 +33,37 @@ const STEPS = [
   ['euler-angles', 'angles-from-matrix'],
 ];
 
+/** The steps of STEPS grouped by lesson, in order: one page per lesson and size checks all of its steps. */
+const LESSON_STEPS = [...new Set(STEPS.map(([lessonId]) => lessonId))].map((lessonId) => [
+  lessonId,
+  STEPS.filter(([l]) => l === lessonId).map(([, stepId]) => stepId),
+]);
+
 describe.each([
   ['desktop', DESKTOP],
   ['phone', PHONE],
 ])('at %s size', (size, viewport) => {
-  it.each(STEPS)('%s #%s renders in French without overflow', async (lessonId, stepId) => {
+  // One load of the lesson, then each step scrolled to in turn (CI time, docs/testing.md): a step renders the same
+  // whether the page was opened at it or scrolled to it (the deep link itself is lesson-smoke's test).
+  it.each(LESSON_STEPS)('%s: the steps %j render in French without overflow', async (lessonId, stepIds) => {
     const { page, errors } = await openPage(browser.context);
     await page.setViewportSize(viewport);
-    await gotoLesson(page, lessonAddress(baseUrl, lessonId, stepId));
-    const step = page.locator(`section.step#${stepId}`);
-    await step.locator('h2').scrollIntoViewIfNeeded();
-    await page.evaluate(() => document.fonts.ready);
-    expect(await horizontalOverflow(page)).toBe(0);
-    expect(await step.locator('.katex-error').count()).toBe(0);
-    await screenshot(page, `lesson-step-${lessonId}-${stepId}-${size}`);
-    if (stepId === 'gimbal-lock') {
-      const nudge = step.locator('.widget[data-widget="gimbal-rig"] .nudge span');
-      expect(await nudge.textContent()).toContain('après R\u202f: Rx·R');
-      await nudge.scrollIntoViewIfNeeded();
-      await screenshot(page, `lesson-step-${lessonId}-${stepId}-widget-${size}`);
+    await gotoLesson(page, lessonAddress(baseUrl, lessonId, stepIds[0]));
+    for (const stepId of stepIds) {
+      const step = page.locator(`section.step#${stepId}`);
+      // where its deep link lands: the step's top just below the sticky header (scroll-padding-top)
+      await step.evaluate((section) => section.scrollIntoView({ block: 'start', behavior: 'instant' }));
+      await step.locator('h2').scrollIntoViewIfNeeded();
+      await page.evaluate(() => document.fonts.ready);
+      expect(await horizontalOverflow(page), `overflow at #${stepId}`).toBe(0);
+      expect(await step.locator('.katex-error').count(), `formula errors in #${stepId}`).toBe(0);
+      await screenshot(page, `lesson-step-${lessonId}-${stepId}-${size}`);
+      if (stepId === 'gimbal-lock') {
+        const nudge = step.locator('.widget[data-widget="gimbal-rig"] .nudge span');
+        expect(await nudge.textContent()).toContain('après R\u202f: Rx·R');
+        await nudge.scrollIntoViewIfNeeded();
+        await screenshot(page, `lesson-step-${lessonId}-${stepId}-widget-${size}`);
+      }
     }
     expect(errors).toEqual([]);
     await page.close();
