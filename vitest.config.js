@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
 import { courseConfigPath } from './vite.config.js';
 
@@ -8,5 +9,8 @@ export default defineConfig({
     include: ['tests/**/*.test.js'],
     exclude: ['tests/e2e/**', 'node_modules/**'],
     environment: 'node',
+    // One worker per core: vitest's default leaves one core to its main process, which mostly waits, so a 2-core CI
+    // machine ran the files one at a time (measured, docs/testing.md).
+    maxWorkers: availableParallelism(),
   },
 });
