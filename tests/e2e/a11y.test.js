@@ -59,6 +59,27 @@ async function openLesson(page, id, lang) {
   }
 }
 
+/** Every slider of the page is named in words with its unit and speaks its value with the unit. */
+async function expectSlidersSpeak(page) {
+  const sliders = await page.$$eval('input[type=range]', (inputs) =>
+    inputs.map((input) => ({
+      name: input.getAttribute('aria-label') ?? '',
+      value: input.getAttribute('aria-valuetext') ?? '',
+      number: input.value,
+    })),
+  );
+  expect(sliders.length).toBeGreaterThan(0);
+  for (const slider of sliders) {
+    // words, not only maths: at least one word of four letters or more ("angle", "coordonnée")
+    expect(slider.name, JSON.stringify(slider)).toMatch(/\p{L}{4,}/u);
+    if (/, (degrés|degrees)$/.test(slider.name))
+      expect(slider.value, JSON.stringify(slider)).toMatch(/^-?[\d.,]+ (degrés|degrees)$/);
+    else expect(slider.value, JSON.stringify(slider)).toMatch(/^-?[\d.,]+$/);
+  }
+  // the angle sliders end with their unit
+  expect(sliders.filter((s) => /, (degrés|degrees)$/.test(s.name)).length).toBeGreaterThan(0);
+}
+
 describe('axe-core finds no serious or critical violation', () => {
   it.each(['fr', 'en'])('on the home page (%s)', async (lang) => {
     const { page } = await openPage(browser.context);
@@ -77,11 +98,13 @@ describe('axe-core finds no serious or critical violation', () => {
     [id, 'en'],
   ]);
   it.each(lessonCases)(
-    'on lesson %s (%s), exercises open',
+    // the sliders on the same page (CI time, docs/testing.md): a lesson is loaded once per language for both checks
+    'on lesson %s (%s), exercises open; and every slider is named in words with its unit and speaks its value with the unit',
     async (id, lang) => {
       const { page, errors } = await openPage(browser.context);
       await openLesson(page, id, lang);
       expect(await seriousViolations(page)).toEqual([]);
+      await expectSlidersSpeak(page);
       // reorder items say which rotation they are, not only their place
       const items = await page.$$eval('.ex-order-item', (els) =>
         els.map((e) => e.getAttribute('aria-label')),
@@ -138,32 +161,6 @@ describe('axe-core finds no serious or critical violation', () => {
 });
 
 describe('controls speak what they do', () => {
-  it.each(readyLessons().map((l) => l.id))(
-    'on %s, every slider is named in words with its unit and speaks its value with the unit',
-    async (id) => {
-      const { page } = await openPage(browser.context);
-      await gotoLesson(page, lessonAddress(baseUrl, id));
-      const sliders = await page.$$eval('input[type=range]', (inputs) =>
-        inputs.map((input) => ({
-          name: input.getAttribute('aria-label') ?? '',
-          value: input.getAttribute('aria-valuetext') ?? '',
-          number: input.value,
-        })),
-      );
-      expect(sliders.length).toBeGreaterThan(0);
-      for (const slider of sliders) {
-        // words, not only maths: at least one word of four letters or more ("angle", "coordonnée")
-        expect(slider.name, JSON.stringify(slider)).toMatch(/\p{L}{4,}/u);
-        if (/, (degrés|degrees)$/.test(slider.name))
-          expect(slider.value, JSON.stringify(slider)).toMatch(/^-?[\d.,]+ (degrés|degrees)$/);
-        else expect(slider.value, JSON.stringify(slider)).toMatch(/^-?[\d.,]+$/);
-      }
-      // the angle sliders end with their unit
-      expect(sliders.filter((s) => /, (degrés|degrees)$/.test(s.name)).length).toBeGreaterThan(0);
-      await page.close();
-    },
-  );
-
   it('an Euler angle is named by its angle and axis ("angle φ autour de z"), in the page language', async () => {
     const { page } = await openPage(browser.context);
     await page.goto(
