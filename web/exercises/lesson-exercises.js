@@ -124,6 +124,7 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
     identity = mountIdentityPanel(identityHost, { store, lang, onChange: mountAll });
     mountAll();
     restorePlace(main, place, { hold: false });
+    holdPlaceUntilFonts(main, place);
     setState('ready');
   }
   const openOnce = () => (opening ??= open());
@@ -152,4 +153,22 @@ export function mountLessonExercises({ lesson, steps, store, lang }) {
       for (const panel of mounted) panel.setLanguage(next);
     },
   };
+}
+
+/**
+ * The panels' formulas may need a KaTeX font the prose did not (the big delimiters' KaTeX_Size2): it arrives a
+ * moment after the panels, which then grow above the reader again, and the browser's scroll anchoring does not
+ * always follow. Once the fonts asked for have come, the reader's paragraph is put back where it was, unless the
+ * reader has scrolled, typed or clicked meanwhile (the page never pulls against them).
+ */
+function holdPlaceUntilFonts(main, place) {
+  if (!place || !document.fonts) return;
+  const reader = new AbortController();
+  let moved = false;
+  for (const type of ['wheel', 'touchstart', 'keydown', 'pointerdown'])
+    window.addEventListener(type, () => (moved = true), { signal: reader.signal, passive: true, once: true });
+  document.fonts.ready.then(() => {
+    reader.abort();
+    if (!moved) restorePlace(main, place, { hold: false });
+  });
 }
