@@ -187,7 +187,7 @@ export function itFitsBothSizesAndLanguages(open, name) {
     ).toEqual([]);
     // The last resize cleared the drawing buffer; the next frame, which a loaded machine may delay, redraws it, if
     // the scene is on screen (a tall widget may have left it above the view).
-    await canvas.scrollIntoViewIfNeeded();
+    if (await canvas.count()) await canvas.scrollIntoViewIfNeeded();
     await expect
       .poll(
         async () => {
