@@ -11,11 +11,11 @@ import { measurePageLoad } from '../../bench/page-load-measure.mjs';
 // the page-load benchmark, so the bytes are those a reader's browser receives; timings are the benchmark's job.
 
 // The byte budget of a lesson page as first loaded, every ready lesson of lessons/manifest.json, gzipped bytes on
-// the wire. The issue's goal is 350 KB; measured 2026-12-15 after the third page-weight session: 332–362 KB
-// (frames-cosine 361.2, euler-angles 355.8, rodrigues 346.5, rotation-space 335.7, quaternions 340.7, slerp 331.9;
-// docs/benchmarks.md, "Page load"). The test holds what was reached with 14 KB of room for lesson 7's additions to
-// the core every page loads, so that a heavy import creeping back (KaTeX's JS, every widget of the lesson, a whole
-// font, three.js's every shader) fails it; lower it as the page gets lighter, down to the goal.
+// the wire. The issue's goal is 350 KB; measured 2026-12-15 after the third page-weight session: 332–362 KB, then,
+// with lesson 7's core (every page loads it), 345.8–374.1 KB (frames-cosine 374.1, euler-angles 368.6, rodrigues
+// 359.4, rotation-space 349.2, quaternions 353.5, slerp 345.8, dual-quaternions 350.9; docs/benchmarks.md, "Page
+// load"). The test holds what was reached, so that a heavy import creeping back (KaTeX's JS, every widget of the
+// lesson, a whole font, three.js's every shader) fails it; lower it as the page gets lighter, down to the goal.
 const LESSON_BUDGET_KB = 375;
 
 const dist = process.env.E2E_DIST ?? fileURLToPath(new URL('../../dist/', import.meta.url));
